@@ -1,0 +1,62 @@
+# scanline-render: the command-line renderer (offscreen, needs an X server).
+if(NOT TARGET VTK::jsoncpp)
+  # VTK's bundled jsoncpp parses the ParaView preset files.
+  find_package(VTK REQUIRED COMPONENTS jsoncpp)
+endif()
+find_package(X11 QUIET)
+
+# Debian's ParaView 5.11 VTK: the link closure of VTK::IOExodus names the
+# external hdf5::hdf5, hdf5::hdf5_hl and NetCDF::NetCDF targets, which exist
+# only where libhdf5-dev and libnetcdf-dev are installed (generation fails
+# otherwise). The tool calls no HDF5/NetCDF function itself: the shared VTK
+# libraries carry those dependencies, so empty stand-ins are enough when the
+# real packages are absent.
+foreach(_scanline_external IN ITEMS hdf5::hdf5 hdf5::hdf5_hl NetCDF::NetCDF)
+  if(NOT TARGET ${_scanline_external})
+    add_library(${_scanline_external} INTERFACE IMPORTED GLOBAL)
+  endif()
+endforeach()
+
+add_executable(scanline-render
+  main.cxx
+  Options.cxx
+  Options.h
+  DataLoading.cxx
+  DataLoading.h
+  TransferFunction.cxx
+  TransferFunction.h
+  Diagnostics.cxx
+  Diagnostics.h)
+
+target_link_libraries(scanline-render
+  PRIVATE
+    ScanlineVolume::Rendering
+    ScanlineVolume::Filters
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::CommonSystem
+    VTK::RenderingCore
+    VTK::RenderingVolume
+    VTK::RenderingOpenGL2
+    VTK::RenderingVolumeOpenGL2
+    VTK::InteractionStyle
+    VTK::IOXML
+    VTK::IOLegacy
+    VTK::IOParallel
+    VTK::IOExodus
+    VTK::IOImage
+    VTK::jsoncpp
+    VTK::vtksys)
+
+if(X11_FOUND)
+  # Lets the tool report a missing X server instead of VTK aborting.
+  target_link_libraries(scanline-render PRIVATE X11::X11)
+  target_compile_definitions(scanline-render PRIVATE SCANLINE_HAVE_X11)
+endif()
+
+vtk_module_autoinit(
+  TARGETS scanline-render
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+
+install(TARGETS scanline-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,95 @@
+// Command-line options of scanline-render: the parsed form and the parser.
+#ifndef scanline_render_Options_h
+#define scanline_render_Options_h
+
+#include <array>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace scanline
+{
+/// A user error (bad option, bad number, missing or unreadable file): the
+/// message goes to stderr and the program exits with status 2.
+class UsageError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+using Vec3 = std::array<double, 3>;
+
+/// PLOT3D reader settings; an unset value keeps the reader's default.
+struct Plot3DOptions
+{
+  std::string xyzFile;
+  std::string qFile;
+  std::optional<bool> binary;
+  std::optional<bool> multiGrid;
+  std::optional<bool> byteCount;
+  std::optional<bool> iBlanking;
+  std::optional<bool> doublePrecision;
+  std::optional<bool> autoDetect;
+  std::optional<bool> littleEndian;
+  std::optional<int> function;
+};
+
+struct Options
+{
+  bool help = false;
+
+  // Input: a file, PLOT3D (plot3d.xyzFile not empty) or a demo scene.
+  std::string inputFile;
+  std::string demo; ///< "overlap" or "single"; empty when reading data
+  int demoResolution = 17;
+  Plot3DOptions plot3d;
+
+  // Scalars.
+  std::string arrayName; ///< empty: pick the active scalars or the first array
+  bool cellArray = false;
+
+  // Output.
+  std::string output; ///< PNG file
+  std::string outputFloat; ///< float RGBA .vti file
+  bool stats = false;
+  int width = 500;
+  int height = 500;
+  Vec3 background = { 0.0, 0.0, 0.0 };
+
+  // Mapper settings (values of vtkScanlineVolumeMapper's enums).
+  int overlapPolicy = 0;
+  int priorityRule = 0;
+  std::optional<double> earlyTermination;
+  std::optional<double> imageSampleDistance;
+
+  // Camera.
+  std::optional<double> azimuth;
+  std::optional<double> elevation;
+  std::optional<double> zoom;
+  std::optional<Vec3> cameraPosition;
+  std::optional<Vec3> focalPoint;
+  std::optional<Vec3> viewUp;
+  std::optional<double> viewAngle;
+  bool parallelProjection = false;
+  std::optional<double> parallelScale;
+
+  // Transfer function.
+  std::string presetFile;
+  std::string presetName;
+  std::vector<std::array<double, 2>> opacityPoints; ///< scalar, opacity
+  std::vector<std::array<double, 4>> colorPoints;   ///< scalar, r, g, b
+  std::optional<std::array<double, 2>> scalarRange;
+  std::optional<double> unitDistance;
+};
+
+/// Parses argv. Throws UsageError on any problem. With no arguments at all
+/// the result renders the default demo scene to scanline.png.
+Options ParseOptions(int argc, char* argv[]);
+
+/// Writes the usage text.
+void PrintUsage(std::ostream& os, const char* program);
+}
+
+#endif

@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.16)
+project(ScanlineVolume VERSION 0.1.0 LANGUAGES C CXX)
+
+# Layers, one-way: Core (std + OpenMP) <- Rendering/Filters (VTK modules)
+# <- Plugin (ParaView only). Applications and Testing sit on top.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build the VTK modules as shared libraries" ON)
+include(GNUInstallDirs)
+include(CTest)
+
+option(SCANLINE_WITH_PARAVIEW
+  "Build against ParaView and build the plugin; OFF builds the VTK modules and tools against VTK_DIR only" ON)
+set(SCANLINE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared test datasets (../shared/data)")
+
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+
+add_subdirectory(Core)
+
+set(scanline_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
+  InteractionStyle FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+  IOXML IOLegacy IOParallel IOExodus IOImage ImagingCore)
+
+if(SCANLINE_WITH_PARAVIEW)
+  # The component form: the bare find_package(ParaView) pulls in Qt5/HDF5 and fails.
+  find_package(ParaView REQUIRED COMPONENTS RemotingViews RemotingServerManager VTKExtensionsCore)
+  message(STATUS "ScanlineVolume: building against ParaView ${ParaView_VERSION}")
+endif()
+find_package(VTK REQUIRED COMPONENTS ${scanline_vtk_components})
+message(STATUS "ScanlineVolume: VTK ${VTK_VERSION}")
+
+vtk_module_find_modules(scanline_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering" "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+vtk_module_scan(
+  MODULE_FILES ${scanline_module_files}
+  REQUEST_MODULES ScanlineVolume::Rendering ScanlineVolume::Filters
+  PROVIDES_MODULES scanline_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${scanline_modules}
+  INSTALL_EXPORT ScanlineVolumeModules
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ScanlineVolume"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ScanlineVolume"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1
+  TEST_DIRECTORY_NAME NONE)
+
+add_subdirectory(Applications/scanline-render)
+
+if(SCANLINE_WITH_PARAVIEW)
+  paraview_plugin_scan(
+    # Plugin/paraview.plugin links to the root paraview.plugin: the build
+    # adds the folder of the file it scans, which must not be the root itself.
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS scanline_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${scanline_plugins}
+    TARGET ScanlineVolumePlugins
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins")
+endif()
+
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

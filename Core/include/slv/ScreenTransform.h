@@ -1,0 +1,72 @@
+// World -> screen transform with the thesis' numerically stable depth (3.3).
+#pragma once
+
+#include "slv/Types.h"
+
+namespace slv
+{
+
+struct Camera
+{
+  Vec3 position{ 0, 0, 1 };
+  Vec3 focalPoint{ 0, 0, 0 };
+  Vec3 viewUp{ 0, 1, 0 };
+  double viewAngle = 30.0; ///< degrees, vertical (VTK's convention)
+  bool parallel = false;
+  double parallelScale = 1.0; ///< half the viewport height in world units
+};
+
+struct ScreenVertex
+{
+  double x, y; ///< pixels; pixel (i, j) samples the ray through (i+0.5, j+0.5)
+  double z;    ///< screen depth, increasing away from the eye
+};
+
+/// Screen depth is z_s = K * (z_e - z_c) / z_e for perspective (thesis eq. 3.3
+/// with the screen-Z translation of eq. 3.2 putting the scene centre at 0) and
+/// z_s = z_e - z_c for parallel projection. z_e - z_c is computed directly as
+/// (p - centre) . dir, so depths near the volume keep their full precision
+/// instead of piling up near 1 as a projection-matrix depth does.
+/// Both are affine in screen x, y over a planar triangle, so depth and
+/// s * omega(z) (omega proportional to 1/z_e) interpolate linearly in screen
+/// space and scalars stay perspective-correct.
+class ScreenTransform
+{
+public:
+  /// viewport: the full-resolution viewport in pixels; image: the pixels
+  /// actually rendered (smaller with ImageSampleDistance > 1); sceneCenter:
+  /// the point mapped to depth 0.
+  ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight,
+    int imageWidth, int imageHeight, const Vec3& sceneCenter);
+
+  /// Returns false when p is at or behind the near limit (perspective only).
+  bool project(const Vec3& p, ScreenVertex& out) const;
+  /// Distance of p from the eye along the view direction (z_e).
+  double viewDepth(const Vec3& p) const;
+  /// Screen depth of a view depth z_e (for the opaque depth buffer).
+  double screenDepthOfViewDepth(double ze) const;
+  /// omega(z) = A - B z: 1 for parallel, K - z (= K z_c / z_e) for perspective.
+  double omega(double z) const { return OmegaA - OmegaB * z; }
+  /// World length of the pixel ray between screen depths z1 and z2 (eqs.
+  /// 3.4-3.5): rayFactor(px, py) * viewDistance(z1, z2).
+  double viewDistance(double z1, double z2) const;
+  double rayFactor(double px, double py) const;
+  /// Smallest view depth a projected vertex may have (a near limit).
+  double nearLimit() const { return Near; }
+  bool isParallel() const { return Parallel; }
+  int width() const { return W; }
+  int height() const { return H; }
+
+private:
+  Vec3 Eye, Dir, Right, Up, Center;
+  bool Parallel;
+  double Ex, Ey;   ///< pixels per unit of x_e/z_e (perspective) or per world unit (parallel)
+  double Cx, Cy;   ///< principal point in image pixels
+  double K = 1;    ///< perspective depth scale
+  double Zc = 1;   ///< view depth of the scene centre
+  double OmegaA = 1, OmegaB = 0;
+  double Near = 0;
+  int W, H;
+};
+
+} // namespace slv

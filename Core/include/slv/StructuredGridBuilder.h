@@ -1,0 +1,47 @@
+// Curvilinear (structured) grid -> renderer Grid, without a triangle list.
+#pragma once
+
+#include "slv/Grid.h"
+
+#include <array>
+
+namespace slv
+{
+
+struct StructuredInput
+{
+  std::array<int, 3> dims{ 0, 0, 0 }; ///< points along i, j, k (i fastest)
+  std::vector<Vec3> points;           ///< dims[0]*dims[1]*dims[2]
+  std::vector<float> scalars;         ///< per point, or per cell if cellScalars
+  bool cellScalars = false;
+  /// Optional, empty = all visible. 0 = blanked (IBLANK 0, vtkGhostType HIDDEN).
+  std::vector<unsigned char> pointVisible;
+  std::vector<unsigned char> cellVisible;
+};
+
+/// Cells touching a blanked or invalid (NaN/Inf) point, blanked cells and
+/// cells with a NaN cell scalar are outside the grid; the faces next to them
+/// become boundary faces, so inside/outside tracking stays watertight.
+Grid buildStructuredGrid(StructuredInput in, BuildReport& report);
+
+/// The FaceSet of a structured grid. IDs enumerate i-faces, then j-faces, then
+/// k-faces, two triangles per quad; the quad is split on the diagonal through
+/// its lowest-ID corner, the same rule UnstructuredGridBuilder uses, so shared
+/// and abutting faces always match.
+class StructuredFaceSet final : public FaceSet
+{
+public:
+  StructuredFaceSet(std::array<int, 3> dims, std::vector<unsigned char> cellValid,
+    std::vector<signed char> cellHandedness);
+  std::size_t size() const override { return Count; }
+  bool face(std::size_t id, Face& f) const override;
+
+private:
+  std::array<int, 3> Dims;
+  std::array<std::size_t, 3> FirstOfDir; ///< first quad index of each direction
+  std::size_t Count = 0;
+  std::vector<unsigned char> CellValid;
+  std::vector<signed char> Handed; ///< +1 if (di x dj).dk > 0 in that cell
+};
+
+} // namespace slv

@@ -1,0 +1,67 @@
+// ScanlineVolume core: basic value types shared by every stage.
+// This directory is VTK-free by design (std and OpenMP only); a configure-time
+// check in Core/CMakeLists.txt rejects any VTK include here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace slv
+{
+
+struct Vec3
+{
+  double x = 0, y = 0, z = 0;
+};
+
+inline Vec3 operator-(const Vec3& a, const Vec3& b)
+{
+  return { a.x - b.x, a.y - b.y, a.z - b.z };
+}
+inline Vec3 operator+(const Vec3& a, const Vec3& b)
+{
+  return { a.x + b.x, a.y + b.y, a.z + b.z };
+}
+inline Vec3 operator*(double s, const Vec3& a)
+{
+  return { s * a.x, s * a.y, s * a.z };
+}
+inline double dot(const Vec3& a, const Vec3& b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
+}
+
+/// How the value is combined where several grids cover the same depth interval
+/// (the overset case the thesis' 32-bit in_out flag could only detect, 3.1.5).
+enum class OverlapPolicy : int
+{
+  Average = 0,  ///< mean of the covering grids' own interpolated fields
+  Priority = 1, ///< the covering grid with the highest priority wins
+  Sum = 2       ///< grids are separate media: extinction and emission add
+};
+
+/// Which covering grid wins under OverlapPolicy::Priority.
+enum class PriorityRule : int
+{
+  FinestCell = 0, ///< the grid whose current cell is smallest (typical overset rule)
+  BlockOrder = 1  ///< the grid that comes first in the input
+};
+
+/// One triangle of a cell face, as the data module hands it to the renderer.
+/// The normal n = (v1 - v0) x (v2 - v0) decides the sides: cellPos lies on the
+/// side n points to, cellNeg on the other. -1 means "outside the grid", so a
+/// boundary face has exactly one of them negative and an interior face none.
+/// Per view, the renderer turns this into the cell the ray is in after the
+/// crossing, which gives both the entry/exit flag of 3.1.5 and cell scalars.
+struct Face
+{
+  std::uint32_t v[3];
+  std::int32_t cellPos;
+  std::int32_t cellNeg;
+};
+
+} // namespace slv

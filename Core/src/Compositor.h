@@ -1,0 +1,70 @@
+// Per-pixel traversal and front-to-back compositing (thesis 3.1.5, 3.1.6).
+#pragma once
+
+#include "slv/Grid.h"
+#include "slv/Renderer.h"
+#include "slv/ScreenTransform.h"
+#include "slv/TransferTable.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace slv
+{
+
+/// One face crossing on a pixel ray, in depth order.
+struct Fragment
+{
+  double z;             ///< screen depth
+  double s;             ///< the grid's scalar at the crossing (point scalars)
+  std::uint32_t grid;
+  std::int32_t cellAfter; ///< cell the ray is in behind the face, -1 = outside
+  bool cameFromInside;
+};
+
+/// Walks a pixel's sorted fragments, tracking per grid whether the ray is
+/// inside it (no limit on the number of grids), and integrates every depth
+/// interval covered by at least one grid. A grid's own field is interpolated
+/// between that grid's consecutive crossings only, never across other grids'
+/// faces. One instance per thread: it owns scratch state.
+class Compositor
+{
+public:
+  Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings);
+
+  /// Composite `n` fragments for the ray through (px, py); rays stop at
+  /// screen depth zLimit (opaque geometry; +inf when none). Writes
+  /// premultiplied RGBA and returns the inside/outside contradictions met.
+  unsigned shade(const Fragment* frags, std::size_t n, double px, double py, double zLimit,
+    float rgba[4]);
+
+private:
+  struct GridState
+  {
+    std::uint32_t stamp = 0;
+    std::int32_t next = -1; ///< used while linking same-grid successors
+    std::int32_t prev = -1; ///< last crossing of this grid while inside
+    std::int32_t slot = -1; ///< position in Covering, -1 = outside
+  };
+  struct Sample
+  {
+    float r, g, b, sigma;
+  };
+
+  Sample segmentSample(const Fragment* f, std::size_t k, double ua, double ub) const;
+  double gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const;
+
+  const std::vector<const Grid*>& Grids;
+  const ScreenTransform& Xf;
+  const TransferTable& Tf;
+  RenderSettings Settings;
+
+  std::uint32_t Stamp = 0;
+  std::vector<GridState> State;
+  std::vector<std::uint32_t> Covering;
+  std::vector<std::int32_t> Next; ///< next crossing of the same grid, -1 = none
+  std::vector<double> U;          ///< world distance of each crossing from the first
+};
+
+} // namespace slv

@@ -1,0 +1,162 @@
+#include "slv/Renderer.h"
+
+#include "ActiveTriangleList.h"
+#include "Compositor.h"
+#include "FrameData.h"
+#include "SpanList.h"
+#include "YBuckets.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace slv
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/// Everything one scan-line worker owns. Kept per thread so that the
+/// OpenMP scan-line queue (3.2) needs no locks around it.
+struct ScanState
+{
+  ActiveTriangleList activeY;
+  std::vector<Span> spans;
+  XBuckets xBuckets;
+  SpanList activeX;
+  std::vector<Fragment> fragments;
+  Compositor compositor;
+  std::uint64_t fragmentCount = 0;
+  std::uint64_t stateErrors = 0;
+
+  ScanState(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings)
+    : compositor(grids, xf, tf, settings)
+  {
+  }
+};
+
+void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  FrameData& frame)
+{
+  frame.grids = grids;
+  frame.vertexOffset.assign(grids.size() + 1, 0);
+  frame.triangleOffset.assign(grids.size() + 1, 0);
+  for (std::size_t g = 0; g < grids.size(); ++g)
+  {
+    frame.vertexOffset[g + 1] = frame.vertexOffset[g] + grids[g]->points.size();
+    frame.triangleOffset[g + 1] = frame.triangleOffset[g] + grids[g]->faces->size();
+  }
+  const std::size_t nv = frame.vertexOffset.back();
+  frame.screen.resize(nv);
+  frame.q.assign(nv, 0.0);
+  frame.projected.resize(nv);
+  for (std::size_t g = 0; g < grids.size(); ++g)
+  {
+    const Grid& grid = *grids[g];
+    const std::size_t base = frame.vertexOffset[g];
+    for (std::size_t v = 0; v < grid.points.size(); ++v)
+    {
+      ScreenVertex& sv = frame.screen[base + v];
+      frame.projected[base + v] = xf.project(grid.points[v], sv) ? 1 : 0;
+      // s * omega(z) is affine on screen, so scalars stay perspective-correct.
+      if (!grid.cellScalars)
+        frame.q[base + v] = grid.scalars[v] * xf.omega(sv.z);
+    }
+  }
+}
+
+/// One scan-line: X-buckets, then pixel by pixel the depth-sorted list and
+/// the compositor (Figures 3.4-3.6).
+void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const double* depthLimit,
+  ScanState& st, Image& out)
+{
+  const int width = xf.width();
+  st.spans.clear();
+  st.activeY.spans(frame, line, width, st.spans);
+  if (st.spans.empty())
+    return;
+  st.xBuckets.build(st.spans, width);
+  st.activeX.clear();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < width; ++i)
+  {
+    const std::uint32_t* order = st.xBuckets.order.data();
+    st.activeX.advance(
+      i, st.spans, order + st.xBuckets.offsets[i], order + st.xBuckets.offsets[i + 1]);
+    const auto& list = st.activeX.entries();
+    if (list.empty())
+      continue;
+    const double px = i + 0.5, py = line + 0.5;
+    st.fragments.resize(list.size());
+    for (std::size_t k = 0; k < list.size(); ++k)
+    {
+      const Span& s = st.spans[list[k].span];
+      Fragment& fr = st.fragments[k];
+      fr.z = list[k].z;
+      fr.s = (s.q0 + s.dq * (px - s.x0)) / xf.omega(fr.z);
+      fr.grid = s.grid;
+      fr.cellAfter = s.cellAfter;
+      fr.cameFromInside = s.cameFromInside;
+    }
+    st.fragmentCount += list.size();
+    double zLimit = inf;
+    if (depthLimit)
+    {
+      const double ze = depthLimit[static_cast<std::size_t>(line) * width + i];
+      if (ze < inf)
+        zLimit = xf.screenDepthOfViewDepth(ze);
+    }
+    float* px4 = &out.rgba[4 * (static_cast<std::size_t>(line) * width + i)];
+    st.stateErrors +=
+      st.compositor.shade(st.fragments.data(), st.fragments.size(), px, py, zLimit, px4);
+  }
+}
+} // namespace
+
+void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
+  RenderStats& stats) const
+{
+  stats = RenderStats{};
+  out.width = xf.width();
+  out.height = xf.height();
+  out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);
+  if (grids.empty() || out.width <= 0 || out.height <= 0 || tf.entries.empty())
+    return;
+
+  const auto t0 = Clock::now();
+  FrameData frame;
+  transformVertices(grids, xf, frame);
+  stats.triangles = frame.triangleOffset.back();
+  const auto t1 = Clock::now();
+
+  YBuckets buckets;
+  buckets.build(frame, out.width, out.height);
+  stats.activeTriangles = buckets.ids.size();
+  stats.nearClippedTriangles = buckets.nearClipped;
+  const auto t2 = Clock::now();
+
+  ScanState st(grids, xf, tf, settings);
+  for (int line = 0; line < out.height; ++line)
+  {
+    // Update the active Y list: retire, then add this line's Y-bucket.
+    st.activeY.retire(line);
+    st.activeY.add(
+      frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
+    if (!st.activeY.empty())
+      scanLine(frame, xf, line, depthLimit, st, out);
+  }
+  stats.fragments = st.fragmentCount;
+  stats.stateErrors = st.stateErrors;
+  const auto t3 = Clock::now();
+  stats.transformSeconds = seconds(t0, t1);
+  stats.bucketSeconds = seconds(t1, t2);
+  stats.scanSeconds = seconds(t2, t3);
+}
+
+} // namespace slv

@@ -1,0 +1,107 @@
+#include "slv/ScreenTransform.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slv
+{
+namespace
+{
+Vec3 normalized(const Vec3& v)
+{
+  const double n = std::sqrt(dot(v, v));
+  return n > 0 ? (1.0 / n) * v : v;
+}
+} // namespace
+
+ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight,
+  int imageWidth, int imageHeight, const Vec3& sceneCenter)
+  : Eye(cam.position)
+  , Center(sceneCenter)
+  , Parallel(cam.parallel)
+  , W(imageWidth)
+  , H(imageHeight)
+{
+  Dir = normalized(cam.focalPoint - cam.position);
+  Right = normalized(cross(Dir, cam.viewUp));
+  Up = cross(Right, Dir);
+  // Image pixels per viewport pixel, separately in x and y, so that the image
+  // covers the viewport exactly even when the sample distance does not divide it.
+  const double sx = imageWidth / viewportWidth;
+  const double sy = imageHeight / viewportHeight;
+  Cx = 0.5 * imageWidth;
+  Cy = 0.5 * imageHeight;
+  if (Parallel)
+  {
+    const double pixelsPerUnit = 0.5 * viewportHeight / cam.parallelScale;
+    Ex = pixelsPerUnit * sx;
+    Ey = pixelsPerUnit * sy;
+  }
+  else
+  {
+    const double focal = 0.5 * viewportHeight / std::tan(0.5 * cam.viewAngle * M_PI / 180.0);
+    Ex = focal * sx;
+    Ey = focal * sy;
+    K = Ey;
+    // z_c: the view depth mapped to screen depth 0 (eq. 3.2). Any positive
+    // value is valid; the scene centre keeps the depths of the volume small.
+    const double zc = dot(Center - Eye, Dir);
+    const double scale = std::max(1e-300, std::sqrt(dot(Center - Eye, Center - Eye)));
+    Zc = zc > 1e-6 * scale ? zc : 1e-6 * scale;
+    OmegaA = K;
+    OmegaB = 1.0;
+    // The thesis keeps every vertex at least NearClip in front of the eye;
+    // triangles with a vertex closer than this are skipped and counted.
+    Near = 1e-9 * scale;
+  }
+}
+
+double ScreenTransform::viewDepth(const Vec3& p) const
+{
+  return dot(p - Eye, Dir);
+}
+
+bool ScreenTransform::project(const Vec3& p, ScreenVertex& out) const
+{
+  const Vec3 d = p - Eye;
+  const double xe = dot(d, Right);
+  const double ye = dot(d, Up);
+  // (p - centre) . dir, not z_e - z_c: no cancellation between large numbers.
+  const double w = dot(p - Center, Dir);
+  if (Parallel)
+  {
+    out = { Cx + Ex * xe, Cy + Ey * ye, w };
+    return true;
+  }
+  const double ze = dot(d, Dir);
+  out = { Cx + Ex * xe / ze, Cy + Ey * ye / ze, K * w / ze };
+  return ze > Near;
+}
+
+double ScreenTransform::screenDepthOfViewDepth(double ze) const
+{
+  if (Parallel)
+    return ze - dot(Center - Eye, Dir);
+  return K * (ze - Zc) / ze;
+}
+
+double ScreenTransform::viewDistance(double z1, double z2) const
+{
+  if (Parallel)
+    return z2 - z1;
+  // Eq. 3.4: z_e(z) = K z_c / (K - z), so the difference is
+  // K z_c (z2 - z1) / ((K - z2)(K - z1)), with z2 - z1 taken directly.
+  return K * Zc * (z2 - z1) / ((K - z2) * (K - z1));
+}
+
+double ScreenTransform::rayFactor(double px, double py) const
+{
+  if (Parallel)
+    return 1.0;
+  // Eq. 3.5: distance = depth difference / cos(theta).
+  const double dx = (px - Cx) / Ex;
+  const double dy = (py - Cy) / Ey;
+  return std::sqrt(1.0 + dx * dx + dy * dy);
+}
+
+} // namespace slv

@@ -1,0 +1,80 @@
+#include "SpanList.h"
+
+#include <algorithm>
+
+namespace slv
+{
+
+void XBuckets::build(const std::vector<Span>& spans, int width)
+{
+  offsets.assign(static_cast<std::size_t>(width) + 1, 0);
+  for (const Span& s : spans)
+    ++offsets[s.first + 1];
+  for (int i = 0; i < width; ++i)
+    offsets[i + 1] += offsets[i];
+  order.resize(spans.size());
+  std::vector<std::uint32_t>& fill = scratch;
+  fill.assign(offsets.begin(), offsets.end() - 1);
+  for (std::uint32_t k = 0; k < spans.size(); ++k)
+    order[fill[spans[k].first]++] = k;
+}
+
+namespace
+{
+inline bool before(const SpanList::Entry& a, const SpanList::Entry& b, const std::vector<Span>& s)
+{
+  if (a.z != b.z)
+    return a.z < b.z;
+  const Span& sa = s[a.span];
+  const Span& sb = s[b.span];
+  if (sa.dzdx != sb.dzdx)
+    return sa.dzdx < sb.dzdx;
+  if (sa.dzdy != sb.dzdy)
+    return sa.dzdy < sb.dzdy;
+  return sa.key < sb.key;
+}
+} // namespace
+
+void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
+  const std::uint32_t* startLast)
+{
+  const double px = i + 0.5;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < List.size(); ++k)
+  {
+    const Span& s = spans[List[k].span];
+    if (s.last < i)
+      continue;
+    List[n].span = List[k].span;
+    List[n].z = s.z0 + s.dz * (px - s.x0);
+    ++n;
+  }
+  List.resize(n);
+  // Insertion sort: nearly sorted input, so this is linear in practice.
+  for (std::size_t k = 1; k < n; ++k)
+  {
+    const Entry e = List[k];
+    std::size_t m = k;
+    while (m > 0 && before(e, List[m - 1], spans))
+    {
+      List[m] = List[m - 1];
+      --m;
+    }
+    List[m] = e;
+  }
+  for (const std::uint32_t* it = startFirst; it != startLast; ++it)
+  {
+    const Span& s = spans[*it];
+    const Entry e{ s.z0 + s.dz * (px - s.x0), *it };
+    List.push_back(e);
+    std::size_t m = List.size() - 1;
+    while (m > 0 && before(e, List[m - 1], spans))
+    {
+      List[m] = List[m - 1];
+      --m;
+    }
+    List[m] = e;
+  }
+}
+
+} // namespace slv

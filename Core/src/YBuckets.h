@@ -1,0 +1,40 @@
+// Y-buckets (thesis 3.1.1): every visible triangle ID in one array, ordered by
+// the first scan-line it covers, with per-scan-line offsets.
+#pragma once
+
+#include "FrameData.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace slv
+{
+
+struct YBuckets
+{
+  std::vector<std::uint32_t> ids;     ///< global triangle IDs, bucket after bucket
+  std::vector<std::size_t> offsets;   ///< height + 1 entries
+  std::uint64_t nearClipped = 0;
+
+  /// Two passes as in 3.2: first the bucket of each triangle (or -1 when it
+  /// covers no pixel centre, is off screen or crosses the near limit) and the
+  /// counts, then a conflict-free fill from the prefix sums.
+  void build(const FrameData& frame, int width, int height);
+
+  std::size_t begin(int line) const { return offsets[line]; }
+  std::size_t end(int line) const { return offsets[line + 1]; }
+};
+
+/// First and last scan-line / pixel whose centre (index + 0.5) lies in the
+/// half-open range [lo, hi): the top-left fill rule along one axis.
+inline int firstCenterAtOrAbove(double lo)
+{
+  return static_cast<int>(std::ceil(lo - 0.5));
+}
+inline int lastCenterBelow(double hi)
+{
+  return static_cast<int>(std::ceil(hi - 0.5)) - 1;
+}
+
+} // namespace slv

@@ -1,0 +1,10 @@
+set(classes
+  vtkScanlineVolumeMapper)
+set(private_classes
+  vtkScanlineSceneBuilder)
+
+vtk_module_add_module(ScanlineVolume::Rendering
+  CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes})
+# The core is static and private: it never appears in the installed interface.
+vtk_module_link(ScanlineVolume::Rendering PRIVATE ScanlineVolumeCore)

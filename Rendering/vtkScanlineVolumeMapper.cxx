@@ -1,0 +1,346 @@
+#include "vtkScanlineVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataObject.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDataSet.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRayCastImageDisplayHelper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "vtkScanlineSceneBuilder.h"
+
+#include "slv/Renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkScanlineVolumeMapper);
+
+struct vtkScanlineVolumeMapper::Internals
+{
+  vtkNew<vtkScanlineSceneBuilder> Scene;
+  vtkSmartPointer<vtkRayCastImageDisplayHelper> Display;
+  // What the scene was built from: the input object, its (deep) modification
+  // time, and the array selection. A camera change touches none of these.
+  vtkDataObject* BuiltFrom = nullptr;
+  vtkMTimeType BuiltTime = 0;
+  vtkScanlineSceneBuilder::Selection BuiltSelection;
+  bool Built = false;
+  std::vector<const slv::Grid*> GridPointers;
+
+  slv::TransferTable Table;
+  vtkVolumeProperty* TableProperty = nullptr;
+  vtkMTimeType TableTime = 0;
+  int TableSamples = 0;
+
+  slv::Image Image;
+  std::vector<unsigned short> Texture;
+};
+
+namespace
+{
+/// Modification time of a data object including its leaves.
+vtkMTimeType deepMTime(vtkDataObject* obj)
+{
+  vtkMTimeType t = obj->GetMTime();
+  if (auto* tree = vtkDataObjectTree::SafeDownCast(obj))
+  {
+    vtkSmartPointer<vtkDataObjectTreeIterator> it;
+    it.TakeReference(tree->NewTreeIterator());
+    it->VisitOnlyLeavesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      t = std::max(t, it->GetCurrentDataObject()->GetMTime());
+  }
+  else if (auto* ds = vtkDataSet::SafeDownCast(obj))
+    t = std::max(t, ds->GetMTime());
+  return t;
+}
+
+slv::Camera coreCamera(vtkCamera* cam)
+{
+  slv::Camera c;
+  const double* p = cam->GetPosition();
+  const double* f = cam->GetFocalPoint();
+  const double* u = cam->GetViewUp();
+  c.position = { p[0], p[1], p[2] };
+  c.focalPoint = { f[0], f[1], f[2] };
+  c.viewUp = { u[0], u[1], u[2] };
+  c.viewAngle = cam->GetViewAngle();
+  c.parallel = cam->GetParallelProjection() != 0;
+  c.parallelScale = cam->GetParallelScale();
+  return c;
+}
+} // namespace
+
+vtkScanlineVolumeMapper::vtkScanlineVolumeMapper()
+  : Impl(new Internals)
+{
+}
+
+vtkScanlineVolumeMapper::~vtkScanlineVolumeMapper() = default;
+
+int vtkScanlineVolumeMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  this->Superclass::FillInputPortInformation(port, info);
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPartitionedDataSetCollection");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPartitionedDataSet");
+  // ParaView's client side passes an empty vtkDataObject placeholder.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+bool vtkScanlineVolumeMapper::UpdateScene()
+{
+  if (auto* alg = this->GetInputAlgorithm())
+    alg->Update();
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
+  Internals& d = *this->Impl;
+  vtkScanlineSceneBuilder::Selection sel;
+  sel.scalarMode = this->ScalarMode;
+  sel.arrayAccessMode = this->ArrayAccessMode;
+  sel.arrayId = this->ArrayId;
+  sel.arrayName = this->ArrayName ? this->ArrayName : "";
+  const vtkMTimeType t = input ? deepMTime(input) : 0;
+  if (d.Built && d.BuiltFrom == input && d.BuiltTime == t && d.BuiltSelection == sel)
+    return !d.GridPointers.empty();
+  d.Scene->Build(input, sel, this);
+  d.BuiltFrom = input;
+  d.BuiltTime = t;
+  d.BuiltSelection = sel;
+  d.Built = true;
+  ++this->SceneBuildCount;
+  d.GridPointers.clear();
+  for (const slv::Grid& g : d.Scene->GetGrids())
+    d.GridPointers.push_back(&g);
+  return !d.GridPointers.empty();
+}
+
+int vtkScanlineVolumeMapper::GetNumberOfGrids() const
+{
+  return static_cast<int>(this->Impl->GridPointers.size());
+}
+
+double* vtkScanlineVolumeMapper::GetBounds()
+{
+  if (!this->UpdateScene())
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  std::copy(this->Impl->Scene->GetBounds(), this->Impl->Scene->GetBounds() + 6, this->Bounds);
+  return this->Bounds;
+}
+
+bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW,
+  double viewportH, int imageW, int imageH, const double* depthLimit)
+{
+  Internals& d = *this->Impl;
+  if (!this->UpdateScene())
+    return false;
+  vtkVolumeProperty* prop = vol->GetProperty();
+  if (!prop)
+  {
+    vtkErrorMacro("The volume has no vtkVolumeProperty.");
+    return false;
+  }
+  // The sampled transfer function follows the property, not the camera.
+  if (d.TableProperty != prop || d.TableTime != prop->GetMTime() ||
+    d.TableSamples != this->TransferFunctionSamples)
+  {
+    const int n = this->TransferFunctionSamples;
+    vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
+    double range[2];
+    opacity->GetRange(range);
+    std::vector<float> rgb(3 * n), alpha(n);
+    if (prop->GetColorChannels(0) == 3)
+    {
+      vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
+      const double* cr = color->GetRange();
+      range[0] = std::min(range[0], cr[0]);
+      range[1] = std::max(range[1], cr[1]);
+      if (!(range[1] > range[0]))
+        range[1] = range[0] + 1;
+      color->GetTable(range[0], range[1], n, rgb.data());
+    }
+    else
+    {
+      vtkPiecewiseFunction* gray = prop->GetGrayTransferFunction(0);
+      const double* gr = gray->GetRange();
+      range[0] = std::min(range[0], gr[0]);
+      range[1] = std::max(range[1], gr[1]);
+      if (!(range[1] > range[0]))
+        range[1] = range[0] + 1;
+      std::vector<float> g(n);
+      gray->GetTable(range[0], range[1], n, g.data());
+      for (int k = 0; k < n; ++k)
+        rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = g[k];
+    }
+    opacity->GetTable(range[0], range[1], n, alpha.data());
+    d.Table = slv::TransferTable::fromSamples(
+      range[0], range[1], rgb.data(), alpha.data(), n, prop->GetScalarOpacityUnitDistance(0));
+    d.TableProperty = prop;
+    d.TableTime = prop->GetMTime();
+    d.TableSamples = n;
+  }
+
+  const double* b = d.Scene->GetBounds();
+  const slv::Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const slv::ScreenTransform xf(
+    coreCamera(ren->GetActiveCamera()), viewportW, viewportH, imageW, imageH, centre);
+  slv::RenderSettings rs;
+  rs.overlap = static_cast<slv::OverlapPolicy>(this->OverlapPolicy);
+  rs.priorityRule = static_cast<slv::PriorityRule>(this->PriorityRule);
+  rs.earlyTerminationOpacity = this->EarlyTerminationOpacity;
+  slv::RenderStats stats;
+  slv::Renderer().render(d.GridPointers, xf, d.Table, rs, depthLimit, d.Image, stats);
+  this->LastTriangleCount = stats.triangles;
+  this->LastActiveTriangleCount = stats.activeTriangles;
+  this->LastFragmentCount = stats.fragments;
+  this->LastNearClippedCount = stats.nearClippedTriangles;
+  this->LastStateErrors = stats.stateErrors;
+  this->LastTransformTime = stats.transformSeconds;
+  this->LastBucketTime = stats.bucketSeconds;
+  this->LastScanTime = stats.scanSeconds;
+  if (stats.nearClippedTriangles)
+    vtkWarningMacro(<< stats.nearClippedTriangles
+                    << " triangles have a vertex behind the camera and were skipped; move the "
+                       "camera out of the volume.");
+  return true;
+}
+
+void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  if (vw <= 0 || vh <= 0)
+    return;
+  const int iw = std::max(1, static_cast<int>(std::lround(vw / this->ImageSampleDistance)));
+  const int ih = std::max(1, static_cast<int>(std::lround(vh / this->ImageSampleDistance)));
+
+  // Opaque geometry already drawn: its depth ends the rays (converted to view
+  // depth with the camera's clipping range, sampled at each ray's pixel).
+  std::vector<double> depth;
+  if (vtkRenderWindow* win = ren->GetRenderWindow())
+  {
+    std::vector<float> zbuf(static_cast<std::size_t>(vw) * vh, 1.0f);
+    if (win->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, zbuf.data()) &&
+      std::any_of(zbuf.begin(), zbuf.end(), [](float z) { return z < 1.0f; }))
+    {
+      vtkCamera* cam = ren->GetActiveCamera();
+      double range[2];
+      cam->GetClippingRange(range);
+      const double n = range[0], f = range[1];
+      const bool parallel = cam->GetParallelProjection() != 0;
+      depth.assign(static_cast<std::size_t>(iw) * ih, std::numeric_limits<double>::infinity());
+      for (int j = 0; j < ih; ++j)
+        for (int i = 0; i < iw; ++i)
+        {
+          const int px = std::min(vw - 1, static_cast<int>((i + 0.5) * vw / iw));
+          const int py = std::min(vh - 1, static_cast<int>((j + 0.5) * vh / ih));
+          const double zb = zbuf[static_cast<std::size_t>(py) * vw + px];
+          if (zb >= 1.0)
+            continue;
+          depth[static_cast<std::size_t>(j) * iw + i] = parallel
+            ? n + zb * (f - n)
+            : 2 * n * f / ((f + n) - (2 * zb - 1) * (f - n));
+        }
+    }
+  }
+  if (!this->RenderCore(ren, vol, vw, vh, iw, ih, depth.empty() ? nullptr : depth.data()))
+    return;
+
+  Internals& d = *this->Impl;
+  d.Texture.resize(d.Image.rgba.size());
+  for (std::size_t k = 0; k < d.Image.rgba.size(); ++k)
+  {
+    const float v = std::min(1.0f, std::max(0.0f, d.Image.rgba[k]));
+    d.Texture[k] = static_cast<unsigned short>(std::lround(v * 65535.0f));
+  }
+  if (!d.Display)
+  {
+    d.Display.TakeReference(vtkRayCastImageDisplayHelper::New());
+    if (!d.Display)
+    {
+      vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation (is "
+                    "VTK::RenderingVolumeOpenGL2 initialised?).");
+      return;
+    }
+    d.Display->SetPreMultipliedColors(1);
+    d.Display->SetPixelScale(1.0f);
+  }
+  int size[2] = { iw, ih };
+  int origin[2] = { 0, 0 };
+  // A depth just behind the near plane: the image already ends at the opaque
+  // geometry, so it must not be depth-tested against it again.
+  d.Display->RenderTexture(vol, ren, size, size, size, origin, 1e-6f, d.Texture.data());
+}
+
+bool vtkScanlineVolumeMapper::RenderToImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
+{
+  if (width <= 0 || height <= 0 || !ren || !vol || !out)
+  {
+    vtkErrorMacro("RenderToImage needs a renderer, a volume, an output and a positive size.");
+    return false;
+  }
+  if (!this->RenderCore(ren, vol, width, height, width, height, nullptr))
+    return false;
+  return this->GetLastImage(out);
+}
+
+bool vtkScanlineVolumeMapper::GetLastImage(vtkImageData* out) const
+{
+  const slv::Image& im = this->Impl->Image;
+  if (!out || im.width <= 0 || im.height <= 0)
+    return false;
+  out->SetDimensions(im.width, im.height, 1);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(im.width) * im.height);
+  std::copy(im.rgba.begin(), im.rgba.end(), rgba->GetPointer(0));
+  out->GetPointData()->SetScalars(rgba);
+  return true;
+}
+
+void vtkScanlineVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  if (this->Impl->Display)
+    this->Impl->Display->ReleaseGraphicsResources(win);
+}
+
+void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* policies[] = { "Average", "Priority", "Sum" };
+  static const char* rules[] = { "FinestCell", "BlockOrder" };
+  os << indent << "OverlapPolicy: " << policies[this->OverlapPolicy] << "\n";
+  os << indent << "PriorityRule: " << rules[this->PriorityRule] << "\n";
+  os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "TransferFunctionSamples: " << this->TransferFunctionSamples << "\n";
+  os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
+  os << indent << "LastActiveTriangleCount: " << this->LastActiveTriangleCount << "\n";
+  os << indent << "LastFragmentCount: " << this->LastFragmentCount << "\n";
+  os << indent << "LastStateErrors: " << this->LastStateErrors << "\n";
+  os << indent << "SceneBuildCount: " << this->SceneBuildCount << "\n";
+}

@@ -1,0 +1,198 @@
+/**
+ * @class   vtkScanlineVolumeMapper
+ * @brief   CPU scan-line volume mapper for intersecting curvilinear and
+ *          unstructured grids (Tarantino 1996, ch. 3).
+ *
+ * vtkScanlineVolumeMapper renders a vtkDataSet, a vtkMultiBlockDataSet or a
+ * vtkPartitionedDataSetCollection whose blocks (vtkStructuredGrid,
+ * vtkUnstructuredGrid, vtkImageData, vtkRectilinearGrid) may overlap, without
+ * merging or subdividing cells. Cell faces become triangles that are scan
+ * converted with Y-buckets, a per-scan-line active list and a per-pixel
+ * active list kept in depth order by insertion sort; each ray tracks whether
+ * it is inside or outside every grid and composites front to back with
+ * exponential homogeneous integration.
+ *
+ * Where several grids cover a depth interval the value is combined by
+ * OverlapPolicy. Opaque geometry rendered before the volume ends each ray at
+ * its depth exactly. The triangle data are rebuilt only when the input or the
+ * selected array changes, never for a camera change.
+ *
+ * Scalars are chosen with the usual vtkAbstractVolumeMapper API
+ * (SelectScalarArray, SetScalarMode); point and cell scalars both work.
+ * Colours and opacities come from the vtkVolumeProperty of the vtkVolume
+ * (component 0, scalar opacity unit distance honoured).
+ *
+ * Blocks with bad content are skipped or repaired with a warning naming the
+ * block: empty blocks, missing or non-numeric arrays, NaN/Inf points or
+ * scalars (the cells touching them are left out), degenerate cells and
+ * unsupported cell types (polyhedra, quadratic cells).
+ */
+#ifndef vtkScanlineVolumeMapper_h
+#define vtkScanlineVolumeMapper_h
+
+#include "ScanlineVolumeRenderingModule.h" // For export macro
+#include "vtkVolumeMapper.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkImageData;
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+
+class SCANLINEVOLUMERENDERING_EXPORT vtkScanlineVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkScanlineVolumeMapper* New();
+  vtkTypeMacro(vtkScanlineVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OverlapPolicies
+  {
+    AVERAGE = 0,
+    PRIORITY = 1,
+    SUM = 2
+  };
+  enum PriorityRules
+  {
+    FINEST_CELL = 0,
+    BLOCK_ORDER = 1
+  };
+
+  ///@{
+  /**
+   * How values combine where grids overlap. AVERAGE (default): mean of the
+   * covering grids' own interpolated fields. PRIORITY: the covering grid with
+   * the highest priority (see PriorityRule) wins. SUM: separate media whose
+   * extinction and emission add. Range 0..2.
+   */
+  vtkSetClampMacro(OverlapPolicy, int, AVERAGE, SUM);
+  vtkGetMacro(OverlapPolicy, int);
+  void SetOverlapPolicyToAverage() { this->SetOverlapPolicy(AVERAGE); }
+  void SetOverlapPolicyToPriority() { this->SetOverlapPolicy(PRIORITY); }
+  void SetOverlapPolicyToSum() { this->SetOverlapPolicy(SUM); }
+  ///@}
+
+  ///@{
+  /**
+   * Priority under OverlapPolicy PRIORITY. FINEST_CELL (default): the grid
+   * whose local cell is smallest wins. BLOCK_ORDER: the first block wins.
+   * Range 0..1.
+   */
+  vtkSetClampMacro(PriorityRule, int, FINEST_CELL, BLOCK_ORDER);
+  vtkGetMacro(PriorityRule, int);
+  ///@}
+
+  ///@{
+  /**
+   * A ray stops compositing once its opacity reaches this value (early ray
+   * termination). Default 0.99, range 0..1; 1 composites every segment.
+   */
+  vtkSetClampMacro(EarlyTerminationOpacity, double, 0.0, 1.0);
+  vtkGetMacro(EarlyTerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Render at 1/ImageSampleDistance of the viewport resolution in each
+   * direction and upsample. Default 1, range 1..32.
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 1.0, 32.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Size of the sampled transfer-function table. Default 4096, range 2..65536.
+   */
+  vtkSetClampMacro(TransferFunctionSamples, int, 2, 65536);
+  vtkGetMacro(TransferFunctionSamples, int);
+  ///@}
+
+  /**
+   * Render the volume into the renderer's viewport (called by vtkVolume).
+   */
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  /**
+   * Compute the volume image for the renderer's camera at width x height
+   * pixels without drawing it and without opaque geometry. The result is
+   * premultiplied RGBA float (4 components, point data "RGBA") in `out`.
+   * Returns false (with an error) if nothing could be rendered.
+   */
+  bool RenderToImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out);
+
+  /**
+   * The premultiplied RGBA float image of the last render, at render
+   * resolution. Returns false if there was none.
+   */
+  bool GetLastImage(vtkImageData* out) const;
+
+  ///@{
+  /**
+   * Statistics of the last render: triangle IDs, triangles that entered a
+   * Y-bucket, fragments (pixel-face crossings), triangles skipped at the near
+   * limit, inside/outside contradictions (0 on valid meshes), and the seconds
+   * spent transforming vertices, building Y-buckets and scanning.
+   */
+  vtkGetMacro(LastTriangleCount, vtkTypeUInt64);
+  vtkGetMacro(LastActiveTriangleCount, vtkTypeUInt64);
+  vtkGetMacro(LastFragmentCount, vtkTypeUInt64);
+  vtkGetMacro(LastNearClippedCount, vtkTypeUInt64);
+  vtkGetMacro(LastStateErrors, vtkTypeUInt64);
+  vtkGetMacro(LastTransformTime, double);
+  vtkGetMacro(LastBucketTime, double);
+  vtkGetMacro(LastScanTime, double);
+  ///@}
+
+  /**
+   * How many times the triangle data were built (for tests: a camera change
+   * must not rebuild them).
+   */
+  vtkGetMacro(SceneBuildCount, int);
+
+  /**
+   * Number of grids (blocks) the last build produced.
+   */
+  int GetNumberOfGrids() const;
+
+  double* GetBounds() override;
+  using vtkVolumeMapper::GetBounds;
+
+  void ReleaseGraphicsResources(vtkWindow*) override;
+
+protected:
+  vtkScanlineVolumeMapper();
+  ~vtkScanlineVolumeMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  int OverlapPolicy = AVERAGE;
+  int PriorityRule = FINEST_CELL;
+  double EarlyTerminationOpacity = 0.99;
+  double ImageSampleDistance = 1.0;
+  int TransferFunctionSamples = 4096;
+
+  vtkTypeUInt64 LastTriangleCount = 0;
+  vtkTypeUInt64 LastActiveTriangleCount = 0;
+  vtkTypeUInt64 LastFragmentCount = 0;
+  vtkTypeUInt64 LastNearClippedCount = 0;
+  vtkTypeUInt64 LastStateErrors = 0;
+  double LastTransformTime = 0;
+  double LastBucketTime = 0;
+  double LastScanTime = 0;
+  int SceneBuildCount = 0;
+
+private:
+  vtkScanlineVolumeMapper(const vtkScanlineVolumeMapper&) = delete;
+  void operator=(const vtkScanlineVolumeMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+
+  bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH,
+    int imageW, int imageH, const double* depthLimit);
+  bool UpdateScene();
+};
+
+#endif

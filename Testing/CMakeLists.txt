@@ -1,0 +1,53 @@
+# Tests of the VTK layers. Core tests live in Core/test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Independent brute-force reference integrator (tests and reports only).
+add_subdirectory(Reference)
+
+# Tests that open a render window need an X server: .ci/run wraps ctest in xvfb-run.
+function(scanline_add_gtest name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SCANLINE_DATA_DIR="${SCANLINE_DATA_DIR}")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900)
+endfunction()
+
+set(scanline_test_libs
+  ScanlineVolume::Rendering ScanlineVolume::Filters ScanlineReference
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
+  VTK::IOXML VTK::IOLegacy VTK::IOParallel VTK::IOImage)
+
+scanline_add_gtest(TestvtkScanlineVolumeMapper
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineVolumeMapper.cxx
+  LIBS ${scanline_test_libs})
+scanline_add_gtest(TestvtkScanlineOverlapSource
+  SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineOverlapSource.cxx
+  LIBS ${scanline_test_libs})
+scanline_add_gtest(TestRenderingAccuracy
+  SOURCES Cxx/TestAnalytic.cxx Cxx/TestOverlap.cxx Cxx/TestAgainstReference.cxx
+  LIBS ${scanline_test_libs})
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/TestRealData.cxx")
+  scanline_add_gtest(TestRealData
+    SOURCES Cxx/TestRealData.cxx
+    LIBS ${scanline_test_libs})
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/TestBadInput.cxx")
+  scanline_add_gtest(TestBadInput
+    SOURCES Cxx/TestBadInput.cxx
+    LIBS ${scanline_test_libs})
+endif()
+scanline_add_gtest(TestReferenceIntegrator
+  SOURCES Reference/TestReferenceIntegrator.cxx
+  LIBS ${scanline_test_libs})
+
+# The command-line tool, end to end.
+add_test(NAME scanline-render.DefaultScene
+  COMMAND $<TARGET_FILE:scanline-render> --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/default.png)
+set_tests_properties(scanline-render.DefaultScene PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]")
