@@ -1,5 +1,6 @@
 #include "vtkScanlineOverlapSource.h"
 
+#include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -9,7 +10,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkCellData.h"
 #include "vtkPoints.h"
 #include "vtkStructuredGrid.h"
 
@@ -81,7 +81,7 @@ double vtkScanlineOverlapSource::EvaluateField(const double p[3])
   const double d1 = vtkMath::Distance2BetweenPoints(p, c1);
   const double d2 = vtkMath::Distance2BetweenPoints(p, c2);
   return std::exp(-3.0 * d1) + 0.8 * std::exp(-5.0 * d2) +
-    0.1 * std::sin(2.0 * p[0] + p[1]) * std::cos(1.5 * p[2]);
+         0.1 * std::sin(2.0 * p[0] + p[1]) * std::cos(1.5 * p[2]);
 }
 
 //------------------------------------------------------------------------------
@@ -106,8 +106,10 @@ void vtkScanlineOverlapSource::MapGridPoint(int grid, const double q[3], double 
 }
 
 //------------------------------------------------------------------------------
-void vtkScanlineOverlapSource::BuildGrid(
-  int grid, const double lo[3], const double hi[3], vtkStructuredGrid* out) const
+void vtkScanlineOverlapSource::BuildGrid(int grid,
+  const double lo[3],
+  const double hi[3],
+  vtkStructuredGrid* out) const
 {
   const int n = this->Resolution;
   const vtkIdType numPoints = static_cast<vtkIdType>(n) * n * n;
@@ -134,8 +136,9 @@ void vtkScanlineOverlapSource::BuildGrid(
         double p[3];
         MapGridPoint(grid, q, p);
         // Store float points and sample the field at the stored position.
-        const float pf[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]),
-          static_cast<float>(p[2]) };
+        const float pf[3] = {
+          static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])
+        };
         points->SetPoint(id, pf);
         const double ps[3] = { pf[0], pf[1], pf[2] };
         field->SetValue(id, static_cast<float>(EvaluateField(ps)));
@@ -162,9 +165,10 @@ void vtkScanlineOverlapSource::BuildGrid(
         double c[3] = { 0, 0, 0 };
         for (int corner = 0; corner < 8; ++corner)
         {
-          const vtkIdType pid = (i + (corner & 1)) +
-            static_cast<vtkIdType>(n) * ((j + ((corner >> 1) & 1)) +
-              static_cast<vtkIdType>(n) * (k + ((corner >> 2) & 1)));
+          const vtkIdType pid =
+            (i + (corner & 1)) +
+            static_cast<vtkIdType>(n) *
+              ((j + ((corner >> 1) & 1)) + static_cast<vtkIdType>(n) * (k + ((corner >> 2) & 1)));
           double x[3];
           points->GetPoint(pid, x);
           c[0] += x[0] / 8.0;
@@ -179,8 +183,9 @@ void vtkScanlineOverlapSource::BuildGrid(
 }
 
 //------------------------------------------------------------------------------
-int vtkScanlineOverlapSource::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkScanlineOverlapSource::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   if (!output)

@@ -28,7 +28,9 @@ vtkStandardNewMacro(vtkScanlineSceneBuilder);
 namespace
 {
 
-std::vector<unsigned char> visibility(vtkDataSetAttributes* attrs, vtkIdType n, unsigned char hiddenBit)
+std::vector<unsigned char> visibility(vtkDataSetAttributes* attrs,
+  vtkIdType n,
+  unsigned char hiddenBit)
 {
   std::vector<unsigned char> vis;
   vtkDataArray* ghost = attrs->GetArray(vtkDataSetAttributes::GhostArrayName());
@@ -60,12 +62,18 @@ slv::CellShape shapeOf(int vtkType)
 {
   switch (vtkType)
   {
-    case VTK_TETRA: return slv::CellShape::Tetra;
-    case VTK_HEXAHEDRON: return slv::CellShape::Hexahedron;
-    case VTK_WEDGE: return slv::CellShape::Wedge;
-    case VTK_PYRAMID: return slv::CellShape::Pyramid;
-    case VTK_VOXEL: return slv::CellShape::Voxel;
-    default: return slv::CellShape::Unsupported;
+    case VTK_TETRA:
+      return slv::CellShape::Tetra;
+    case VTK_HEXAHEDRON:
+      return slv::CellShape::Hexahedron;
+    case VTK_WEDGE:
+      return slv::CellShape::Wedge;
+    case VTK_PYRAMID:
+      return slv::CellShape::Pyramid;
+    case VTK_VOXEL:
+      return slv::CellShape::Voxel;
+    default:
+      return slv::CellShape::Unsupported;
   }
 }
 
@@ -83,8 +91,9 @@ std::vector<slv::Vec3> pointsOf(vtkDataSet* ds)
 
 } // namespace
 
-std::size_t vtkScanlineSceneBuilder::Build(
-  vtkDataObject* input, const Selection& sel, vtkObject* owner)
+std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input,
+  const Selection& sel,
+  vtkObject* owner)
 {
   this->Grids.clear();
   this->Bounds[0] = this->Bounds[2] = this->Bounds[4] = VTK_DOUBLE_MAX;
@@ -108,9 +117,9 @@ std::size_t vtkScanlineSceneBuilder::Build(
       auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
       if (!leaf)
       {
-        vtkWarningWithObjectMacro(owner, << name.str() << ": not a dataset ("
-                                         << it->GetCurrentDataObject()->GetClassName()
-                                         << "), skipped.");
+        vtkWarningWithObjectMacro(owner,
+          << name.str() << ": not a dataset (" << it->GetCurrentDataObject()->GetClassName()
+          << "), skipped.");
         continue;
       }
       this->AddBlock(leaf, name.str(), sel, owner);
@@ -124,58 +133,67 @@ std::size_t vtkScanlineSceneBuilder::Build(
   return this->Grids.size();
 }
 
-bool vtkScanlineSceneBuilder::AddBlock(
-  vtkDataSet* ds, const std::string& name, const Selection& sel, vtkObject* owner)
+bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
+  const std::string& name,
+  const Selection& sel,
+  vtkObject* owner)
 {
   if (ds->GetNumberOfPoints() == 0 || ds->GetNumberOfCells() == 0)
   {
-    vtkWarningWithObjectMacro(owner, << name << ": empty (" << ds->GetNumberOfPoints()
-                                     << " points, " << ds->GetNumberOfCells()
-                                     << " cells), skipped.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": empty (" << ds->GetNumberOfPoints() << " points, " << ds->GetNumberOfCells()
+      << " cells), skipped.");
     return false;
   }
   const bool structured = vtkStructuredGrid::SafeDownCast(ds) || vtkImageData::SafeDownCast(ds) ||
-    vtkRectilinearGrid::SafeDownCast(ds);
+                          vtkRectilinearGrid::SafeDownCast(ds);
   auto* ug = vtkUnstructuredGrid::SafeDownCast(ds);
   if (!structured && !ug)
   {
-    vtkWarningWithObjectMacro(owner, << name << ": " << ds->GetClassName()
-                                     << " holds no volume cells this mapper renders, skipped.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": " << ds->GetClassName()
+      << " holds no volume cells this mapper renders, skipped.");
     return false;
   }
 
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(ds, sel.scalarMode, sel.arrayAccessMode,
-    sel.arrayId, sel.arrayName.empty() ? nullptr : sel.arrayName.c_str(), cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(ds,
+    sel.scalarMode,
+    sel.arrayAccessMode,
+    sel.arrayId,
+    sel.arrayName.empty() ? nullptr : sel.arrayName.c_str(),
+    cellFlag);
   if (!scalars)
   {
     const bool named = !sel.arrayName.empty();
     vtkAbstractArray* other = named
-      ? (ds->GetPointData()->GetAbstractArray(sel.arrayName.c_str())
-            ? ds->GetPointData()->GetAbstractArray(sel.arrayName.c_str())
-            : ds->GetCellData()->GetAbstractArray(sel.arrayName.c_str()))
-      : nullptr;
+                                ? (ds->GetPointData()->GetAbstractArray(sel.arrayName.c_str())
+                                      ? ds->GetPointData()->GetAbstractArray(sel.arrayName.c_str())
+                                      : ds->GetCellData()->GetAbstractArray(sel.arrayName.c_str()))
+                                : nullptr;
     if (other)
-      vtkErrorWithObjectMacro(owner, << name << ": array '" << sel.arrayName << "' is "
-                                     << other->GetClassName() << ", not numeric; block skipped.");
+      vtkErrorWithObjectMacro(owner,
+        << name << ": array '" << sel.arrayName << "' is " << other->GetClassName()
+        << ", not numeric; block skipped.");
     else
-      vtkErrorWithObjectMacro(owner, << name << ": no scalar array"
-                                     << (named ? " named '" + sel.arrayName + "'" : std::string())
-                                     << "; block skipped.");
+      vtkErrorWithObjectMacro(owner,
+        << name << ": no scalar array" << (named ? " named '" + sel.arrayName + "'" : std::string())
+        << "; block skipped.");
     return false;
   }
   if (cellFlag == 2)
   {
-    vtkErrorWithObjectMacro(owner, << name << ": field-data scalars cannot be volume rendered; block skipped.");
+    vtkErrorWithObjectMacro(
+      owner, << name << ": field-data scalars cannot be volume rendered; block skipped.");
     return false;
   }
   const bool cellScalars = cellFlag == 1;
   const vtkIdType nvals = cellScalars ? ds->GetNumberOfCells() : ds->GetNumberOfPoints();
   if (scalars->GetNumberOfTuples() != nvals)
   {
-    vtkErrorWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "
-                                   << scalars->GetNumberOfTuples() << " tuples, expected " << nvals
-                                   << "; block skipped.");
+    vtkErrorWithObjectMacro(owner,
+      << name << ": array '" << scalars->GetName() << "' has " << scalars->GetNumberOfTuples()
+      << " tuples, expected " << nvals << "; block skipped.");
     return false;
   }
   if (scalars->GetNumberOfComponents() > 1)
@@ -205,9 +223,9 @@ bool vtkScanlineSceneBuilder::AddBlock(
       vtkRectilinearGrid::SafeDownCast(ds)->GetDimensions(dims);
     if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
     {
-      vtkWarningWithObjectMacro(owner, << name << ": structured dimensions " << dims[0] << "x"
-                                       << dims[1] << "x" << dims[2]
-                                       << " enclose no volume, skipped.");
+      vtkWarningWithObjectMacro(owner,
+        << name << ": structured dimensions " << dims[0] << "x" << dims[1] << "x" << dims[2]
+        << " enclose no volume, skipped.");
       return false;
     }
     in.dims = { dims[0], dims[1], dims[2] };
@@ -242,23 +260,31 @@ bool vtkScanlineSceneBuilder::AddBlock(
     grid = slv::buildUnstructuredGrid(std::move(in), report);
   }
 
+  if (!report.error.empty())
+  {
+    vtkErrorWithObjectMacro(owner, << name << ": " << report.error << "; block skipped.");
+    return false;
+  }
   if (report.unsupportedCells)
-    vtkWarningWithObjectMacro(owner, << name << ": " << report.unsupportedCells
-                                     << " cells of unsupported type (not tetra, hexahedron, wedge, "
-                                        "pyramid or voxel) skipped.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": " << report.unsupportedCells
+      << " cells of unsupported type (not tetra, hexahedron, wedge, "
+         "pyramid or voxel) skipped.");
   if (report.invalidPoints)
-    vtkWarningWithObjectMacro(owner, << name << ": " << report.invalidPoints
-                                     << " points with NaN/Inf coordinates or scalars; the cells "
-                                        "touching them are left out.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": " << report.invalidPoints
+      << " points with NaN/Inf coordinates or scalars; the cells "
+         "touching them are left out.");
   if (report.invalidCellScalars)
-    vtkWarningWithObjectMacro(owner, << name << ": " << report.invalidCellScalars
-                                     << " cells with NaN/Inf scalars left out.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": " << report.invalidCellScalars << " cells with NaN/Inf scalars left out.");
   if (report.degenerateCells)
-    vtkWarningWithObjectMacro(owner, << name << ": " << report.degenerateCells
-                                     << " degenerate (zero-volume) cells skipped.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": " << report.degenerateCells << " degenerate (zero-volume) cells skipped.");
   if (report.nonManifoldFaces)
-    vtkWarningWithObjectMacro(owner, << name << ": " << report.nonManifoldFaces
-                                     << " faces shared by more than two cells; treated as boundary.");
+    vtkWarningWithObjectMacro(owner,
+      << name << ": " << report.nonManifoldFaces
+      << " faces shared by more than two cells; treated as boundary.");
   if (grid.faces->size() == 0)
   {
     vtkWarningWithObjectMacro(owner, << name << ": no renderable cells left, skipped.");

@@ -38,7 +38,7 @@ public:
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
-        arrayId == o.arrayId && arrayName == o.arrayName;
+             arrayId == o.arrayId && arrayName == o.arrayName;
     }
   };
 

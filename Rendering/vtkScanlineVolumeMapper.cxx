@@ -150,8 +150,13 @@ double* vtkScanlineVolumeMapper::GetBounds()
   return this->Bounds;
 }
 
-bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW,
-  double viewportH, int imageW, int imageH, const double* depthLimit)
+bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren,
+  vtkVolume* vol,
+  double viewportW,
+  double viewportH,
+  int imageW,
+  int imageH,
+  const double* depthLimit)
 {
   Internals& d = *this->Impl;
   if (!this->UpdateScene())
@@ -164,7 +169,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   }
   // The sampled transfer function follows the property, not the camera.
   if (d.TableProperty != prop || d.TableTime != prop->GetMTime() ||
-    d.TableSamples != this->TransferFunctionSamples)
+      d.TableSamples != this->TransferFunctionSamples)
   {
     const int n = this->TransferFunctionSamples;
     vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
@@ -220,6 +225,12 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   this->LastTransformTime = stats.transformSeconds;
   this->LastBucketTime = stats.bucketSeconds;
   this->LastScanTime = stats.scanSeconds;
+  if (stats.tooManyTriangles)
+  {
+    vtkErrorMacro(<< stats.triangles << " triangles exceed the 2^32 - 1 this mapper addresses; "
+                  << "nothing rendered.");
+    return false;
+  }
   if (stats.nearClippedTriangles)
     vtkWarningMacro(<< stats.nearClippedTriangles
                     << " triangles have a vertex behind the camera and were skipped; move the "
@@ -243,7 +254,7 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     std::vector<float> zbuf(static_cast<std::size_t>(vw) * vh, 1.0f);
     if (win->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, zbuf.data()) &&
-      std::any_of(zbuf.begin(), zbuf.end(), [](float z) { return z < 1.0f; }))
+        std::any_of(zbuf.begin(), zbuf.end(), [](float z) { return z < 1.0f; }))
     {
       vtkCamera* cam = ren->GetActiveCamera();
       double range[2];
@@ -259,9 +270,8 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
           const double zb = zbuf[static_cast<std::size_t>(py) * vw + px];
           if (zb >= 1.0)
             continue;
-          depth[static_cast<std::size_t>(j) * iw + i] = parallel
-            ? n + zb * (f - n)
-            : 2 * n * f / ((f + n) - (2 * zb - 1) * (f - n));
+          depth[static_cast<std::size_t>(j) * iw + i] =
+            parallel ? n + zb * (f - n) : 2 * n * f / ((f + n) - (2 * zb - 1) * (f - n));
         }
     }
   }
@@ -294,8 +304,11 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   d.Display->RenderTexture(vol, ren, size, size, size, origin, 1e-6f, d.Texture.data());
 }
 
-bool vtkScanlineVolumeMapper::RenderToImage(
-  vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
+bool vtkScanlineVolumeMapper::RenderToImage(vtkRenderer* ren,
+  vtkVolume* vol,
+  int width,
+  int height,
+  vtkImageData* out)
 {
   if (width <= 0 || height <= 0 || !ren || !vol || !out)
   {

@@ -5,18 +5,6 @@ if(NOT TARGET VTK::jsoncpp)
 endif()
 find_package(X11 QUIET)
 
-# Debian's ParaView 5.11 VTK: the link closure of VTK::IOExodus names the
-# external hdf5::hdf5, hdf5::hdf5_hl and NetCDF::NetCDF targets, which exist
-# only where libhdf5-dev and libnetcdf-dev are installed (generation fails
-# otherwise). The tool calls no HDF5/NetCDF function itself: the shared VTK
-# libraries carry those dependencies, so empty stand-ins are enough when the
-# real packages are absent.
-foreach(_scanline_external IN ITEMS hdf5::hdf5 hdf5::hdf5_hl NetCDF::NetCDF)
-  if(NOT TARGET ${_scanline_external})
-    add_library(${_scanline_external} INTERFACE IMPORTED GLOBAL)
-  endif()
-endforeach()
-
 add_executable(scanline-render
   main.cxx
   Options.cxx

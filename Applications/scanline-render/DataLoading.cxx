@@ -77,8 +77,8 @@ void RunReader(vtkAlgorithm* reader, const std::string& what)
   for (const auto& w : TakeVtkWarnings())
   {
     if (w.find("Error reading") != std::string::npos ||
-      w.find("Premature EOF") != std::string::npos ||
-      w.find("Possible mismatch") != std::string::npos)
+        w.find("Premature EOF") != std::string::npos ||
+        w.find("Possible mismatch") != std::string::npos)
     {
       errors.push_back(w);
     }
@@ -89,10 +89,10 @@ void RunReader(vtkAlgorithm* reader, const std::string& what)
   }
   // The pipeline's "Algorithm ... returned failure for request" (with the
   // whole request printed) only repeats that the reader failed.
-  auto isPipelineEcho = [](const std::string& e) {
-    return e.find("returned failure for request") != std::string::npos;
-  };
-  if (std::any_of(errors.begin(), errors.end(), [&](const std::string& e) { return !isPipelineEcho(e); }))
+  auto isPipelineEcho = [](const std::string& e)
+  { return e.find("returned failure for request") != std::string::npos; };
+  if (std::any_of(
+        errors.begin(), errors.end(), [&](const std::string& e) { return !isPipelineEcho(e); }))
   {
     errors.erase(std::remove_if(errors.begin(), errors.end(), isPipelineEcho), errors.end());
   }
@@ -218,8 +218,8 @@ vtkSmartPointer<vtkDataObject> ReadExodus(const std::string& file)
     vtksys::ifstream in(file.c_str(), std::ios::in | std::ios::binary);
     char magic[8] = { 0 };
     in.read(magic, sizeof(magic));
-    const bool netcdf = in.gcount() >= 4 && magic[0] == 'C' && magic[1] == 'D' &&
-      magic[2] == 'F' && (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
+    const bool netcdf = in.gcount() >= 4 && magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F' &&
+                        (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
     const bool hdf5 = in.gcount() == 8 && std::string(magic, 8) == "\x89HDF\r\n\x1a\n";
     if (!netcdf && !hdf5)
     {
@@ -257,8 +257,21 @@ vtkSmartPointer<vtkDataObject> ReadFile(const std::string& file)
 {
   CheckReadable(file, "input file");
   const std::string ext = Extension(file);
-  static const std::set<std::string> xml = { ".vtm", ".vtmb", ".vtu", ".vts", ".vti", ".vtr",
-    ".vtp", ".vthb", ".vtpc", ".vtpd", ".pvtu", ".pvts", ".pvti", ".pvtr", ".pvtp" };
+  static const std::set<std::string> xml = { ".vtm",
+    ".vtmb",
+    ".vtu",
+    ".vts",
+    ".vti",
+    ".vtr",
+    ".vtp",
+    ".vthb",
+    ".vtpc",
+    ".vtpd",
+    ".pvtu",
+    ".pvts",
+    ".pvti",
+    ".pvtr",
+    ".pvtp" };
   static const std::set<std::string> exodus = { ".ex2", ".exo", ".e", ".exii", ".g", ".gen" };
 
   if (xml.count(ext))
@@ -282,15 +295,24 @@ vtkSmartPointer<vtkDataObject> ReadFile(const std::string& file)
   {
     return ReadExodus(file);
   }
-  throw UsageError("cannot read '" + file + "': unknown file type '" + ext +
+  throw UsageError(
+    "cannot read '" + file + "': unknown file type '" + ext +
     "' (expected .vtm .vtu .vts .vti .vtr .vtp .vtk .ex2 .exo .e, or --xyz/--q for PLOT3D)");
 }
 
 bool IsBookkeepingArray(const char* name)
 {
-  static const std::set<std::string> skip = { "vtkGhostType", "vtkValidPointMask",
-    "vtkOriginalPointIds", "vtkOriginalCellIds", "GlobalNodeId", "PedigreeNodeId",
-    "GlobalElementId", "PedigreeElementId", "ObjectId", "IBlank", "BlockId" };
+  static const std::set<std::string> skip = { "vtkGhostType",
+    "vtkValidPointMask",
+    "vtkOriginalPointIds",
+    "vtkOriginalCellIds",
+    "GlobalNodeId",
+    "PedigreeNodeId",
+    "GlobalElementId",
+    "PedigreeElementId",
+    "ObjectId",
+    "IBlank",
+    "BlockId" };
   return name && skip.count(name);
 }
 
@@ -305,31 +327,33 @@ struct ArrayCandidates
 ArrayCandidates FindArrays(vtkDataObject* data, bool cell)
 {
   ArrayCandidates c;
-  ForEachDataSet(data, [&](vtkDataSet* ds) {
-    vtkDataSetAttributes* attrs =
-      cell ? static_cast<vtkDataSetAttributes*>(ds->GetCellData()) : ds->GetPointData();
-    vtkDataArray* s = attrs->GetScalars();
-    if (c.active.empty() && s && s->GetName() && !IsBookkeepingArray(s->GetName()))
+  ForEachDataSet(data,
+    [&](vtkDataSet* ds)
     {
-      c.active = s->GetName();
-    }
-    for (int i = 0; i < attrs->GetNumberOfArrays(); ++i)
-    {
-      vtkDataArray* a = attrs->GetArray(i); // numeric arrays only
-      if (!a || !a->GetName() || IsBookkeepingArray(a->GetName()))
+      vtkDataSetAttributes* attrs =
+        cell ? static_cast<vtkDataSetAttributes*>(ds->GetCellData()) : ds->GetPointData();
+      vtkDataArray* s = attrs->GetScalars();
+      if (c.active.empty() && s && s->GetName() && !IsBookkeepingArray(s->GetName()))
       {
-        continue;
+        c.active = s->GetName();
       }
-      if (c.scalar.empty() && a->GetNumberOfComponents() == 1)
+      for (int i = 0; i < attrs->GetNumberOfArrays(); ++i)
       {
-        c.scalar = a->GetName();
+        vtkDataArray* a = attrs->GetArray(i); // numeric arrays only
+        if (!a || !a->GetName() || IsBookkeepingArray(a->GetName()))
+        {
+          continue;
+        }
+        if (c.scalar.empty() && a->GetNumberOfComponents() == 1)
+        {
+          c.scalar = a->GetName();
+        }
+        if (c.any.empty())
+        {
+          c.any = a->GetName();
+        }
       }
-      if (c.any.empty())
-      {
-        c.any = a->GetName();
-      }
-    }
-  });
+    });
   return c;
 }
 
@@ -341,7 +365,10 @@ void FindDefaultArray(vtkDataObject* data, std::string& name, bool& cell)
   const ArrayCandidates p = FindArrays(data, false);
   const ArrayCandidates c = FindArrays(data, true);
   const std::pair<const std::string*, bool> order[] = { { &p.active, false },
-    { &p.scalar, false }, { &c.active, true }, { &c.scalar, true }, { &p.any, false },
+    { &p.scalar, false },
+    { &c.active, true },
+    { &c.scalar, true },
+    { &p.any, false },
     { &c.any, true } };
   for (const auto& candidate : order)
   {
@@ -358,23 +385,26 @@ void FindDefaultArray(vtkDataObject* data, std::string& name, bool& cell)
 std::string ListArrays(vtkDataObject* data)
 {
   std::set<std::string> points, cells;
-  ForEachDataSet(data, [&](vtkDataSet* ds) {
-    for (int i = 0; i < ds->GetPointData()->GetNumberOfArrays(); ++i)
+  ForEachDataSet(data,
+    [&](vtkDataSet* ds)
     {
-      if (ds->GetPointData()->GetArrayName(i))
+      for (int i = 0; i < ds->GetPointData()->GetNumberOfArrays(); ++i)
       {
-        points.insert(ds->GetPointData()->GetArrayName(i));
+        if (ds->GetPointData()->GetArrayName(i))
+        {
+          points.insert(ds->GetPointData()->GetArrayName(i));
+        }
       }
-    }
-    for (int i = 0; i < ds->GetCellData()->GetNumberOfArrays(); ++i)
-    {
-      if (ds->GetCellData()->GetArrayName(i))
+      for (int i = 0; i < ds->GetCellData()->GetNumberOfArrays(); ++i)
       {
-        cells.insert(ds->GetCellData()->GetArrayName(i));
+        if (ds->GetCellData()->GetArrayName(i))
+        {
+          cells.insert(ds->GetCellData()->GetArrayName(i));
+        }
       }
-    }
-  });
-  auto join = [](const std::set<std::string>& s) {
+    });
+  auto join = [](const std::set<std::string>& s)
+  {
     std::string out;
     for (const auto& n : s)
     {
@@ -426,38 +456,40 @@ ScalarSelection SelectScalars(vtkDataObject* data, const Options& options)
     FindDefaultArray(data, sel.name, sel.cell);
     if (sel.name.empty())
     {
-      throw UsageError("the input has no numeric point or cell array to render (" +
-        ListArrays(data) + ")");
+      throw UsageError(
+        "the input has no numeric point or cell array to render (" + ListArrays(data) + ")");
     }
   }
 
   bool found = false;
   double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  ForEachDataSet(data, [&](vtkDataSet* ds) {
-    vtkDataSetAttributes* attrs =
-      sel.cell ? static_cast<vtkDataSetAttributes*>(ds->GetCellData()) : ds->GetPointData();
-    vtkDataArray* a = attrs->GetArray(sel.name.c_str());
-    if (!a)
+  ForEachDataSet(data,
+    [&](vtkDataSet* ds)
     {
-      return;
-    }
-    if (!found)
-    {
-      sel.components = a->GetNumberOfComponents();
-    }
-    found = true;
-    double r[2];
-    a->GetFiniteRange(r, 0);
-    if (r[0] <= r[1])
-    {
-      range[0] = std::min(range[0], r[0]);
-      range[1] = std::max(range[1], r[1]);
-    }
-  });
+      vtkDataSetAttributes* attrs =
+        sel.cell ? static_cast<vtkDataSetAttributes*>(ds->GetCellData()) : ds->GetPointData();
+      vtkDataArray* a = attrs->GetArray(sel.name.c_str());
+      if (!a)
+      {
+        return;
+      }
+      if (!found)
+      {
+        sel.components = a->GetNumberOfComponents();
+      }
+      found = true;
+      double r[2];
+      a->GetFiniteRange(r, 0);
+      if (r[0] <= r[1])
+      {
+        range[0] = std::min(range[0], r[0]);
+        range[1] = std::max(range[1], r[1]);
+      }
+    });
   if (!found)
   {
     throw UsageError(std::string("no ") + (sel.cell ? "cell" : "point") + " array named '" +
-      sel.name + "' in the input (" + ListArrays(data) + ")");
+                     sel.name + "' in the input (" + ListArrays(data) + ")");
   }
   if (range[0] <= range[1])
   {
@@ -472,25 +504,27 @@ bool ComputeBounds(vtkDataObject* data, double bounds[6])
 {
   vtkMath::UninitializeBounds(bounds);
   bool any = false;
-  ForEachDataSet(data, [&](vtkDataSet* ds) {
-    double b[6];
-    ds->GetBounds(b);
-    if (!vtkMath::AreBoundsInitialized(b))
+  ForEachDataSet(data,
+    [&](vtkDataSet* ds)
     {
-      return;
-    }
-    if (!any)
-    {
-      std::copy(b, b + 6, bounds);
-      any = true;
-      return;
-    }
-    for (int d = 0; d < 3; ++d)
-    {
-      bounds[2 * d] = std::min(bounds[2 * d], b[2 * d]);
-      bounds[2 * d + 1] = std::max(bounds[2 * d + 1], b[2 * d + 1]);
-    }
-  });
+      double b[6];
+      ds->GetBounds(b);
+      if (!vtkMath::AreBoundsInitialized(b))
+      {
+        return;
+      }
+      if (!any)
+      {
+        std::copy(b, b + 6, bounds);
+        any = true;
+        return;
+      }
+      for (int d = 0; d < 3; ++d)
+      {
+        bounds[2 * d] = std::min(bounds[2 * d], b[2 * d]);
+        bounds[2 * d + 1] = std::max(bounds[2 * d + 1], b[2 * d + 1]);
+      }
+    });
   return any;
 }
 

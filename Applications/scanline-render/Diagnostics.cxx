@@ -20,7 +20,7 @@ std::string Condense(const std::string& raw)
 {
   std::string text = raw;
   if (text.rfind("ERROR", 0) == 0 || text.rfind("Warning", 0) == 0 ||
-    text.rfind("Generic Warning", 0) == 0)
+      text.rfind("Generic Warning", 0) == 0)
   {
     const auto nl = text.find('\n');
     if (nl != std::string::npos)
@@ -40,7 +40,7 @@ std::string Condense(const std::string& raw)
   }
   // Indent continuation lines of multi-line messages.
   for (std::string::size_type pos = text.find('\n'); pos != std::string::npos;
-       pos = text.find('\n', pos + 1))
+    pos = text.find('\n', pos + 1))
   {
     text.insert(pos + 1, "    ");
   }
@@ -192,8 +192,18 @@ void SetEchoVtkMessages(bool echo)
   }
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define SCANLINE_CRASH_GUARD 0 // leave SIGSEGV/SIGABRT to AddressSanitizer's reports
+#else
+#define SCANLINE_CRASH_GUARD 1
+#endif
+
 void BeginCrashGuard(const std::string& what)
 {
+  if (!SCANLINE_CRASH_GUARD)
+  {
+    return;
+  }
   GuardWhat = what;
   GuardWindow = Window();
   for (int sig : GuardSignals)
@@ -204,6 +214,10 @@ void BeginCrashGuard(const std::string& what)
 
 void EndCrashGuard()
 {
+  if (!SCANLINE_CRASH_GUARD)
+  {
+    return;
+  }
   for (int sig : GuardSignals)
   {
     std::signal(sig, SIG_DFL);

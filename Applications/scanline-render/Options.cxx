@@ -3,8 +3,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
-#include <map>
 #include <sstream>
 
 namespace scanline
@@ -29,7 +27,8 @@ std::vector<std::string> Split(const std::string& s, char sep)
   while (true)
   {
     const auto pos = s.find(sep, start);
-    parts.push_back(Trim(s.substr(start, pos == std::string::npos ? std::string::npos : pos - start)));
+    parts.push_back(
+      Trim(s.substr(start, pos == std::string::npos ? std::string::npos : pos - start)));
     if (pos == std::string::npos)
     {
       break;
@@ -122,11 +121,13 @@ Vec3 ParseVec3(const std::string& option, const std::string& text)
   {
     throw UsageError(option + ": expected x,y,z, got '" + text + "'");
   }
-  return { ParseDouble(option, parts[0]), ParseDouble(option, parts[1]),
-    ParseDouble(option, parts[2]) };
+  return {
+    ParseDouble(option, parts[0]), ParseDouble(option, parts[1]), ParseDouble(option, parts[2])
+  };
 }
 
-std::string Choice(const std::string& option, const std::string& text,
+std::string Choice(const std::string& option,
+  const std::string& text,
   const std::vector<std::string>& choices)
 {
   for (const auto& c : choices)
@@ -156,9 +157,10 @@ void ParseSize(const std::string& option, const std::string& text, int& w, int& 
 }
 
 // "s:o,s:o,..." or "s:r:g:b,..." with the values after the scalar in [0,1].
-template <std::size_t N>
-std::vector<std::array<double, N>> ParsePointList(
-  const std::string& option, const std::string& text, const char* form)
+template<std::size_t N>
+std::vector<std::array<double, N>> ParsePointList(const std::string& option,
+  const std::string& text,
+  const char* form)
 {
   std::vector<std::array<double, N>> points;
   for (const auto& item : Split(text, ','))
@@ -204,7 +206,9 @@ void PrintUsage(std::ostream& os, const char* program)
      << "\n"
      << "Scalars:\n"
      << "  --array NAME            point array to render (default: the active point\n"
-     << "                          scalars, else the first point array, else cell array)\n"
+     << "                          scalars, else a 1-component point array, else the\n"
+     << "                          cell scalars or a 1-component cell array, else any\n"
+     << "                          array; vectors render component 0)\n"
      << "  --cell-array NAME       cell array to render\n"
      << "\n"
      << "Output:\n"
@@ -236,7 +240,8 @@ void PrintUsage(std::ostream& os, const char* program)
      << "                          with Name, RGBPoints, optional Points, ColorSpace);\n"
      << "                          rescaled to the scalar range unless the preset has\n"
      << "                          \"AbsoluteRange\": true\n"
-     << "  --preset-name NAME      which preset of the file (default: the first)\n"
+     << "  --preset-name NAME      which preset of the file (default: the first one\n"
+     << "                          with RGBPoints)\n"
      << "  --color s:r:g:b,...     colour points (scalar values in data units, r,g,b in\n"
      << "                          [0,1]); overrides the preset's colours\n"
      << "  --opacity s:o,...       opacity points (data units, o in [0,1]); overrides the\n"
@@ -273,7 +278,8 @@ Options ParseOptions(int argc, char* argv[])
         arg = arg.substr(0, eq);
       }
     }
-    auto value = [&]() -> std::string {
+    auto value = [&]() -> std::string
+    {
       if (inlineValue)
       {
         return *inlineValue;
@@ -284,7 +290,8 @@ Options ParseOptions(int argc, char* argv[])
       }
       return argv[++i];
     };
-    auto flag = [&]() {
+    auto flag = [&]()
+    {
       if (inlineValue)
       {
         throw UsageError("option " + arg + " takes no value");
@@ -301,7 +308,8 @@ Options ParseOptions(int argc, char* argv[])
       const std::string v = value();
       if (!opt.inputFile.empty())
       {
-        throw UsageError("only one input file can be given ('" + opt.inputFile + "' and '" + v + "')");
+        throw UsageError(
+          "only one input file can be given ('" + opt.inputFile + "' and '" + v + "')");
       }
       opt.inputFile = v;
     }
@@ -518,7 +526,8 @@ Options ParseOptions(int argc, char* argv[])
     {
       if (!opt.inputFile.empty())
       {
-        throw UsageError("only one input file can be given ('" + opt.inputFile + "' and '" + arg + "')");
+        throw UsageError(
+          "only one input file can be given ('" + opt.inputFile + "' and '" + arg + "')");
       }
       opt.inputFile = arg;
     }

@@ -47,11 +47,11 @@ struct Options
   Plot3DOptions plot3d;
 
   // Scalars.
-  std::string arrayName; ///< empty: pick the active scalars or the first array
+  std::string arrayName; ///< empty: the default choice of SelectScalars()
   bool cellArray = false;
 
   // Output.
-  std::string output; ///< PNG file
+  std::string output;      ///< PNG file
   std::string outputFloat; ///< float RGBA .vti file
   bool stats = false;
   int width = 500;

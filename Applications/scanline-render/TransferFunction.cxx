@@ -16,8 +16,10 @@ namespace scanline
 {
 namespace
 {
-std::vector<std::array<double, 4>> ReadQuads(
-  const Json::Value& preset, const char* key, const std::string& where, bool colors)
+std::vector<std::array<double, 4>> ReadQuads(const Json::Value& preset,
+  const char* key,
+  const std::string& where,
+  bool colors)
 {
   std::vector<std::array<double, 4>> out;
   const Json::Value& v = preset[key];
@@ -50,7 +52,8 @@ std::vector<std::array<double, 4>> ReadQuads(
     }
     out.push_back(q);
   }
-  std::stable_sort(out.begin(), out.end(),
+  std::stable_sort(out.begin(),
+    out.end(),
     [](const std::array<double, 4>& a, const std::array<double, 4>& b) { return a[0] < b[0]; });
   return out;
 }
@@ -201,7 +204,8 @@ Preset ReadPreset(const std::string& file, const std::string& name)
   const std::string where = "preset '" + preset.name + "' in '" + file + "'";
   if (!p.isMember("RGBPoints"))
   {
-    throw UsageError(where + " has no \"RGBPoints\"" +
+    throw UsageError(
+      where + " has no \"RGBPoints\"" +
       (p.isMember("IndexedColors") ? " (indexed/categorical presets are not supported)" : ""));
   }
   preset.rgb = ReadQuads(p, "RGBPoints", where, true);
@@ -215,7 +219,7 @@ Preset ReadPreset(const std::string& file, const std::string& name)
   }
   const Json::Value& nan = p["NanColor"];
   if (nan.isArray() && nan.size() >= 3 && nan[0].isNumeric() && nan[1].isNumeric() &&
-    nan[2].isNumeric())
+      nan[2].isNumeric())
   {
     preset.nanColor = { nan[0].asDouble(), nan[1].asDouble(), nan[2].asDouble() };
     preset.hasNanColor = true;
@@ -226,8 +230,10 @@ Preset ReadPreset(const std::string& file, const std::string& name)
 }
 
 //------------------------------------------------------------------------------
-TransferFunctionInfo BuildTransferFunction(const Options& options, std::array<double, 2> range,
-  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity)
+TransferFunctionInfo BuildTransferFunction(const Options& options,
+  std::array<double, 2> range,
+  vtkColorTransferFunction* color,
+  vtkPiecewiseFunction* opacity)
 {
   TransferFunctionInfo info;
   info.range = range;
@@ -292,8 +298,8 @@ TransferFunctionInfo BuildTransferFunction(const Options& options, std::array<do
   {
     for (const auto& o : preset.opacity)
     {
-      opacity->AddPoint(o[0], o[1], std::min(std::max(o[2], 0.0), 1.0),
-        std::min(std::max(o[3], 0.0), 1.0));
+      opacity->AddPoint(
+        o[0], o[1], std::min(std::max(o[2], 0.0), 1.0), std::min(std::max(o[3], 0.0), 1.0));
     }
     info.opacitySource = "preset";
   }

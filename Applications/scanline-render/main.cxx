@@ -17,6 +17,7 @@
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkImageData.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
@@ -66,7 +67,7 @@ void CheckWritable(const std::string& file, const char* what)
   if (!vtksys::SystemTools::FileIsDirectory(dir))
   {
     throw UsageError(std::string("cannot write ") + what + " '" + file + "': directory '" + dir +
-      "' does not exist");
+                     "' does not exist");
   }
   if (vtksys::SystemTools::FileIsDirectory(file))
   {
@@ -75,7 +76,7 @@ void CheckWritable(const std::string& file, const char* what)
   if (!vtksys::SystemTools::TestFileAccess(dir, vtksys::TEST_FILE_WRITE))
   {
     throw UsageError(std::string("cannot write ") + what + " '" + file + "': directory '" + dir +
-      "' is not writable");
+                     "' is not writable");
   }
 }
 
@@ -99,7 +100,7 @@ public:
     if (!this->Connection)
     {
       throw UsageError(std::string("cannot open X display '") + display +
-        "': rendering needs an X server; run under 'xvfb-run -a'");
+                       "': rendering needs an X server; run under 'xvfb-run -a'");
     }
 #endif
   }
@@ -219,7 +220,9 @@ std::array<double, 2> ChooseRange(const Options& options, const ScalarSelection&
   return range;
 }
 
-void SetupVolume(Scene& scene, const Options& options, const LoadedData& loaded,
+void SetupVolume(Scene& scene,
+  const Options& options,
+  const LoadedData& loaded,
   const ScalarSelection& sel)
 {
   vtkScanlineVolumeMapper* mapper = scene.mapper;
@@ -247,10 +250,10 @@ void SetupVolume(Scene& scene, const Options& options, const LoadedData& loaded,
   scene.tf = BuildTransferFunction(options, ChooseRange(options, sel), scene.color, scene.opacity);
 
   const double* b = scene.bounds;
-  const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-    (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-  scene.unitDistance = options.unitDistance ? *options.unitDistance
-                                            : (diagonal > 0 ? diagonal / 100.0 : 1.0);
+  const double diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  scene.unitDistance =
+    options.unitDistance ? *options.unitDistance : (diagonal > 0 ? diagonal / 100.0 : 1.0);
 
   vtkVolumeProperty* property = scene.property;
   property->SetColor(scene.color);
@@ -272,12 +275,19 @@ void SetupCamera(Scene& scene, const Options& options)
 {
   vtkRenderer* renderer = scene.renderer;
   vtkCamera* camera = renderer->GetActiveCamera();
-  if (options.viewAngle)
-  {
-    camera->SetViewAngle(*options.viewAngle); // before the reset: it sets the distance
-  }
   camera->SetParallelProjection(options.parallelProjection ? 1 : 0);
   renderer->ResetCamera(scene.bounds);
+  if (options.viewAngle)
+  {
+    // VTK 9.2's ResetCamera sets the view angle back to 30 degrees; keep the
+    // data framed by scaling the distance as ResetCamera would have
+    // (distance = radius / sin(angle / 2)).
+    const double resetAngle = camera->GetViewAngle();
+    camera->SetViewAngle(*options.viewAngle);
+    const double ratio = std::sin(vtkMath::RadiansFromDegrees(0.5 * resetAngle)) /
+                         std::sin(vtkMath::RadiansFromDegrees(0.5 * *options.viewAngle));
+    camera->Dolly(1.0 / ratio);
+  }
 
   if (options.focalPoint)
   {
@@ -297,7 +307,8 @@ void SetupCamera(Scene& scene, const Options& options)
     camera->GetDirectionOfProjection(dop);
     double up[3];
     camera->GetViewUp(up);
-    double cross[3] = { dop[1] * up[2] - dop[2] * up[1], dop[2] * up[0] - dop[0] * up[2],
+    double cross[3] = { dop[1] * up[2] - dop[2] * up[1],
+      dop[2] * up[0] - dop[0] * up[2],
       dop[0] * up[1] - dop[1] * up[0] };
     if (std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]) < 1e-9)
     {
@@ -362,8 +373,11 @@ void WriteFloatImage(vtkScanlineVolumeMapper* mapper, const std::string& file)
   }
 }
 
-void PrintStats(const Scene& scene, const Options& options, const LoadedData& loaded,
-  const ScalarSelection& sel, double renderSeconds)
+void PrintStats(const Scene& scene,
+  const Options& options,
+  const LoadedData& loaded,
+  const ScalarSelection& sel,
+  double renderSeconds)
 {
   vtkScanlineVolumeMapper* mapper = scene.mapper;
   vtkCamera* camera = scene.renderer->GetActiveCamera();
@@ -385,26 +399,22 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"scanSeconds\":" << Number(mapper->GetLastScanTime())
      << ",\"renderSeconds\":" << Number(renderSeconds)
      << ",\"grids\":" << mapper->GetNumberOfGrids()
-     << ",\"sceneBuilds\":" << mapper->GetSceneBuildCount()
-     << ",\"width\":" << size[0] << ",\"height\":" << size[1]
+     << ",\"sceneBuilds\":" << mapper->GetSceneBuildCount() << ",\"width\":" << size[0]
+     << ",\"height\":" << size[1]
      << ",\"imageSampleDistance\":" << Number(mapper->GetImageSampleDistance())
-     << ",\"input\":" << String(loaded.description)
-     << ",\"array\":" << String(sel.name)
-     << ",\"association\":" << String(sel.cell ? "cell" : "point")
-     << ",\"scalarRange\":[" << Number(scene.tf.range[0]) << "," << Number(scene.tf.range[1]) << "]"
+     << ",\"input\":" << String(loaded.description) << ",\"array\":" << String(sel.name)
+     << ",\"association\":" << String(sel.cell ? "cell" : "point") << ",\"scalarRange\":["
+     << Number(scene.tf.range[0]) << "," << Number(scene.tf.range[1]) << "]"
      << ",\"unitDistance\":" << Number(scene.unitDistance)
      << ",\"colorSource\":" << String(scene.tf.colorSource)
-     << ",\"opacitySource\":" << String(scene.tf.opacitySource)
-     << ",\"overlap\":"
-     << String(options.overlapPolicy == 0 ? "average" : (options.overlapPolicy == 1 ? "priority" : "sum"))
+     << ",\"opacitySource\":" << String(scene.tf.opacitySource) << ",\"overlap\":"
+     << String(options.overlapPolicy == 0 ? "average"
+                                          : (options.overlapPolicy == 1 ? "priority" : "sum"))
      << ",\"camera\":{"
-     << "\"position\":" << Array3(position)
-     << ",\"focalPoint\":" << Array3(focal)
-     << ",\"viewUp\":" << Array3(up)
-     << ",\"viewAngle\":" << Number(camera->GetViewAngle())
+     << "\"position\":" << Array3(position) << ",\"focalPoint\":" << Array3(focal)
+     << ",\"viewUp\":" << Array3(up) << ",\"viewAngle\":" << Number(camera->GetViewAngle())
      << ",\"parallel\":" << (camera->GetParallelProjection() ? "true" : "false")
-     << ",\"parallelScale\":" << Number(camera->GetParallelScale())
-     << "}}";
+     << ",\"parallelScale\":" << Number(camera->GetParallelScale()) << "}}";
   std::cout << os.str() << std::endl;
 }
 

@@ -27,8 +27,9 @@ double cross2(const ScreenVertex& o, const ScreenVertex& a, const ScreenVertex& 
 }
 } // namespace
 
-void ActiveTriangleList::add(
-  const FrameData& frame, const std::uint32_t* first, const std::uint32_t* last)
+void ActiveTriangleList::add(const FrameData& frame,
+  const std::uint32_t* first,
+  const std::uint32_t* last)
 {
   for (const std::uint32_t* it = first; it != last; ++it)
   {
@@ -49,11 +50,6 @@ void ActiveTriangleList::add(
     t.cellAfter = front ? f.cellNeg : f.cellPos;
     t.cameFromInside = (front ? f.cellPos : f.cellNeg) >= 0;
     t.key = (static_cast<std::uint64_t>(g) << 40) | id;
-    const ScreenVertex& A = frame.screen[v[0]];
-    const ScreenVertex& B = frame.screen[v[1]];
-    const ScreenVertex& C = frame.screen[v[2]];
-    t.dzdx = ((B.z - A.z) * (C.y - A.y) - (C.z - A.z) * (B.y - A.y)) / area;
-    t.dzdy = ((B.x - A.x) * (C.z - A.z) - (C.x - A.x) * (B.z - A.z)) / area;
     // Bottom vertex, then the other two in CCW order (right, left, bottom).
     std::uint32_t lo = v[0];
     for (int k = 1; k < 3; ++k)
@@ -68,6 +64,15 @@ void ActiveTriangleList::add(
     t.bottom = lo;
     t.right = a;
     t.left = b;
+    // Depth gradient from the canonical (bottom, right, left) order, so that
+    // geometrically identical faces get bit-identical gradients whatever
+    // their winding (coincident faces must tie exactly, see Span).
+    const ScreenVertex& A = frame.screen[lo];
+    const ScreenVertex& B = frame.screen[a];
+    const ScreenVertex& C = frame.screen[b];
+    const double ccw = cross2(A, B, C);
+    t.dzdx = ((B.z - A.z) * (C.y - A.y) - (C.z - A.z) * (B.y - A.y)) / ccw;
+    t.dzdy = ((B.x - A.x) * (C.z - A.z) - (C.x - A.x) * (B.z - A.z)) / ccw;
     const double ymid = std::min(frame.screen[a].y, frame.screen[b].y);
     const double ytop = std::max(frame.screen[a].y, frame.screen[b].y);
     t.switchLine = firstCenterAtOrAbove(ymid);
@@ -78,13 +83,16 @@ void ActiveTriangleList::add(
 
 void ActiveTriangleList::retire(int line)
 {
-  List.erase(std::remove_if(List.begin(), List.end(),
-               [line](const ActiveTriangle& t) { return t.lastLine < line; }),
+  List.erase(
+    std::remove_if(
+      List.begin(), List.end(), [line](const ActiveTriangle& t) { return t.lastLine < line; }),
     List.end());
 }
 
-void ActiveTriangleList::spans(
-  const FrameData& frame, int line, int width, std::vector<Span>& out) const
+void ActiveTriangleList::spans(const FrameData& frame,
+  int line,
+  int width,
+  std::vector<Span>& out) const
 {
   const double y = line + 0.5;
   for (const ActiveTriangle& t : List)

@@ -18,12 +18,14 @@ struct Span
   double x0, z0, dz, q0, dq; ///< values at x0 and their slopes per pixel
   int first, last;           ///< covered pixels, inclusive
   std::uint32_t grid;
-  std::int32_t cellAfter;    ///< cell of `grid` the ray is in behind the face; -1 = outside
-  bool cameFromInside;       ///< the ray was inside `grid` in front of the face
+  std::int32_t cellAfter; ///< cell of `grid` the ray is in behind the face; -1 = outside
+  bool cameFromInside;    ///< the ray was inside `grid` in front of the face
   /// Equal depths are ordered as the fill rule's perturbed ray (x + eps,
-  /// y + eps^2) meets them: by the plane's depth gradient in x, then in y,
-  /// then by key. This keeps entry/exit consistent where a ray passes exactly
-  /// through an edge or vertex shared by boundary and interior faces.
+  /// y + eps^2) meets them: by the plane's depth gradient in x, then in y.
+  /// This keeps entry/exit consistent where a ray passes exactly through an
+  /// edge or vertex shared by boundary and interior faces. Faces whose
+  /// gradients agree to rounding are coplanar (a seam with duplicated points,
+  /// two bodies of one grid touching): exits go first, then the key decides.
   double dzdx, dzdy;
   std::uint64_t key;
 };

@@ -7,8 +7,10 @@
 namespace slv
 {
 
-Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  const TransferTable& tf, const RenderSettings& settings)
+Compositor::Compositor(const std::vector<const Grid*>& grids,
+  const ScreenTransform& xf,
+  const TransferTable& tf,
+  const RenderSettings& settings)
   : Grids(grids)
   , Xf(xf)
   , Tf(tf)
@@ -22,7 +24,7 @@ double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, doub
   const std::int32_t p = State[g].prev;
   const Grid& grid = *Grids[g];
   if (grid.cellScalars)
-    return grid.scalars[f[p].cellAfter]; // constant within the cell
+    return grid.scalars[State[g].cell]; // constant within the cell
   const std::int32_t nx = Next[p];
   if (nx < 0)
     return f[p].s;
@@ -37,8 +39,10 @@ double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, doub
   return s0 + (s1 - s0) * 0.5 * (ta + tb);
 }
 
-Compositor::Sample Compositor::segmentSample(
-  const Fragment* f, std::size_t, double ua, double ub) const
+Compositor::Sample Compositor::segmentSample(const Fragment* f,
+  std::size_t,
+  double ua,
+  double ub) const
 {
   switch (Settings.overlap)
   {
@@ -60,8 +64,8 @@ Compositor::Sample Compositor::segmentSample(
           best = std::min(best, g);
           continue;
         }
-        const float sg = Grids[g]->cellSize[f[State[g].prev].cellAfter];
-        const float sb = Grids[best]->cellSize[f[State[best].prev].cellAfter];
+        const float sg = Grids[g]->cellSize[State[g].cell];
+        const float sb = Grids[best]->cellSize[State[best].cell];
         if (sg < sb || (sg == sb && g < best))
           best = g;
       }
@@ -88,8 +92,12 @@ Compositor::Sample Compositor::segmentSample(
   }
 }
 
-unsigned Compositor::shade(
-  const Fragment* f, std::size_t n, double px, double py, double zLimit, float rgba[4])
+unsigned Compositor::shade(const Fragment* f,
+  std::size_t n,
+  double px,
+  double py,
+  double zLimit,
+  float rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
   if (n == 0)
@@ -115,7 +123,7 @@ unsigned Compositor::shade(
   {
     GridState& s = State[f[k].grid];
     if (s.stamp != Stamp)
-      s = { Stamp, -1, -1, -1 };
+      s = { Stamp, -1, -1, -1, 0, -1 };
     Next[k] = s.next;
     s.next = static_cast<std::int32_t>(k);
   }
@@ -126,19 +134,27 @@ unsigned Compositor::shade(
   const double stopAt = Settings.earlyTerminationOpacity;
   for (std::size_t k = 0; k < n; ++k)
   {
-    // 3.1.5: set or clear this grid's inside flag from the face's sides.
+    // 3.1.5 with a nesting count instead of the in_out bit: a grid that
+    // folds onto itself (a crushed shell) is entered twice before it is left.
     const std::uint32_t g = f[k].grid;
     GridState& s = State[g];
-    const bool inside = s.slot >= 0;
-    const bool after = f[k].cellAfter >= 0;
-    if (inside != f[k].cameFromInside)
-      ++errors; // a missed crossing; trust the face and carry on
-    if (after && !inside)
+    const bool wasInside = s.depth > 0;
+    const bool before = f[k].cameFromInside, after = f[k].cellAfter >= 0;
+    if (before != wasInside)
+      ++errors; // a missed crossing or a self-overlap; trust the face
+    if (after && !before)
+      ++s.depth;
+    else if (!after && before)
+      s.depth = std::max(0, s.depth - 1);
+    else if (after && !wasInside)
+      s.depth = 1;
+    const bool isInside = s.depth > 0;
+    if (isInside && !wasInside)
     {
       s.slot = static_cast<std::int32_t>(Covering.size());
       Covering.push_back(g);
     }
-    else if (!after && inside)
+    else if (!isInside && wasInside)
     {
       const std::uint32_t moved = Covering.back();
       Covering[s.slot] = moved;
@@ -147,6 +163,8 @@ unsigned Compositor::shade(
       s.slot = -1;
     }
     s.prev = static_cast<std::int32_t>(k);
+    if (after)
+      s.cell = f[k].cellAfter; // an exit inside a fold keeps the cell entered before
 
     if (k + 1 == n || U[k] >= uLimit)
       break;

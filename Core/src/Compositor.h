@@ -15,8 +15,8 @@ namespace slv
 /// One face crossing on a pixel ray, in depth order.
 struct Fragment
 {
-  double z;             ///< screen depth
-  double s;             ///< the grid's scalar at the crossing (point scalars)
+  double z; ///< screen depth
+  double s; ///< the grid's scalar at the crossing (point scalars)
   std::uint32_t grid;
   std::int32_t cellAfter; ///< cell the ray is in behind the face, -1 = outside
   bool cameFromInside;
@@ -30,13 +30,19 @@ struct Fragment
 class Compositor
 {
 public:
-  Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-    const TransferTable& tf, const RenderSettings& settings);
+  Compositor(const std::vector<const Grid*>& grids,
+    const ScreenTransform& xf,
+    const TransferTable& tf,
+    const RenderSettings& settings);
 
   /// Composite `n` fragments for the ray through (px, py); rays stop at
   /// screen depth zLimit (opaque geometry; +inf when none). Writes
   /// premultiplied RGBA and returns the inside/outside contradictions met.
-  unsigned shade(const Fragment* frags, std::size_t n, double px, double py, double zLimit,
+  unsigned shade(const Fragment* frags,
+    std::size_t n,
+    double px,
+    double py,
+    double zLimit,
     float rgba[4]);
 
 private:
@@ -46,6 +52,8 @@ private:
     std::int32_t next = -1; ///< used while linking same-grid successors
     std::int32_t prev = -1; ///< last crossing of this grid while inside
     std::int32_t slot = -1; ///< position in Covering, -1 = outside
+    int depth = 0;          ///< how many times the ray is inside this grid (1 unless it folds)
+    std::int32_t cell = -1; ///< the cell the ray is in (cell scalars, Priority)
   };
   struct Sample
   {

@@ -33,14 +33,17 @@ struct ScanState
   std::uint64_t fragmentCount = 0;
   std::uint64_t stateErrors = 0;
 
-  ScanState(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-    const TransferTable& tf, const RenderSettings& settings)
+  ScanState(const std::vector<const Grid*>& grids,
+    const ScreenTransform& xf,
+    const TransferTable& tf,
+    const RenderSettings& settings)
     : compositor(grids, xf, tf, settings)
   {
   }
 };
 
-void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+void transformVertices(const std::vector<const Grid*>& grids,
+  const ScreenTransform& xf,
   FrameData& frame)
 {
   frame.grids = grids;
@@ -72,8 +75,12 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
 
 /// One scan-line: X-buckets, then pixel by pixel the depth-sorted list and
 /// the compositor (Figures 3.4-3.6).
-void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const double* depthLimit,
-  ScanState& st, Image& out)
+void scanLine(const FrameData& frame,
+  const ScreenTransform& xf,
+  int line,
+  const double* depthLimit,
+  ScanState& st,
+  Image& out)
 {
   const int width = xf.width();
   st.spans.clear();
@@ -118,8 +125,12 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const
 }
 } // namespace
 
-void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
+void Renderer::render(const std::vector<const Grid*>& grids,
+  const ScreenTransform& xf,
+  const TransferTable& tf,
+  const RenderSettings& settings,
+  const double* depthLimit,
+  Image& out,
   RenderStats& stats) const
 {
   stats = RenderStats{};
@@ -133,6 +144,11 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   FrameData frame;
   transformVertices(grids, xf, frame);
   stats.triangles = frame.triangleOffset.back();
+  if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit
+  {
+    stats.tooManyTriangles = true;
+    return;
+  }
   const auto t1 = Clock::now();
 
   YBuckets buckets;

@@ -14,8 +14,12 @@ Vec3 normalized(const Vec3& v)
 }
 } // namespace
 
-ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight,
-  int imageWidth, int imageHeight, const Vec3& sceneCenter)
+ScreenTransform::ScreenTransform(const Camera& cam,
+  double viewportWidth,
+  double viewportHeight,
+  int imageWidth,
+  int imageHeight,
+  const Vec3& sceneCenter)
   : Eye(cam.position)
   , Center(sceneCenter)
   , Parallel(cam.parallel)

@@ -1,6 +1,7 @@
 #include "SpanList.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace slv
 {
@@ -21,21 +22,33 @@ void XBuckets::build(const std::vector<Span>& spans, int width)
 
 namespace
 {
+/// Gradients equal up to rounding: the two faces lie in one plane.
+inline bool sameSlope(double a, double b)
+{
+  return std::abs(a - b) <= 1e-9 * (std::abs(a) + std::abs(b) + 1e-6);
+}
+
+/// Depth order; ties as documented on Span.
 inline bool before(const SpanList::Entry& a, const SpanList::Entry& b, const std::vector<Span>& s)
 {
   if (a.z != b.z)
     return a.z < b.z;
   const Span& sa = s[a.span];
   const Span& sb = s[b.span];
-  if (sa.dzdx != sb.dzdx)
+  if (!sameSlope(sa.dzdx, sb.dzdx))
     return sa.dzdx < sb.dzdx;
-  if (sa.dzdy != sb.dzdy)
+  if (!sameSlope(sa.dzdy, sb.dzdy))
     return sa.dzdy < sb.dzdy;
+  const bool exitA = sa.cellAfter < 0, exitB = sb.cellAfter < 0;
+  if (exitA != exitB)
+    return exitA;
   return sa.key < sb.key;
 }
 } // namespace
 
-void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
+void SpanList::advance(int i,
+  const std::vector<Span>& spans,
+  const std::uint32_t* startFirst,
   const std::uint32_t* startLast)
 {
   const double px = i + 0.5;

@@ -1,18 +1,12 @@
 #include "slv/StructuredGridBuilder.h"
 
+#include "CellValidity.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace slv
 {
-namespace
-{
-bool finite(const Vec3& p)
-{
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-} // namespace
-
 Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
 {
   Grid g;
@@ -22,18 +16,23 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
   const std::size_t nc =
     hasCells ? static_cast<std::size_t>(ni - 1) * (nj - 1) * (nk - 1) : std::size_t(0);
 
-  std::vector<unsigned char> pointOk(np, 1);
-  for (std::size_t p = 0; p < np; ++p)
+  const bool sizesOk = in.points.size() == np && in.scalars.size() == (in.cellScalars ? nc : np) &&
+    (in.pointVisible.empty() || in.pointVisible.size() == np) &&
+    (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
+    nc < INT32_MAX;
+  if (!sizesOk)
   {
-    const bool visible = in.pointVisible.empty() || in.pointVisible[p];
-    const bool valid = finite(in.points[p]) && (in.cellScalars || std::isfinite(in.scalars[p]));
-    if (!valid)
-      ++report.invalidPoints;
-    pointOk[p] = visible && valid;
+    report.error = "array sizes do not match the structured dimensions";
+    g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
+    return g;
   }
+  const std::vector<unsigned char> pointOk =
+    usablePoints(in.points, in.scalars, in.cellScalars, in.pointVisible, report);
 
-  auto pid = [&](int i, int j, int k) {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(ni) * (j + static_cast<std::size_t>(nj) * k);
+  auto pid = [&](int i, int j, int k)
+  {
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(ni) * (j + static_cast<std::size_t>(nj) * k);
   };
 
   std::vector<unsigned char> cellValid(nc, 0);
@@ -43,26 +42,16 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
     for (int j = 0; j + 1 < nj; ++j)
       for (int i = 0; i + 1 < ni; ++i)
       {
-        const std::size_t c = i + static_cast<std::size_t>(ni - 1) * (j + static_cast<std::size_t>(nj - 1) * k);
+        const std::size_t c =
+          i + static_cast<std::size_t>(ni - 1) * (j + static_cast<std::size_t>(nj - 1) * k);
         std::size_t ids[8];
         int n = 0;
         for (int dk = 0; dk < 2; ++dk)
           for (int dj = 0; dj < 2; ++dj)
             for (int di = 0; di < 2; ++di)
               ids[n++] = pid(i + di, j + dj, k + dk);
-        bool ok = in.cellVisible.empty() || in.cellVisible[c];
-        for (std::size_t id : ids)
-          ok = ok && pointOk[id];
-        if (in.cellScalars && !std::isfinite(in.scalars[c]))
-        {
-          ++report.invalidCellScalars;
-          ok = false;
-        }
-        if (!ok)
-        {
-          ++report.blankedCells;
+        if (!usableCell(c, ids, 8, pointOk, in.cellVisible, in.scalars, in.cellScalars, report))
           continue;
-        }
         // Orientation from the mean edge vectors; its sign decides which side
         // of an index-space face is outward (left-handed grids are common).
         const Vec3* P = in.points.data();
@@ -73,14 +62,8 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
         const Vec3 dk = 0.25 * ((P[ids[4]] - P[ids[0]]) + (P[ids[5]] - P[ids[1]]) +
                                  (P[ids[6]] - P[ids[2]]) + (P[ids[7]] - P[ids[3]]));
         const double vol = dot(cross(di, dj), dk);
-        Vec3 lo = P[ids[0]], hi = P[ids[0]];
-        for (std::size_t id : ids)
-        {
-          lo = { std::min(lo.x, P[id].x), std::min(lo.y, P[id].y), std::min(lo.z, P[id].z) };
-          hi = { std::max(hi.x, P[id].x), std::max(hi.y, P[id].y), std::max(hi.z, P[id].z) };
-        }
-        const double diag = std::sqrt(dot(hi - lo, hi - lo));
-        if (!(std::abs(vol) > 1e-12 * diag * diag * diag))
+        const double diag = boxDiagonal(P, ids, 8);
+        if (!(std::abs(vol) > kDegenerateVolume * diag * diag * diag))
         {
           ++report.degenerateCells;
           continue;
@@ -97,8 +80,9 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
   return g;
 }
 
-StructuredFaceSet::StructuredFaceSet(
-  std::array<int, 3> dims, std::vector<unsigned char> cellValid, std::vector<signed char> handed)
+StructuredFaceSet::StructuredFaceSet(std::array<int, 3> dims,
+  std::vector<unsigned char> cellValid,
+  std::vector<signed char> handed)
   : Dims(dims)
   , CellValid(std::move(cellValid))
   , Handed(std::move(handed))
@@ -133,9 +117,10 @@ bool StructuredFaceSet::face(std::size_t id, Face& f) const
   base[1] = static_cast<int>(local % m[1]);
   base[2] = static_cast<int>(local / m[1]);
 
-  auto cellId = [&](int i, int j, int k) {
+  auto cellId = [&](int i, int j, int k)
+  {
     return static_cast<std::size_t>(i) +
-      static_cast<std::size_t>(Dims[0] - 1) * (j + static_cast<std::size_t>(Dims[1] - 1) * k);
+           static_cast<std::size_t>(Dims[0] - 1) * (j + static_cast<std::size_t>(Dims[1] - 1) * k);
   };
   std::int32_t below = -1, above = -1; // cells at index-lower / index-upper side along d
   if (base[d] >= 1)
@@ -158,7 +143,8 @@ bool StructuredFaceSet::face(std::size_t id, Face& f) const
   // In-plane axes (u, v) cyclic after d, so du x dv points along +d in a
   // right-handed cell.
   const int u = (d + 1) % 3, v = (d + 2) % 3;
-  auto pid = [&](int du, int dv) {
+  auto pid = [&](int du, int dv)
+  {
     int c[3] = { base[0], base[1], base[2] };
     c[u] += du;
     c[v] += dv;

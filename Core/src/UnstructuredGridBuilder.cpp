@@ -1,5 +1,7 @@
 #include "slv/UnstructuredGridBuilder.h"
 
+#include "CellValidity.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,30 +21,47 @@ struct ShapeFaces
 
 const ShapeFaces& facesOf(CellShape s)
 {
-  static const ShapeFaces tetra{ 4, 4, { { 0, 1, 3, -1 }, { 1, 2, 3, -1 }, { 2, 0, 3, -1 }, { 0, 2, 1, -1 } } };
-  static const ShapeFaces hexa{ 8, 6,
-    { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 }, { 0, 3, 2, 1 }, { 4, 5, 6, 7 } } };
-  static const ShapeFaces wedge{ 6, 5,
-    { { 0, 1, 2, -1 }, { 3, 5, 4, -1 }, { 0, 3, 4, 1 }, { 1, 4, 5, 2 }, { 2, 5, 3, 0 } } };
-  static const ShapeFaces pyramid{ 5, 5,
-    { { 0, 3, 2, 1 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } } };
-  static const ShapeFaces voxel{ 8, 6,
-    { { 0, 4, 6, 2 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 2, 3, 1 }, { 4, 5, 7, 6 } } };
+  static const ShapeFaces tetra{
+    4, 4, { { 0, 1, 3, -1 }, { 1, 2, 3, -1 }, { 2, 0, 3, -1 }, { 0, 2, 1, -1 } }
+  };
+  static const ShapeFaces hexa{ 8,
+    6,
+    { { 0, 4, 7, 3 },
+      { 1, 2, 6, 5 },
+      { 0, 1, 5, 4 },
+      { 3, 7, 6, 2 },
+      { 0, 3, 2, 1 },
+      { 4, 5, 6, 7 } } };
+  static const ShapeFaces wedge{
+    6, 5, { { 0, 1, 2, -1 }, { 3, 5, 4, -1 }, { 0, 3, 4, 1 }, { 1, 4, 5, 2 }, { 2, 5, 3, 0 } }
+  };
+  static const ShapeFaces pyramid{
+    5, 5, { { 0, 3, 2, 1 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } }
+  };
+  static const ShapeFaces voxel{ 8,
+    6,
+    { { 0, 4, 6, 2 },
+      { 1, 3, 7, 5 },
+      { 0, 1, 5, 4 },
+      { 2, 6, 7, 3 },
+      { 0, 2, 3, 1 },
+      { 4, 5, 7, 6 } } };
   static const ShapeFaces none{ 0, 0, {} };
   switch (s)
   {
-    case CellShape::Tetra: return tetra;
-    case CellShape::Hexahedron: return hexa;
-    case CellShape::Wedge: return wedge;
-    case CellShape::Pyramid: return pyramid;
-    case CellShape::Voxel: return voxel;
-    default: return none;
+    case CellShape::Tetra:
+      return tetra;
+    case CellShape::Hexahedron:
+      return hexa;
+    case CellShape::Wedge:
+      return wedge;
+    case CellShape::Pyramid:
+      return pyramid;
+    case CellShape::Voxel:
+      return voxel;
+    default:
+      return none;
   }
-}
-
-bool finite(const Vec3& p)
-{
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
 struct FaceRecord
@@ -50,10 +69,7 @@ struct FaceRecord
   std::array<std::uint32_t, 4> key; // sorted vertex ids; UINT32_MAX pads a triangle
   std::uint32_t cell;
   std::uint8_t local;
-  bool operator<(const FaceRecord& o) const
-  {
-    return key != o.key ? key < o.key : cell < o.cell;
-  }
+  bool operator<(const FaceRecord& o) const { return key != o.key ? key < o.key : cell < o.cell; }
 };
 
 } // namespace
@@ -63,14 +79,21 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   Grid g;
   const std::size_t np = in.points.size();
   const std::size_t nc = in.shapes.size();
-  std::vector<unsigned char> pointOk(np, 1);
-  for (std::size_t p = 0; p < np; ++p)
+  bool sizesOk = in.offsets.size() == nc + 1 && in.offsets.front() == 0 &&
+    in.scalars.size() == (in.cellScalars ? nc : np) &&
+    (in.pointVisible.empty() || in.pointVisible.size() == np) &&
+    (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX && nc < INT32_MAX;
+  for (std::size_t c = 0; sizesOk && c < nc; ++c)
+    sizesOk = in.offsets[c] <= in.offsets[c + 1] &&
+      static_cast<std::size_t>(in.offsets[c + 1]) <= in.connectivity.size();
+  if (!sizesOk)
   {
-    const bool valid = finite(in.points[p]) && (in.cellScalars || std::isfinite(in.scalars[p]));
-    if (!valid)
-      ++report.invalidPoints;
-    pointOk[p] = valid && (in.pointVisible.empty() || in.pointVisible[p]);
+    report.error = "cell offsets, connectivity or array sizes are inconsistent";
+    g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
+    return g;
   }
+  const std::vector<unsigned char> pointOk =
+    usablePoints(in.points, in.scalars, in.cellScalars, in.pointVisible, report);
 
   g.cellSize.assign(nc, 0.0f);
   std::vector<Vec3> centroid(nc);
@@ -87,26 +110,13 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
       ++report.unsupportedCells;
       continue;
     }
-    bool ok = in.cellVisible.empty() || in.cellVisible[c];
-    for (int k = 0; k < n; ++k)
-      ok = ok && ids[k] >= 0 && static_cast<std::size_t>(ids[k]) < np && pointOk[ids[k]];
-    if (in.cellScalars && !std::isfinite(in.scalars[c]))
-    {
-      ++report.invalidCellScalars;
-      ok = false;
-    }
-    if (!ok)
-    {
-      ++report.blankedCells;
+    if (!usableCell(c, ids, static_cast<int>(n), pointOk, in.cellVisible, in.scalars,
+          in.cellScalars, report))
       continue;
-    }
-    Vec3 ctr, lo = P[ids[0]], hi = P[ids[0]];
+    Vec3 ctr;
     for (int k = 0; k < n; ++k)
     {
-      const Vec3& q = P[ids[k]];
-      ctr = ctr + q;
-      lo = { std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z) };
-      hi = { std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z) };
+      ctr = ctr + P[ids[k]];
     }
     ctr = (1.0 / n) * ctr;
     // Volume by the divergence theorem over fan-triangulated faces; only its
@@ -119,8 +129,8 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
       for (int t = 1; t + 1 < nv; ++t)
         vol += dot(P[ids[lf[0]]] - ctr, cross(P[ids[lf[t]]] - ctr, P[ids[lf[t + 1]]] - ctr));
     }
-    const double diag = std::sqrt(dot(hi - lo, hi - lo));
-    if (!(std::abs(vol) > 1e-12 * diag * diag * diag))
+    const double diag = boxDiagonal(P, ids, static_cast<int>(n));
+    if (!(std::abs(vol) > kDegenerateVolume * diag * diag * diag))
     {
       ++report.degenerateCells;
       continue;

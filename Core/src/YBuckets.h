@@ -13,8 +13,8 @@ namespace slv
 
 struct YBuckets
 {
-  std::vector<std::uint32_t> ids;     ///< global triangle IDs, bucket after bucket
-  std::vector<std::size_t> offsets;   ///< height + 1 entries
+  std::vector<std::uint32_t> ids;   ///< global triangle IDs, bucket after bucket
+  std::vector<std::size_t> offsets; ///< height + 1 entries
   std::uint64_t nearClipped = 0;
 
   /// Two passes as in 3.2: first the bucket of each triangle (or -1 when it

@@ -164,8 +164,8 @@ TEST(Renderer, DepthLimitTruncatesPartialSegments)
   std::vector<double> depth(16 * 16, std::numeric_limits<double>::infinity());
   depth[8 * 16 + 8] = 10.0 - 0.25; // view depth: eye at z = 10, opaque at z = 0.25
   depth[8 * 16 + 9] = 10.0 - 1.0;  // in front of the box: nothing
-  Image im = slvtest::renderGrids(
-    { &g }, slvtest::orthoCamera(), 16, 16, tf, rs, nullptr, depth.data());
+  Image im =
+    slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 16, 16, tf, rs, nullptr, depth.data());
   const double sigma = std::log(2.0);
   EXPECT_NEAR(alphaAt(im, 8, 8), 1 - std::exp(-sigma * 0.25), 1e-6);
   EXPECT_NEAR(alphaAt(im, 9, 8), 0.0, 1e-7);

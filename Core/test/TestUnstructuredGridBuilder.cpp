@@ -77,8 +77,8 @@ TEST(UnstructuredGridBuilder, SkipsUnsupportedDegenerateAndHiddenCells)
   UnstructuredInput in = unitCubePoints();
   addCell(in, CellShape::Tetra, { 0, 1, 2, 4 });
   addCell(in, CellShape::Unsupported, { 0, 1, 2 });
-  addCell(in, CellShape::Tetra, { 0, 1, 1, 4 });    // degenerate: repeated point
-  addCell(in, CellShape::Hexahedron, { 0, 1, 2 });  // wrong point count
+  addCell(in, CellShape::Tetra, { 0, 1, 1, 4 });   // degenerate: repeated point
+  addCell(in, CellShape::Hexahedron, { 0, 1, 2 }); // wrong point count
   addCell(in, CellShape::Tetra, { 7, 6, 5, 3 });
   in.cellVisible = { 1, 1, 1, 1, 0 };
   BuildReport rep;

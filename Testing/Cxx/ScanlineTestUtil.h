@@ -28,8 +28,12 @@ namespace slvt
 {
 
 /// Box [lo, hi] as an image with n points per axis and point scalars f.
-inline vtkSmartPointer<vtkImageData> box(const double lo[3], const double hi[3], int n,
-  const std::function<double(double, double, double)>& f = [](double, double, double) { return 1.0; },
+inline vtkSmartPointer<vtkImageData> box(
+  const double lo[3],
+  const double hi[3],
+  int n,
+  const std::function<double(double, double, double)>& f = [](double, double, double)
+  { return 1.0; },
   const char* name = "s")
 {
   auto im = vtkSmartPointer<vtkImageData>::New();
@@ -50,7 +54,9 @@ inline vtkSmartPointer<vtkImageData> box(const double lo[3], const double hi[3],
 }
 
 /// Property with constant colour and opacity alpha per unit distance over [lo, hi].
-inline vtkSmartPointer<vtkVolumeProperty> constantProperty(double alpha, double lo = 0, double hi = 2)
+inline vtkSmartPointer<vtkVolumeProperty> constantProperty(double alpha,
+  double lo = 0,
+  double hi = 2)
 {
   auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkColorTransferFunction> c;
@@ -66,7 +72,10 @@ inline vtkSmartPointer<vtkVolumeProperty> constantProperty(double alpha, double 
 }
 
 /// A ramp property: colour and opacity vary over [lo, hi].
-inline vtkSmartPointer<vtkVolumeProperty> rampProperty(double lo, double hi, double maxAlpha, double unit)
+inline vtkSmartPointer<vtkVolumeProperty> rampProperty(double lo,
+  double hi,
+  double maxAlpha,
+  double unit)
 {
   auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkColorTransferFunction> c;
@@ -82,7 +91,10 @@ inline vtkSmartPointer<vtkVolumeProperty> rampProperty(double lo, double hi, dou
   return prop;
 }
 
-inline void orthoCamera(vtkCamera* cam, const double dir[3], const double up[3], double scale,
+inline void orthoCamera(vtkCamera* cam,
+  const double dir[3],
+  const double up[3],
+  double scale,
   const double focal[3])
 {
   cam->SetParallelProjection(1);
@@ -99,7 +111,11 @@ struct Render
   vtkNew<vtkVolume> volume;
   vtkNew<vtkRenderer> renderer;
   std::vector<float> image;
-  Render() { volume->SetMapper(mapper); mapper->SetEarlyTerminationOpacity(1.0); }
+  Render()
+  {
+    volume->SetMapper(mapper);
+    mapper->SetEarlyTerminationOpacity(1.0);
+  }
 
   std::vector<float>& run(vtkDataObject* data, vtkVolumeProperty* prop, int w, int h)
   {

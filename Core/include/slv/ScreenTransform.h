@@ -36,8 +36,12 @@ public:
   /// viewport: the full-resolution viewport in pixels; image: the pixels
   /// actually rendered (smaller with ImageSampleDistance > 1); sceneCenter:
   /// the point mapped to depth 0.
-  ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight,
-    int imageWidth, int imageHeight, const Vec3& sceneCenter);
+  ScreenTransform(const Camera& cam,
+    double viewportWidth,
+    double viewportHeight,
+    int imageWidth,
+    int imageHeight,
+    const Vec3& sceneCenter);
 
   /// Returns false when p is at or behind the near limit (perspective only).
   bool project(const Vec3& p, ScreenVertex& out) const;
@@ -60,10 +64,10 @@ public:
 private:
   Vec3 Eye, Dir, Right, Up, Center;
   bool Parallel;
-  double Ex, Ey;   ///< pixels per unit of x_e/z_e (perspective) or per world unit (parallel)
-  double Cx, Cy;   ///< principal point in image pixels
-  double K = 1;    ///< perspective depth scale
-  double Zc = 1;   ///< view depth of the scene centre
+  double Ex, Ey; ///< pixels per unit of x_e/z_e (perspective) or per world unit (parallel)
+  double Cx, Cy; ///< principal point in image pixels
+  double K = 1;  ///< perspective depth scale
+  double Zc = 1; ///< view depth of the scene centre
   double OmegaA = 1, OmegaB = 0;
   double Near = 0;
   int W, H;

@@ -47,8 +47,8 @@ std::array<double, 3> At(vtkStructuredGrid* g, int i, int j, int k)
   int dims[3];
   g->GetDimensions(dims);
   std::array<double, 3> p;
-  g->GetPoint(i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k),
-    p.data());
+  g->GetPoint(
+    i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k), p.data());
   return p;
 }
 
@@ -130,7 +130,8 @@ TEST(vtkScanlineOverlapSource, FieldEqualsAnalyticField)
       {
         double p[3];
         g->GetPoint(i, p);
-        maxErr = std::max(maxErr, std::abs(field->GetTuple1(i) - vtkScanlineOverlapSource::EvaluateField(p)));
+        maxErr = std::max(
+          maxErr, std::abs(field->GetTuple1(i) - vtkScanlineOverlapSource::EvaluateField(p)));
       }
       EXPECT_LT(maxErr, 1e-6) << "mode " << mode << " block " << b;
 
@@ -151,8 +152,12 @@ TEST(vtkScanlineOverlapSource, UnionBoundsIsTheBox)
   for (int mode : { 0, 1 })
   {
     auto mb = Make(mode, 17);
-    double u[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    double u[6] = { VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX };
     for (unsigned int b = 0; b < mb->GetNumberOfBlocks(); ++b)
     {
       double bb[6];
@@ -214,8 +219,9 @@ TEST(vtkScanlineOverlapSource, GridsCoverTheBoxAndOverlapInVolume)
     {
       for (int i = 0; i < m; ++i)
       {
-        double x[3] = { -0.98 + 1.96 * i / (m - 1), -0.98 + 1.96 * j / (m - 1),
-          -0.98 + 1.96 * k / (m - 1) };
+        double x[3] = {
+          -0.98 + 1.96 * i / (m - 1), -0.98 + 1.96 * j / (m - 1), -0.98 + 1.96 * k / (m - 1)
+        };
         int covering = 0;
         for (int b = 0; b < 3; ++b)
         {
@@ -277,8 +283,9 @@ TEST(vtkScanlineOverlapSource, BoxFacesArePlanarAndInteriorIsCurved)
       for (int i = 0; i < n; ++i)
       {
         const auto p = At(g1, i, j, k);
-        const double q[3] = { -0.35 + 1.35 * i / (n - 1.0), -1 + 2.0 * j / (n - 1.0),
-          -1 + 2.0 * k / (n - 1.0) };
+        const double q[3] = {
+          -0.35 + 1.35 * i / (n - 1.0), -1 + 2.0 * j / (n - 1.0), -1 + 2.0 * k / (n - 1.0)
+        };
         maxDev = std::max(maxDev, std::sqrt(vtkMath::Distance2BetweenPoints(p.data(), q)));
       }
     }

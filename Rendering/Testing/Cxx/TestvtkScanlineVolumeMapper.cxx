@@ -5,8 +5,8 @@
 #include <vtkActor.h>
 #include <vtkAutoInit.h>
 #include <vtkMultiBlockDataSet.h>
-#include <vtkPartitionedDataSetCollection.h>
 #include <vtkPartitionedDataSet.h>
+#include <vtkPartitionedDataSetCollection.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkSphereSource.h>
@@ -63,7 +63,8 @@ TEST(vtkScanlineVolumeMapper, AcceptsDataSetsMultiblocksAndPartitionedCollection
       first = img;
     EXPECT_EQ(maxDiff(first, img), 0.0) << input->GetClassName();
     EXPECT_GT(r.mapper->GetLastFragmentCount(), 0u);
-    EXPECT_EQ(r.mapper->GetLastTriangleCount(), 3u * 3 * 2 * 2 * 2) << "3 directions x 3 planes x 2x2 quads x 2";
+    EXPECT_EQ(r.mapper->GetLastTriangleCount(), 3u * 3 * 2 * 2 * 2)
+      << "3 directions x 3 planes x 2x2 quads x 2";
     EXPECT_GT(r.mapper->GetLastActiveTriangleCount(), 0u);
   }
 }

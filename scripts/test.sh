@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Set up and run every test: the ParaView build (plugin included), the
+# VTK-only build, and a debug build under AddressSanitizer and UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup-debian.sh
+
+run_ctest() { # preset
+  # Rendering tests open (offscreen) windows: Debian's VTK needs an X server.
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset "$1"
+}
+
+echo "== ParaView build (release)"
+cmake --preset release
+cmake --build --preset release
+run_ctest release
+
+echo "== VTK-only build (no ParaView CMake API, no plugin)"
+cmake --preset vtk-only
+cmake --build --preset vtk-only
+run_ctest vtk-only
+
+echo "== Debug build with AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake --preset asan
+cmake --build --preset asan
+# Mesa and the X libraries leak by design; leaks are not what this run checks.
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  run_ctest asan
+echo "all test runs passed"
