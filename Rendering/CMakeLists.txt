@@ -1,6 +1,7 @@
 set(classes
   vtkScanlineVolumeMapper)
 set(private_classes
+  vtkScanlineImageDrawer
   vtkScanlineSceneBuilder)
 
 vtk_module_add_module(ScanlineVolume::Rendering

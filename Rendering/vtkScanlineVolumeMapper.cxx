@@ -15,13 +15,13 @@
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "vtkScanlineImageDrawer.h"
 #include "vtkScanlineSceneBuilder.h"
 
 #include "slv/Renderer.h"
@@ -35,7 +35,7 @@ vtkStandardNewMacro(vtkScanlineVolumeMapper);
 struct vtkScanlineVolumeMapper::Internals
 {
   vtkNew<vtkScanlineSceneBuilder> Scene;
-  vtkSmartPointer<vtkRayCastImageDisplayHelper> Display;
+  vtkNew<vtkScanlineImageDrawer> Display;
   // What the scene was built from: the input object, its (deep) modification
   // time, and the array selection. A camera change touches none of these.
   vtkDataObject* BuiltFrom = nullptr;
@@ -50,7 +50,6 @@ struct vtkScanlineVolumeMapper::Internals
   int TableSamples = 0;
 
   slv::Image Image;
-  std::vector<unsigned short> Texture;
 };
 
 namespace
@@ -70,6 +69,35 @@ vtkMTimeType deepMTime(vtkDataObject* obj)
   else if (auto* ds = vtkDataSet::SafeDownCast(obj))
     t = std::max(t, ds->GetMTime());
   return t;
+}
+
+/// Samples the property's colour (RGB or gray) and scalar opacity over the
+/// union of their ranges; the core table clamps outside it, as VTK does.
+slv::TransferTable sampleTransferFunction(vtkVolumeProperty* prop, int n)
+{
+  vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
+  const bool rgbColor = prop->GetColorChannels(0) == 3;
+  vtkColorTransferFunction* color = rgbColor ? prop->GetRGBTransferFunction(0) : nullptr;
+  vtkPiecewiseFunction* gray = rgbColor ? nullptr : prop->GetGrayTransferFunction(0);
+  double range[2];
+  opacity->GetRange(range);
+  const double* cr = rgbColor ? color->GetRange() : gray->GetRange();
+  range[0] = std::min(range[0], cr[0]);
+  range[1] = std::max(range[1], cr[1]);
+  if (!(range[1] > range[0]))
+    range[1] = range[0] + 1;
+  std::vector<float> rgb(3 * n), alpha(n);
+  if (rgbColor)
+    color->GetTable(range[0], range[1], n, rgb.data());
+  else
+  {
+    gray->GetTable(range[0], range[1], n, alpha.data()); // alpha as scratch
+    for (int k = 0; k < n; ++k)
+      rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = alpha[k];
+  }
+  opacity->GetTable(range[0], range[1], n, alpha.data());
+  return slv::TransferTable::fromSamples(
+    range[0], range[1], rgb.data(), alpha.data(), n, prop->GetScalarOpacityUnitDistance(0));
 }
 
 slv::Camera coreCamera(vtkCamera* cam)
@@ -171,40 +199,10 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren,
   if (d.TableProperty != prop || d.TableTime != prop->GetMTime() ||
       d.TableSamples != this->TransferFunctionSamples)
   {
-    const int n = this->TransferFunctionSamples;
-    vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
-    double range[2];
-    opacity->GetRange(range);
-    std::vector<float> rgb(3 * n), alpha(n);
-    if (prop->GetColorChannels(0) == 3)
-    {
-      vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
-      const double* cr = color->GetRange();
-      range[0] = std::min(range[0], cr[0]);
-      range[1] = std::max(range[1], cr[1]);
-      if (!(range[1] > range[0]))
-        range[1] = range[0] + 1;
-      color->GetTable(range[0], range[1], n, rgb.data());
-    }
-    else
-    {
-      vtkPiecewiseFunction* gray = prop->GetGrayTransferFunction(0);
-      const double* gr = gray->GetRange();
-      range[0] = std::min(range[0], gr[0]);
-      range[1] = std::max(range[1], gr[1]);
-      if (!(range[1] > range[0]))
-        range[1] = range[0] + 1;
-      std::vector<float> g(n);
-      gray->GetTable(range[0], range[1], n, g.data());
-      for (int k = 0; k < n; ++k)
-        rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = g[k];
-    }
-    opacity->GetTable(range[0], range[1], n, alpha.data());
-    d.Table = slv::TransferTable::fromSamples(
-      range[0], range[1], rgb.data(), alpha.data(), n, prop->GetScalarOpacityUnitDistance(0));
+    d.Table = sampleTransferFunction(prop, this->TransferFunctionSamples);
     d.TableProperty = prop;
     d.TableTime = prop->GetMTime();
-    d.TableSamples = n;
+    d.TableSamples = this->TransferFunctionSamples;
   }
 
   const double* b = d.Scene->GetBounds();
@@ -278,30 +276,9 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!this->RenderCore(ren, vol, vw, vh, iw, ih, depth.empty() ? nullptr : depth.data()))
     return;
 
-  Internals& d = *this->Impl;
-  d.Texture.resize(d.Image.rgba.size());
-  for (std::size_t k = 0; k < d.Image.rgba.size(); ++k)
-  {
-    const float v = std::min(1.0f, std::max(0.0f, d.Image.rgba[k]));
-    d.Texture[k] = static_cast<unsigned short>(std::lround(v * 65535.0f));
-  }
-  if (!d.Display)
-  {
-    d.Display.TakeReference(vtkRayCastImageDisplayHelper::New());
-    if (!d.Display)
-    {
-      vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation (is "
-                    "VTK::RenderingVolumeOpenGL2 initialised?).");
-      return;
-    }
-    d.Display->SetPreMultipliedColors(1);
-    d.Display->SetPixelScale(1.0f);
-  }
-  int size[2] = { iw, ih };
-  int origin[2] = { 0, 0 };
-  // A depth just behind the near plane: the image already ends at the opaque
-  // geometry, so it must not be depth-tested against it again.
-  d.Display->RenderTexture(vol, ren, size, size, size, origin, 1e-6f, d.Texture.data());
+  const slv::Image& im = this->Impl->Image;
+  if (!this->Impl->Display->Draw(ren, im.width, im.height, im.rgba.data()))
+    vtkErrorMacro("Cannot draw the volume image: the render window is not an OpenGL window.");
 }
 
 bool vtkScanlineVolumeMapper::RenderToImage(vtkRenderer* ren,
@@ -337,8 +314,7 @@ bool vtkScanlineVolumeMapper::GetLastImage(vtkImageData* out) const
 
 void vtkScanlineVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  if (this->Impl->Display)
-    this->Impl->Display->ReleaseGraphicsResources(win);
+  this->Impl->Display->ReleaseGraphicsResources(win);
 }
 
 void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -17,8 +17,10 @@ inline bool isFinite(const Vec3& p)
 /// 1 for a point that is visible and has finite coordinates (and a finite
 /// scalar when scalars are per point); invalid points are counted.
 inline std::vector<unsigned char> usablePoints(const std::vector<Vec3>& points,
-  const std::vector<float>& scalars, bool cellScalars,
-  const std::vector<unsigned char>& visible, BuildReport& report)
+  const std::vector<float>& scalars,
+  bool cellScalars,
+  const std::vector<unsigned char>& visible,
+  BuildReport& report)
 {
   std::vector<unsigned char> ok(points.size(), 1);
   for (std::size_t p = 0; p < points.size(); ++p)
@@ -33,10 +35,15 @@ inline std::vector<unsigned char> usablePoints(const std::vector<Vec3>& points,
 
 /// A cell is inside its grid when it is visible, all its points are usable
 /// and (with cell scalars) its scalar is finite; rejected cells are counted.
-template <typename Id>
-bool usableCell(std::size_t c, const Id* ids, int n, const std::vector<unsigned char>& pointOk,
-  const std::vector<unsigned char>& cellVisible, const std::vector<float>& scalars,
-  bool cellScalars, BuildReport& report)
+template<typename Id>
+bool usableCell(std::size_t c,
+  const Id* ids,
+  int n,
+  const std::vector<unsigned char>& pointOk,
+  const std::vector<unsigned char>& cellVisible,
+  const std::vector<float>& scalars,
+  bool cellScalars,
+  BuildReport& report)
 {
   bool ok = cellVisible.empty() || cellVisible[c];
   for (int k = 0; k < n; ++k)
@@ -53,7 +60,7 @@ bool usableCell(std::size_t c, const Id* ids, int n, const std::vector<unsigned 
 
 /// Diagonal of the axis-aligned box of a cell's points: the cell size used by
 /// the Priority policy and the scale of the degeneracy test.
-template <typename Id>
+template<typename Id>
 double boxDiagonal(const Vec3* P, const Id* ids, int n)
 {
   Vec3 lo = P[ids[0]], hi = P[ids[0]];

@@ -17,9 +17,9 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
     hasCells ? static_cast<std::size_t>(ni - 1) * (nj - 1) * (nk - 1) : std::size_t(0);
 
   const bool sizesOk = in.points.size() == np && in.scalars.size() == (in.cellScalars ? nc : np) &&
-    (in.pointVisible.empty() || in.pointVisible.size() == np) &&
-    (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
-    nc < INT32_MAX;
+                       (in.pointVisible.empty() || in.pointVisible.size() == np) &&
+                       (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
+                       nc < INT32_MAX;
   if (!sizesOk)
   {
     report.error = "array sizes do not match the structured dimensions";

@@ -80,12 +80,13 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   const std::size_t np = in.points.size();
   const std::size_t nc = in.shapes.size();
   bool sizesOk = in.offsets.size() == nc + 1 && in.offsets.front() == 0 &&
-    in.scalars.size() == (in.cellScalars ? nc : np) &&
-    (in.pointVisible.empty() || in.pointVisible.size() == np) &&
-    (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX && nc < INT32_MAX;
+                 in.scalars.size() == (in.cellScalars ? nc : np) &&
+                 (in.pointVisible.empty() || in.pointVisible.size() == np) &&
+                 (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
+                 nc < INT32_MAX;
   for (std::size_t c = 0; sizesOk && c < nc; ++c)
     sizesOk = in.offsets[c] <= in.offsets[c + 1] &&
-      static_cast<std::size_t>(in.offsets[c + 1]) <= in.connectivity.size();
+              static_cast<std::size_t>(in.offsets[c + 1]) <= in.connectivity.size();
   if (!sizesOk)
   {
     report.error = "cell offsets, connectivity or array sizes are inconsistent";
@@ -110,8 +111,8 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
       ++report.unsupportedCells;
       continue;
     }
-    if (!usableCell(c, ids, static_cast<int>(n), pointOk, in.cellVisible, in.scalars,
-          in.cellScalars, report))
+    if (!usableCell(
+          c, ids, static_cast<int>(n), pointOk, in.cellVisible, in.scalars, in.cellScalars, report))
       continue;
     Vec3 ctr;
     for (int k = 0; k < n; ++k)

@@ -10,6 +10,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
@@ -158,4 +159,98 @@ TEST(vtkScanlineVolumeMapper, OpaqueSphereOccludesExactlyWhatLiesBehindIt)
       ++checked;
     }
   EXPECT_GT(checked, 2000);
+}
+
+namespace
+{
+struct WindowScene
+{
+  vtkNew<vtkScanlineVolumeMapper> mapper;
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  WindowScene(vtkDataObject* data, vtkVolumeProperty* prop, int w, int h)
+  {
+    mapper->SetInputDataObject(data);
+    volume->SetMapper(mapper);
+    volume->SetProperty(prop);
+    renderer->AddVolume(volume);
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(w, h);
+    window->AddRenderer(renderer);
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetPosition(2.0, 1.5, 3.0);
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetViewUp(0, 1, 0);
+    renderer->ResetCameraClippingRange();
+  }
+};
+} // namespace
+
+TEST(vtkScanlineVolumeMapper, ImageSampleDistanceTracesTheSameRaysAtLowerResolution)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + x * y - z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  WindowScene s(im, prop, 64, 48);
+  s.mapper->SetImageSampleDistance(2);
+  s.window->Render();
+  vtkNew<vtkImageData> lowRes;
+  ASSERT_TRUE(s.mapper->GetLastImage(lowRes));
+  EXPECT_EQ(lowRes->GetDimensions()[0], 32);
+  EXPECT_EQ(lowRes->GetDimensions()[1], 24);
+  // Pixel (i, j) at sample distance 2 is the ray through viewport point
+  // (2i + 1, 2j + 1): the same ray as pixel (i, j) of a 32x24 render.
+  vtkNew<vtkImageData> direct;
+  ASSERT_TRUE(s.mapper->RenderToImage(s.renderer, s.volume, 32, 24, direct));
+  auto* a = vtkFloatArray::SafeDownCast(lowRes->GetPointData()->GetScalars());
+  auto* b = vtkFloatArray::SafeDownCast(direct->GetPointData()->GetScalars());
+  double m = 0, sum = 0;
+  for (vtkIdType k = 0; k < 4 * 32 * 24; ++k)
+  {
+    m = std::max(m, double(std::abs(a->GetValue(k) - b->GetValue(k))));
+    sum += b->GetValue(k);
+  }
+  EXPECT_EQ(m, 0.0);
+  EXPECT_GT(sum, 10.0);
+}
+
+TEST(vtkScanlineVolumeMapper, DrawsThePremultipliedImageOverTheBackground)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + x * y - z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  WindowScene s(im, prop, 64, 48);
+  s.renderer->SetBackground(0.2, 0.4, 0.6);
+  s.window->Render();
+  vtkNew<vtkImageData> vol;
+  ASSERT_TRUE(s.mapper->GetLastImage(vol));
+  auto* rgba = vtkFloatArray::SafeDownCast(vol->GetPointData()->GetScalars());
+  vtkNew<vtkUnsignedCharArray> pixels;
+  s.window->GetPixelData(0, 0, 63, 47, 0, pixels);
+  ASSERT_EQ(pixels->GetNumberOfValues(), 64 * 48 * 3);
+  const double bg[3] = { 0.2, 0.4, 0.6 };
+  double worst = 0;
+  int opaqueish = 0;
+  for (int j = 2; j < 46; ++j)
+    for (int i = 2; i < 62; ++i)
+    {
+      const vtkIdType p = j * 64 + i;
+      const double A = rgba->GetComponent(p, 3);
+      opaqueish += A > 0.3;
+      for (int c = 0; c < 3; ++c)
+      {
+        // Premultiplied "over": C + (1 - A) * background.
+        const double expected = rgba->GetComponent(p, c) + (1 - A) * bg[c];
+        worst = std::max(worst, std::abs(pixels->GetValue(3 * p + c) / 255.0 - expected));
+      }
+    }
+  EXPECT_GT(opaqueish, 100);
+  // Texel centres land on pixel centres, so only the 8-bit framebuffer's
+  // rounding remains: half a level per stored value, the background included.
+  // Non-premultiplied blending would be off by C * (1 - A), up to ~0.2 here,
+  // and a half-texel inset (vtkRayCastImageDisplayHelper) by ~9 levels at
+  // the silhouette.
+  EXPECT_LT(worst, 1.5 / 255) << "worst " << worst * 255 << " levels";
 }

@@ -1,0 +1,73 @@
+#include "vtkScanlineImageDrawer.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+vtkStandardNewMacro(vtkScanlineImageDrawer);
+
+namespace
+{
+const char* const kFragmentShader = "//VTK::System::Dec\n"
+                                    "in vec2 texCoord;\n"
+                                    "uniform sampler2D image;\n"
+                                    "//VTK::Output::Dec\n"
+                                    "void main()\n"
+                                    "{\n"
+                                    "  gl_FragData[0] = texture(image, texCoord);\n"
+                                    "}\n";
+} // namespace
+
+vtkScanlineImageDrawer::vtkScanlineImageDrawer() = default;
+
+vtkScanlineImageDrawer::~vtkScanlineImageDrawer() = default;
+
+bool vtkScanlineImageDrawer::Draw(vtkRenderer* ren, int width, int height, const float* rgba)
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!win || width <= 0 || height <= 0)
+    return false;
+  vtkOpenGLState* state = win->GetState();
+  this->Texture->SetContext(win);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!this->Texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, const_cast<float*>(rgba)))
+    return false;
+  if (!this->Quad)
+    this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, kFragmentShader, nullptr));
+  else
+    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  if (!this->Quad->Program)
+    return false;
+
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  this->Texture->Activate();
+  this->Quad->Program->SetUniformi("image", this->Texture->GetTextureUnit());
+  this->Quad->Render();
+  this->Texture->Deactivate();
+  return true;
+}
+
+void vtkScanlineImageDrawer::ReleaseGraphicsResources(vtkWindow* win)
+{
+  this->Texture->ReleaseGraphicsResources(win);
+  if (this->Quad)
+    this->Quad->ReleaseGraphicsResources(win);
+  this->Quad.reset();
+}
