@@ -106,10 +106,8 @@ void vtkScanlineOverlapSource::MapGridPoint(int grid, const double q[3], double 
 }
 
 //------------------------------------------------------------------------------
-void vtkScanlineOverlapSource::BuildGrid(int grid,
-  const double lo[3],
-  const double hi[3],
-  vtkStructuredGrid* out) const
+void vtkScanlineOverlapSource::BuildGrid(
+  int grid, const double lo[3], const double hi[3], vtkStructuredGrid* out) const
 {
   const int n = this->Resolution;
   const vtkIdType numPoints = static_cast<vtkIdType>(n) * n * n;
@@ -136,9 +134,8 @@ void vtkScanlineOverlapSource::BuildGrid(int grid,
         double p[3];
         MapGridPoint(grid, q, p);
         // Store float points and sample the field at the stored position.
-        const float pf[3] = {
-          static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])
-        };
+        const float pf[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]),
+          static_cast<float>(p[2]) };
         points->SetPoint(id, pf);
         const double ps[3] = { pf[0], pf[1], pf[2] };
         field->SetValue(id, static_cast<float>(EvaluateField(ps)));
@@ -183,9 +180,8 @@ void vtkScanlineOverlapSource::BuildGrid(int grid,
 }
 
 //------------------------------------------------------------------------------
-int vtkScanlineOverlapSource::RequestData(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkScanlineOverlapSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   if (!output)

@@ -21,6 +21,7 @@
 #include "slv/StructuredGridBuilder.h"
 #include "slv/UnstructuredGridBuilder.h"
 
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkScanlineSceneBuilder);
@@ -28,9 +29,8 @@ vtkStandardNewMacro(vtkScanlineSceneBuilder);
 namespace
 {
 
-std::vector<unsigned char> visibility(vtkDataSetAttributes* attrs,
-  vtkIdType n,
-  unsigned char hiddenBit)
+std::vector<unsigned char> visibility(
+  vtkDataSetAttributes* attrs, vtkIdType n, unsigned char hiddenBit)
 {
   std::vector<unsigned char> vis;
   vtkDataArray* ghost = attrs->GetArray(vtkDataSetAttributes::GhostArrayName());
@@ -91,9 +91,8 @@ std::vector<slv::Vec3> pointsOf(vtkDataSet* ds)
 
 } // namespace
 
-std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input,
-  const Selection& sel,
-  vtkObject* owner)
+std::size_t vtkScanlineSceneBuilder::Build(
+  vtkDataObject* input, const Selection& sel, vtkObject* owner)
 {
   this->Grids.clear();
   this->Bounds[0] = this->Bounds[2] = this->Bounds[4] = VTK_DOUBLE_MAX;
@@ -117,9 +116,9 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input,
       auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
       if (!leaf)
       {
-        vtkWarningWithObjectMacro(owner,
-          << name.str() << ": not a dataset (" << it->GetCurrentDataObject()->GetClassName()
-          << "), skipped.");
+        vtkWarningWithObjectMacro(owner, << name.str() << ": not a dataset ("
+                                         << it->GetCurrentDataObject()->GetClassName()
+                                         << "), skipped.");
         continue;
       }
       this->AddBlock(leaf, name.str(), sel, owner);
@@ -133,16 +132,14 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input,
   return this->Grids.size();
 }
 
-bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
-  const std::string& name,
-  const Selection& sel,
-  vtkObject* owner)
+bool vtkScanlineSceneBuilder::AddBlock(
+  vtkDataSet* ds, const std::string& name, const Selection& sel, vtkObject* owner)
 {
   if (ds->GetNumberOfPoints() == 0 || ds->GetNumberOfCells() == 0)
   {
-    vtkWarningWithObjectMacro(owner,
-      << name << ": empty (" << ds->GetNumberOfPoints() << " points, " << ds->GetNumberOfCells()
-      << " cells), skipped.");
+    vtkWarningWithObjectMacro(owner, << name << ": empty (" << ds->GetNumberOfPoints()
+                                     << " points, " << ds->GetNumberOfCells()
+                                     << " cells), skipped.");
     return false;
   }
   const bool structured = vtkStructuredGrid::SafeDownCast(ds) || vtkImageData::SafeDownCast(ds) ||
@@ -150,19 +147,14 @@ bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
   auto* ug = vtkUnstructuredGrid::SafeDownCast(ds);
   if (!structured && !ug)
   {
-    vtkWarningWithObjectMacro(owner,
-      << name << ": " << ds->GetClassName()
-      << " holds no volume cells this mapper renders, skipped.");
+    vtkWarningWithObjectMacro(owner, << name << ": " << ds->GetClassName()
+                                     << " holds no volume cells this mapper renders, skipped.");
     return false;
   }
 
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(ds,
-    sel.scalarMode,
-    sel.arrayAccessMode,
-    sel.arrayId,
-    sel.arrayName.empty() ? nullptr : sel.arrayName.c_str(),
-    cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(ds, sel.scalarMode, sel.arrayAccessMode,
+    sel.arrayId, sel.arrayName.empty() ? nullptr : sel.arrayName.c_str(), cellFlag);
   if (!scalars)
   {
     const bool named = !sel.arrayName.empty();
@@ -172,13 +164,12 @@ bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
                                       : ds->GetCellData()->GetAbstractArray(sel.arrayName.c_str()))
                                 : nullptr;
     if (other)
-      vtkErrorWithObjectMacro(owner,
-        << name << ": array '" << sel.arrayName << "' is " << other->GetClassName()
-        << ", not numeric; block skipped.");
+      vtkErrorWithObjectMacro(owner, << name << ": array '" << sel.arrayName << "' is "
+                                     << other->GetClassName() << ", not numeric; block skipped.");
     else
-      vtkErrorWithObjectMacro(owner,
-        << name << ": no scalar array" << (named ? " named '" + sel.arrayName + "'" : std::string())
-        << "; block skipped.");
+      vtkErrorWithObjectMacro(owner, << name << ": no scalar array"
+                                     << (named ? " named '" + sel.arrayName + "'" : std::string())
+                                     << "; block skipped.");
     return false;
   }
   if (cellFlag == 2)
@@ -191,9 +182,9 @@ bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
   const vtkIdType nvals = cellScalars ? ds->GetNumberOfCells() : ds->GetNumberOfPoints();
   if (scalars->GetNumberOfTuples() != nvals)
   {
-    vtkErrorWithObjectMacro(owner,
-      << name << ": array '" << scalars->GetName() << "' has " << scalars->GetNumberOfTuples()
-      << " tuples, expected " << nvals << "; block skipped.");
+    vtkErrorWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "
+                                   << scalars->GetNumberOfTuples() << " tuples, expected " << nvals
+                                   << "; block skipped.");
     return false;
   }
   if (scalars->GetNumberOfComponents() > 1)
@@ -223,9 +214,9 @@ bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
       vtkRectilinearGrid::SafeDownCast(ds)->GetDimensions(dims);
     if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
     {
-      vtkWarningWithObjectMacro(owner,
-        << name << ": structured dimensions " << dims[0] << "x" << dims[1] << "x" << dims[2]
-        << " enclose no volume, skipped.");
+      vtkWarningWithObjectMacro(owner, << name << ": structured dimensions " << dims[0] << "x"
+                                       << dims[1] << "x" << dims[2]
+                                       << " enclose no volume, skipped.");
       return false;
     }
     in.dims = { dims[0], dims[1], dims[2] };
@@ -266,15 +257,13 @@ bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
     return false;
   }
   if (report.unsupportedCells)
-    vtkWarningWithObjectMacro(owner,
-      << name << ": " << report.unsupportedCells
-      << " cells of unsupported type (not tetra, hexahedron, wedge, "
-         "pyramid or voxel) skipped.");
+    vtkWarningWithObjectMacro(owner, << name << ": " << report.unsupportedCells
+                                     << " cells of unsupported type (not tetra, hexahedron, wedge, "
+                                        "pyramid or voxel) skipped.");
   if (report.invalidPoints)
-    vtkWarningWithObjectMacro(owner,
-      << name << ": " << report.invalidPoints
-      << " points with NaN/Inf coordinates or scalars; the cells "
-         "touching them are left out.");
+    vtkWarningWithObjectMacro(owner, << name << ": " << report.invalidPoints
+                                     << " points with NaN/Inf coordinates or scalars; the cells "
+                                        "touching them are left out.");
   if (report.invalidCellScalars)
     vtkWarningWithObjectMacro(owner,
       << name << ": " << report.invalidCellScalars << " cells with NaN/Inf scalars left out.");
@@ -282,21 +271,27 @@ bool vtkScanlineSceneBuilder::AddBlock(vtkDataSet* ds,
     vtkWarningWithObjectMacro(owner,
       << name << ": " << report.degenerateCells << " degenerate (zero-volume) cells skipped.");
   if (report.nonManifoldFaces)
-    vtkWarningWithObjectMacro(owner,
-      << name << ": " << report.nonManifoldFaces
-      << " faces shared by more than two cells; treated as boundary.");
+    vtkWarningWithObjectMacro(
+      owner, << name << ": " << report.nonManifoldFaces
+             << " faces shared by more than two cells; treated as boundary.");
   if (grid.faces->size() == 0)
   {
     vtkWarningWithObjectMacro(owner, << name << ": no renderable cells left, skipped.");
     return false;
   }
   grid.name = name;
-  double b[6];
-  ds->GetBounds(b);
-  for (int k = 0; k < 3; ++k)
+  // Bounds of the finite points only: vtkDataSet::GetBounds skips NaN but
+  // not Inf, and one Inf point would push the depth centre to infinity.
+  for (const slv::Vec3& p : grid.points)
   {
-    this->Bounds[2 * k] = std::min(this->Bounds[2 * k], b[2 * k]);
-    this->Bounds[2 * k + 1] = std::max(this->Bounds[2 * k + 1], b[2 * k + 1]);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      continue;
+    const double c[3] = { p.x, p.y, p.z };
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Bounds[2 * k] = std::min(this->Bounds[2 * k], c[k]);
+      this->Bounds[2 * k + 1] = std::max(this->Bounds[2 * k + 1], c[k]);
+    }
   }
   this->Grids.push_back(std::move(grid));
   return true;

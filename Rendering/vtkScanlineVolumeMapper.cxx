@@ -159,6 +159,12 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   d.GridPointers.clear();
   for (const slv::Grid& g : d.Scene->GetGrids())
     d.GridPointers.push_back(&g);
+  // Said once per build, not per frame. ParaView's client-side placeholder
+  // (a bare vtkDataObject) is silently empty.
+  if (d.GridPointers.empty() &&
+      (vtkDataSet::SafeDownCast(input) || vtkDataObjectTree::SafeDownCast(input)))
+    vtkWarningMacro("Nothing to render: the input " << input->GetClassName()
+                                                    << " has no block with renderable cells.");
   return !d.GridPointers.empty();
 }
 
@@ -178,13 +184,8 @@ double* vtkScanlineVolumeMapper::GetBounds()
   return this->Bounds;
 }
 
-bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren,
-  vtkVolume* vol,
-  double viewportW,
-  double viewportH,
-  int imageW,
-  int imageH,
-  const double* depthLimit)
+bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW,
+  double viewportH, int imageW, int imageH, const double* depthLimit)
 {
   Internals& d = *this->Impl;
   if (!this->UpdateScene())
@@ -242,8 +243,10 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
   if (vw <= 0 || vh <= 0)
     return;
-  const int iw = std::max(1, static_cast<int>(std::lround(vw / this->ImageSampleDistance)));
-  const int ih = std::max(1, static_cast<int>(std::lround(vh / this->ImageSampleDistance)));
+  // vtkSetClampMacro lets NaN through.
+  const double isd = std::isfinite(this->ImageSampleDistance) ? this->ImageSampleDistance : 1.0;
+  const int iw = std::max(1, static_cast<int>(std::lround(vw / isd)));
+  const int ih = std::max(1, static_cast<int>(std::lround(vh / isd)));
 
   // Opaque geometry already drawn: its depth ends the rays (converted to view
   // depth with the camera's clipping range, sampled at each ray's pixel).
@@ -281,11 +284,8 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("Cannot draw the volume image: the render window is not an OpenGL window.");
 }
 
-bool vtkScanlineVolumeMapper::RenderToImage(vtkRenderer* ren,
-  vtkVolume* vol,
-  int width,
-  int height,
-  vtkImageData* out)
+bool vtkScanlineVolumeMapper::RenderToImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
 {
   if (width <= 0 || height <= 0 || !ren || !vol || !out)
   {
@@ -293,7 +293,10 @@ bool vtkScanlineVolumeMapper::RenderToImage(vtkRenderer* ren,
     return false;
   }
   if (!this->RenderCore(ren, vol, width, height, width, height, nullptr))
+  {
+    vtkErrorMacro("RenderToImage: nothing was rendered (see the messages above).");
     return false;
+  }
   return this->GetLastImage(out);
 }
 

@@ -190,13 +190,8 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Impl;
 
-  bool RenderCore(vtkRenderer* ren,
-    vtkVolume* vol,
-    double viewportW,
-    double viewportH,
-    int imageW,
-    int imageH,
-    const double* depthLimit);
+  bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
+    int imageH, const double* depthLimit);
   bool UpdateScene();
 };
 

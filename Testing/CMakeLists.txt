@@ -32,16 +32,12 @@ scanline_add_gtest(TestvtkScanlineOverlapSource
 scanline_add_gtest(TestRenderingAccuracy
   SOURCES Cxx/TestAnalytic.cxx Cxx/TestOverlap.cxx Cxx/TestAgainstReference.cxx
   LIBS ${scanline_test_libs})
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/TestRealData.cxx")
-  scanline_add_gtest(TestRealData
-    SOURCES Cxx/TestRealData.cxx
-    LIBS ${scanline_test_libs})
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/TestBadInput.cxx")
-  scanline_add_gtest(TestBadInput
-    SOURCES Cxx/TestBadInput.cxx
-    LIBS ${scanline_test_libs})
-endif()
+scanline_add_gtest(TestRealData
+  SOURCES Cxx/TestRealData.cxx
+  LIBS ${scanline_test_libs})
+scanline_add_gtest(TestBadInput
+  SOURCES Cxx/TestBadInput.cxx
+  LIBS ${scanline_test_libs})
 scanline_add_gtest(TestReferenceIntegrator
   SOURCES Reference/TestReferenceIntegrator.cxx
   LIBS ${scanline_test_libs})

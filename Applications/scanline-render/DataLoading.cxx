@@ -257,21 +257,8 @@ vtkSmartPointer<vtkDataObject> ReadFile(const std::string& file)
 {
   CheckReadable(file, "input file");
   const std::string ext = Extension(file);
-  static const std::set<std::string> xml = { ".vtm",
-    ".vtmb",
-    ".vtu",
-    ".vts",
-    ".vti",
-    ".vtr",
-    ".vtp",
-    ".vthb",
-    ".vtpc",
-    ".vtpd",
-    ".pvtu",
-    ".pvts",
-    ".pvti",
-    ".pvtr",
-    ".pvtp" };
+  static const std::set<std::string> xml = { ".vtm", ".vtmb", ".vtu", ".vts", ".vti", ".vtr",
+    ".vtp", ".vthb", ".vtpc", ".vtpd", ".pvtu", ".pvts", ".pvti", ".pvtr", ".pvtp" };
   static const std::set<std::string> exodus = { ".ex2", ".exo", ".e", ".exii", ".g", ".gen" };
 
   if (xml.count(ext))
@@ -302,17 +289,9 @@ vtkSmartPointer<vtkDataObject> ReadFile(const std::string& file)
 
 bool IsBookkeepingArray(const char* name)
 {
-  static const std::set<std::string> skip = { "vtkGhostType",
-    "vtkValidPointMask",
-    "vtkOriginalPointIds",
-    "vtkOriginalCellIds",
-    "GlobalNodeId",
-    "PedigreeNodeId",
-    "GlobalElementId",
-    "PedigreeElementId",
-    "ObjectId",
-    "IBlank",
-    "BlockId" };
+  static const std::set<std::string> skip = { "vtkGhostType", "vtkValidPointMask",
+    "vtkOriginalPointIds", "vtkOriginalCellIds", "GlobalNodeId", "PedigreeNodeId",
+    "GlobalElementId", "PedigreeElementId", "ObjectId", "IBlank", "BlockId" };
   return name && skip.count(name);
 }
 
@@ -364,12 +343,8 @@ void FindDefaultArray(vtkDataObject* data, std::string& name, bool& cell)
 {
   const ArrayCandidates p = FindArrays(data, false);
   const ArrayCandidates c = FindArrays(data, true);
-  const std::pair<const std::string*, bool> order[] = { { &p.active, false },
-    { &p.scalar, false },
-    { &c.active, true },
-    { &c.scalar, true },
-    { &p.any, false },
-    { &c.any, true } };
+  const std::pair<const std::string*, bool> order[] = { { &p.active, false }, { &p.scalar, false },
+    { &c.active, true }, { &c.scalar, true }, { &p.any, false }, { &c.any, true } };
   for (const auto& candidate : order)
   {
     if (!candidate.first->empty())

@@ -40,7 +40,7 @@ std::string Condense(const std::string& raw)
   }
   // Indent continuation lines of multi-line messages.
   for (std::string::size_type pos = text.find('\n'); pos != std::string::npos;
-    pos = text.find('\n', pos + 1))
+       pos = text.find('\n', pos + 1))
   {
     text.insert(pos + 1, "    ");
   }

@@ -121,14 +121,12 @@ Vec3 ParseVec3(const std::string& option, const std::string& text)
   {
     throw UsageError(option + ": expected x,y,z, got '" + text + "'");
   }
-  return {
-    ParseDouble(option, parts[0]), ParseDouble(option, parts[1]), ParseDouble(option, parts[2])
-  };
+  return { ParseDouble(option, parts[0]), ParseDouble(option, parts[1]),
+    ParseDouble(option, parts[2]) };
 }
 
-std::string Choice(const std::string& option,
-  const std::string& text,
-  const std::vector<std::string>& choices)
+std::string Choice(
+  const std::string& option, const std::string& text, const std::vector<std::string>& choices)
 {
   for (const auto& c : choices)
   {
@@ -158,9 +156,8 @@ void ParseSize(const std::string& option, const std::string& text, int& w, int& 
 
 // "s:o,s:o,..." or "s:r:g:b,..." with the values after the scalar in [0,1].
 template<std::size_t N>
-std::vector<std::array<double, N>> ParsePointList(const std::string& option,
-  const std::string& text,
-  const char* form)
+std::vector<std::array<double, N>> ParsePointList(
+  const std::string& option, const std::string& text, const char* form)
 {
   std::vector<std::array<double, N>> points;
   for (const auto& item : Split(text, ','))

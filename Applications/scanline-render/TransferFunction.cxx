@@ -16,10 +16,8 @@ namespace scanline
 {
 namespace
 {
-std::vector<std::array<double, 4>> ReadQuads(const Json::Value& preset,
-  const char* key,
-  const std::string& where,
-  bool colors)
+std::vector<std::array<double, 4>> ReadQuads(
+  const Json::Value& preset, const char* key, const std::string& where, bool colors)
 {
   std::vector<std::array<double, 4>> out;
   const Json::Value& v = preset[key];
@@ -52,8 +50,7 @@ std::vector<std::array<double, 4>> ReadQuads(const Json::Value& preset,
     }
     out.push_back(q);
   }
-  std::stable_sort(out.begin(),
-    out.end(),
+  std::stable_sort(out.begin(), out.end(),
     [](const std::array<double, 4>& a, const std::array<double, 4>& b) { return a[0] < b[0]; });
   return out;
 }
@@ -230,10 +227,8 @@ Preset ReadPreset(const std::string& file, const std::string& name)
 }
 
 //------------------------------------------------------------------------------
-TransferFunctionInfo BuildTransferFunction(const Options& options,
-  std::array<double, 2> range,
-  vtkColorTransferFunction* color,
-  vtkPiecewiseFunction* opacity)
+TransferFunctionInfo BuildTransferFunction(const Options& options, std::array<double, 2> range,
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity)
 {
   TransferFunctionInfo info;
   info.range = range;

@@ -44,10 +44,8 @@ constexpr double DefaultMaxOpacity = 0.2;
 
 /// Fills the colour and opacity functions from the options over the scalar
 /// range `range` (lo < hi).
-TransferFunctionInfo BuildTransferFunction(const Options& options,
-  std::array<double, 2> range,
-  vtkColorTransferFunction* color,
-  vtkPiecewiseFunction* opacity);
+TransferFunctionInfo BuildTransferFunction(const Options& options, std::array<double, 2> range,
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity);
 }
 
 #endif

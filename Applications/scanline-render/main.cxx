@@ -220,10 +220,8 @@ std::array<double, 2> ChooseRange(const Options& options, const ScalarSelection&
   return range;
 }
 
-void SetupVolume(Scene& scene,
-  const Options& options,
-  const LoadedData& loaded,
-  const ScalarSelection& sel)
+void SetupVolume(
+  Scene& scene, const Options& options, const LoadedData& loaded, const ScalarSelection& sel)
 {
   vtkScanlineVolumeMapper* mapper = scene.mapper;
   mapper->SetInputDataObject(0, loaded.data);
@@ -307,8 +305,7 @@ void SetupCamera(Scene& scene, const Options& options)
     camera->GetDirectionOfProjection(dop);
     double up[3];
     camera->GetViewUp(up);
-    double cross[3] = { dop[1] * up[2] - dop[2] * up[1],
-      dop[2] * up[0] - dop[0] * up[2],
+    double cross[3] = { dop[1] * up[2] - dop[2] * up[1], dop[2] * up[0] - dop[0] * up[2],
       dop[0] * up[1] - dop[1] * up[0] };
     if (std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]) < 1e-9)
     {
@@ -373,11 +370,8 @@ void WriteFloatImage(vtkScanlineVolumeMapper* mapper, const std::string& file)
   }
 }
 
-void PrintStats(const Scene& scene,
-  const Options& options,
-  const LoadedData& loaded,
-  const ScalarSelection& sel,
-  double renderSeconds)
+void PrintStats(const Scene& scene, const Options& options, const LoadedData& loaded,
+  const ScalarSelection& sel, double renderSeconds)
 {
   vtkScanlineVolumeMapper* mapper = scene.mapper;
   vtkCamera* camera = scene.renderer->GetActiveCamera();

@@ -27,9 +27,8 @@ double cross2(const ScreenVertex& o, const ScreenVertex& a, const ScreenVertex& 
 }
 } // namespace
 
-void ActiveTriangleList::add(const FrameData& frame,
-  const std::uint32_t* first,
-  const std::uint32_t* last)
+void ActiveTriangleList::add(
+  const FrameData& frame, const std::uint32_t* first, const std::uint32_t* last)
 {
   for (const std::uint32_t* it = first; it != last; ++it)
   {
@@ -83,16 +82,13 @@ void ActiveTriangleList::add(const FrameData& frame,
 
 void ActiveTriangleList::retire(int line)
 {
-  List.erase(
-    std::remove_if(
-      List.begin(), List.end(), [line](const ActiveTriangle& t) { return t.lastLine < line; }),
+  List.erase(std::remove_if(List.begin(), List.end(),
+               [line](const ActiveTriangle& t) { return t.lastLine < line; }),
     List.end());
 }
 
-void ActiveTriangleList::spans(const FrameData& frame,
-  int line,
-  int width,
-  std::vector<Span>& out) const
+void ActiveTriangleList::spans(
+  const FrameData& frame, int line, int width, std::vector<Span>& out) const
 {
   const double y = line + 0.5;
   for (const ActiveTriangle& t : List)

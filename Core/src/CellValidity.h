@@ -17,9 +17,7 @@ inline bool isFinite(const Vec3& p)
 /// 1 for a point that is visible and has finite coordinates (and a finite
 /// scalar when scalars are per point); invalid points are counted.
 inline std::vector<unsigned char> usablePoints(const std::vector<Vec3>& points,
-  const std::vector<float>& scalars,
-  bool cellScalars,
-  const std::vector<unsigned char>& visible,
+  const std::vector<float>& scalars, bool cellScalars, const std::vector<unsigned char>& visible,
   BuildReport& report)
 {
   std::vector<unsigned char> ok(points.size(), 1);
@@ -36,14 +34,9 @@ inline std::vector<unsigned char> usablePoints(const std::vector<Vec3>& points,
 /// A cell is inside its grid when it is visible, all its points are usable
 /// and (with cell scalars) its scalar is finite; rejected cells are counted.
 template<typename Id>
-bool usableCell(std::size_t c,
-  const Id* ids,
-  int n,
-  const std::vector<unsigned char>& pointOk,
-  const std::vector<unsigned char>& cellVisible,
-  const std::vector<float>& scalars,
-  bool cellScalars,
-  BuildReport& report)
+bool usableCell(std::size_t c, const Id* ids, int n, const std::vector<unsigned char>& pointOk,
+  const std::vector<unsigned char>& cellVisible, const std::vector<float>& scalars,
+  bool cellScalars, BuildReport& report)
 {
   bool ok = cellVisible.empty() || cellVisible[c];
   for (int k = 0; k < n; ++k)

@@ -7,10 +7,8 @@
 namespace slv
 {
 
-Compositor::Compositor(const std::vector<const Grid*>& grids,
-  const ScreenTransform& xf,
-  const TransferTable& tf,
-  const RenderSettings& settings)
+Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& settings)
   : Grids(grids)
   , Xf(xf)
   , Tf(tf)
@@ -39,10 +37,8 @@ double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, doub
   return s0 + (s1 - s0) * 0.5 * (ta + tb);
 }
 
-Compositor::Sample Compositor::segmentSample(const Fragment* f,
-  std::size_t,
-  double ua,
-  double ub) const
+Compositor::Sample Compositor::segmentSample(
+  const Fragment* f, std::size_t, double ua, double ub) const
 {
   switch (Settings.overlap)
   {
@@ -92,12 +88,8 @@ Compositor::Sample Compositor::segmentSample(const Fragment* f,
   }
 }
 
-unsigned Compositor::shade(const Fragment* f,
-  std::size_t n,
-  double px,
-  double py,
-  double zLimit,
-  float rgba[4])
+unsigned Compositor::shade(
+  const Fragment* f, std::size_t n, double px, double py, double zLimit, float rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
   if (n == 0)

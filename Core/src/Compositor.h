@@ -30,20 +30,14 @@ struct Fragment
 class Compositor
 {
 public:
-  Compositor(const std::vector<const Grid*>& grids,
-    const ScreenTransform& xf,
-    const TransferTable& tf,
-    const RenderSettings& settings);
+  Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings);
 
   /// Composite `n` fragments for the ray through (px, py); rays stop at
   /// screen depth zLimit (opaque geometry; +inf when none). Writes
   /// premultiplied RGBA and returns the inside/outside contradictions met.
-  unsigned shade(const Fragment* frags,
-    std::size_t n,
-    double px,
-    double py,
-    double zLimit,
-    float rgba[4]);
+  unsigned shade(
+    const Fragment* frags, std::size_t n, double px, double py, double zLimit, float rgba[4]);
 
 private:
   struct GridState

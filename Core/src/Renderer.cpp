@@ -33,18 +33,15 @@ struct ScanState
   std::uint64_t fragmentCount = 0;
   std::uint64_t stateErrors = 0;
 
-  ScanState(const std::vector<const Grid*>& grids,
-    const ScreenTransform& xf,
-    const TransferTable& tf,
-    const RenderSettings& settings)
+  ScanState(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings)
     : compositor(grids, xf, tf, settings)
   {
   }
 };
 
-void transformVertices(const std::vector<const Grid*>& grids,
-  const ScreenTransform& xf,
-  FrameData& frame)
+void transformVertices(
+  const std::vector<const Grid*>& grids, const ScreenTransform& xf, FrameData& frame)
 {
   frame.grids = grids;
   frame.vertexOffset.assign(grids.size() + 1, 0);
@@ -75,12 +72,8 @@ void transformVertices(const std::vector<const Grid*>& grids,
 
 /// One scan-line: X-buckets, then pixel by pixel the depth-sorted list and
 /// the compositor (Figures 3.4-3.6).
-void scanLine(const FrameData& frame,
-  const ScreenTransform& xf,
-  int line,
-  const double* depthLimit,
-  ScanState& st,
-  Image& out)
+void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const double* depthLimit,
+  ScanState& st, Image& out)
 {
   const int width = xf.width();
   st.spans.clear();
@@ -125,12 +118,8 @@ void scanLine(const FrameData& frame,
 }
 } // namespace
 
-void Renderer::render(const std::vector<const Grid*>& grids,
-  const ScreenTransform& xf,
-  const TransferTable& tf,
-  const RenderSettings& settings,
-  const double* depthLimit,
-  Image& out,
+void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
   RenderStats& stats) const
 {
   stats = RenderStats{};

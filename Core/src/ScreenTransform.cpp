@@ -14,12 +14,8 @@ Vec3 normalized(const Vec3& v)
 }
 } // namespace
 
-ScreenTransform::ScreenTransform(const Camera& cam,
-  double viewportWidth,
-  double viewportHeight,
-  int imageWidth,
-  int imageHeight,
-  const Vec3& sceneCenter)
+ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight,
+  int imageWidth, int imageHeight, const Vec3& sceneCenter)
   : Eye(cam.position)
   , Center(sceneCenter)
   , Parallel(cam.parallel)
@@ -75,7 +71,7 @@ bool ScreenTransform::project(const Vec3& p, ScreenVertex& out) const
   if (Parallel)
   {
     out = { Cx + Ex * xe, Cy + Ey * ye, w };
-    return true;
+    return dot(d, Dir) >= 0; // behind the camera plane: not seen
   }
   const double ze = dot(d, Dir);
   out = { Cx + Ex * xe / ze, Cy + Ey * ye / ze, K * w / ze };

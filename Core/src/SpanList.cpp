@@ -46,9 +46,7 @@ inline bool before(const SpanList::Entry& a, const SpanList::Entry& b, const std
 }
 } // namespace
 
-void SpanList::advance(int i,
-  const std::vector<Span>& spans,
-  const std::uint32_t* startFirst,
+void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
   const std::uint32_t* startLast)
 {
   const double px = i + 0.5;

@@ -37,9 +37,7 @@ public:
   void clear() { List.clear(); }
   /// Move to pixel `i`: drop spans that ended, re-evaluate depths at the
   /// pixel centre, restore the order, then insert the spans starting here.
-  void advance(int i,
-    const std::vector<Span>& spans,
-    const std::uint32_t* startFirst,
+  void advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
     const std::uint32_t* startLast);
   const std::vector<Entry>& entries() const { return List; }
   bool empty() const { return List.empty(); }

@@ -80,9 +80,8 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
   return g;
 }
 
-StructuredFaceSet::StructuredFaceSet(std::array<int, 3> dims,
-  std::vector<unsigned char> cellValid,
-  std::vector<signed char> handed)
+StructuredFaceSet::StructuredFaceSet(
+  std::array<int, 3> dims, std::vector<unsigned char> cellValid, std::vector<signed char> handed)
   : Dims(dims)
   , CellValid(std::move(cellValid))
   , Handed(std::move(handed))

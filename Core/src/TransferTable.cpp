@@ -5,12 +5,8 @@
 namespace slv
 {
 
-TransferTable TransferTable::fromSamples(double lo,
-  double hi,
-  const float* rgb,
-  const float* alpha,
-  int n,
-  double unitDistance)
+TransferTable TransferTable::fromSamples(
+  double lo, double hi, const float* rgb, const float* alpha, int n, double unitDistance)
 {
   TransferTable t;
   t.lo = lo;
@@ -23,9 +19,8 @@ TransferTable TransferTable::fromSamples(double lo,
     // below one 8-bit level over any segment longer than u / 16.
     double a = std::isfinite(alpha[k]) ? alpha[k] : 0.0;
     a = std::min(std::max(a, 0.0), 1.0 - 1e-7);
-    t.entries[k] = {
-      rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2], static_cast<float>(-std::log1p(-a) / u)
-    };
+    t.entries[k] = { rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2],
+      static_cast<float>(-std::log1p(-a) / u) };
   }
   return t;
 }

@@ -21,30 +21,17 @@ struct ShapeFaces
 
 const ShapeFaces& facesOf(CellShape s)
 {
-  static const ShapeFaces tetra{
-    4, 4, { { 0, 1, 3, -1 }, { 1, 2, 3, -1 }, { 2, 0, 3, -1 }, { 0, 2, 1, -1 } }
-  };
-  static const ShapeFaces hexa{ 8,
-    6,
-    { { 0, 4, 7, 3 },
-      { 1, 2, 6, 5 },
-      { 0, 1, 5, 4 },
-      { 3, 7, 6, 2 },
-      { 0, 3, 2, 1 },
+  static const ShapeFaces tetra{ 4, 4,
+    { { 0, 1, 3, -1 }, { 1, 2, 3, -1 }, { 2, 0, 3, -1 }, { 0, 2, 1, -1 } } };
+  static const ShapeFaces hexa{ 8, 6,
+    { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 }, { 0, 3, 2, 1 },
       { 4, 5, 6, 7 } } };
-  static const ShapeFaces wedge{
-    6, 5, { { 0, 1, 2, -1 }, { 3, 5, 4, -1 }, { 0, 3, 4, 1 }, { 1, 4, 5, 2 }, { 2, 5, 3, 0 } }
-  };
-  static const ShapeFaces pyramid{
-    5, 5, { { 0, 3, 2, 1 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } }
-  };
-  static const ShapeFaces voxel{ 8,
-    6,
-    { { 0, 4, 6, 2 },
-      { 1, 3, 7, 5 },
-      { 0, 1, 5, 4 },
-      { 2, 6, 7, 3 },
-      { 0, 2, 3, 1 },
+  static const ShapeFaces wedge{ 6, 5,
+    { { 0, 1, 2, -1 }, { 3, 5, 4, -1 }, { 0, 3, 4, 1 }, { 1, 4, 5, 2 }, { 2, 5, 3, 0 } } };
+  static const ShapeFaces pyramid{ 5, 5,
+    { { 0, 3, 2, 1 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } } };
+  static const ShapeFaces voxel{ 8, 6,
+    { { 0, 4, 6, 2 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 2, 3, 1 },
       { 4, 5, 7, 6 } } };
   static const ShapeFaces none{ 0, 0, {} };
   switch (s)

@@ -4,6 +4,7 @@
 
 #include "FrameData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -27,14 +28,16 @@ struct YBuckets
 };
 
 /// First and last scan-line / pixel whose centre (index + 0.5) lies in the
-/// half-open range [lo, hi): the top-left fill rule along one axis.
+/// half-open range [lo, hi): the top-left fill rule along one axis. The
+/// argument is clamped first: a vertex just in front of the eye projects
+/// to ~1e10 pixels, beyond int, and the callers clamp to the image anyway.
 inline int firstCenterAtOrAbove(double lo)
 {
-  return static_cast<int>(std::ceil(lo - 0.5));
+  return static_cast<int>(std::ceil(std::clamp(lo, -1e9, 1e9) - 0.5));
 }
 inline int lastCenterBelow(double hi)
 {
-  return static_cast<int>(std::ceil(hi - 0.5)) - 1;
+  return static_cast<int>(std::ceil(std::clamp(hi, -1e9, 1e9) - 0.5)) - 1;
 }
 
 } // namespace slv

@@ -12,9 +12,7 @@ namespace slvtest
 
 /// A box [lo, hi] as an n x n x n-point structured grid with scalars f(p).
 inline slv::Grid boxGrid(
-  slv::Vec3 lo,
-  slv::Vec3 hi,
-  int n,
+  slv::Vec3 lo, slv::Vec3 hi, int n,
   const std::function<double(const slv::Vec3&)>& f = [](const slv::Vec3&) { return 1.0; })
 {
   slv::StructuredInput in;
@@ -24,9 +22,8 @@ inline slv::Grid boxGrid(
       for (int i = 0; i < n; ++i)
       {
         const double t[3] = { double(i) / (n - 1), double(j) / (n - 1), double(k) / (n - 1) };
-        slv::Vec3 p{
-          lo.x + t[0] * (hi.x - lo.x), lo.y + t[1] * (hi.y - lo.y), lo.z + t[2] * (hi.z - lo.z)
-        };
+        slv::Vec3 p{ lo.x + t[0] * (hi.x - lo.x), lo.y + t[1] * (hi.y - lo.y),
+          lo.z + t[2] * (hi.z - lo.z) };
         in.points.push_back(p);
         in.scalars.push_back(static_cast<float>(f(p)));
       }
@@ -55,14 +52,9 @@ inline slv::Camera orthoCamera()
   return c;
 }
 
-inline slv::Image renderGrids(const std::vector<const slv::Grid*>& grids,
-  const slv::Camera& cam,
-  int w,
-  int h,
-  const slv::TransferTable& tf,
-  slv::RenderSettings settings = {},
-  slv::RenderStats* statsOut = nullptr,
-  const double* depth = nullptr)
+inline slv::Image renderGrids(const std::vector<const slv::Grid*>& grids, const slv::Camera& cam,
+  int w, int h, const slv::TransferTable& tf, slv::RenderSettings settings = {},
+  slv::RenderStats* statsOut = nullptr, const double* depth = nullptr)
 {
   slv::ScreenTransform xf(cam, w, h, w, h, { 0, 0, 0 });
   slv::Image img;

@@ -29,9 +29,7 @@ namespace slvt
 
 /// Box [lo, hi] as an image with n points per axis and point scalars f.
 inline vtkSmartPointer<vtkImageData> box(
-  const double lo[3],
-  const double hi[3],
-  int n,
+  const double lo[3], const double hi[3], int n,
   const std::function<double(double, double, double)>& f = [](double, double, double)
   { return 1.0; },
   const char* name = "s")
@@ -54,9 +52,8 @@ inline vtkSmartPointer<vtkImageData> box(
 }
 
 /// Property with constant colour and opacity alpha per unit distance over [lo, hi].
-inline vtkSmartPointer<vtkVolumeProperty> constantProperty(double alpha,
-  double lo = 0,
-  double hi = 2)
+inline vtkSmartPointer<vtkVolumeProperty> constantProperty(
+  double alpha, double lo = 0, double hi = 2)
 {
   auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkColorTransferFunction> c;
@@ -72,10 +69,8 @@ inline vtkSmartPointer<vtkVolumeProperty> constantProperty(double alpha,
 }
 
 /// A ramp property: colour and opacity vary over [lo, hi].
-inline vtkSmartPointer<vtkVolumeProperty> rampProperty(double lo,
-  double hi,
-  double maxAlpha,
-  double unit)
+inline vtkSmartPointer<vtkVolumeProperty> rampProperty(
+  double lo, double hi, double maxAlpha, double unit)
 {
   auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkColorTransferFunction> c;
@@ -91,11 +86,8 @@ inline vtkSmartPointer<vtkVolumeProperty> rampProperty(double lo,
   return prop;
 }
 
-inline void orthoCamera(vtkCamera* cam,
-  const double dir[3],
-  const double up[3],
-  double scale,
-  const double focal[3])
+inline void orthoCamera(
+  vtkCamera* cam, const double dir[3], const double up[3], double scale, const double focal[3])
 {
   cam->SetParallelProjection(1);
   cam->SetParallelScale(scale);

@@ -39,9 +39,8 @@ vtkSmartPointer<vtkStructuredGrid> warpedGrid(int n, int seed)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
       {
-        double p[3] = {
-          -0.6 + 1.2 * i / (n - 1), -0.6 + 1.2 * j / (n - 1), -0.6 + 1.2 * k / (n - 1)
-        };
+        double p[3] = { -0.6 + 1.2 * i / (n - 1), -0.6 + 1.2 * j / (n - 1),
+          -0.6 + 1.2 * k / (n - 1) };
         const double w = 0.15 * std::sin(2 * p[1]) * std::cos(1.5 * p[2]);
         p[0] += w;
         if (i > 0 && i < n - 1 && j > 0 && j < n - 1 && k > 0 && k < n - 1)
@@ -58,11 +57,7 @@ vtkSmartPointer<vtkStructuredGrid> warpedGrid(int n, int seed)
   return sg;
 }
 
-void compare(vtkDataObject* data,
-  vtkVolumeProperty* prop,
-  vtkCamera* cam,
-  int policy,
-  double tol,
+void compare(vtkDataObject* data, vtkVolumeProperty* prop, vtkCamera* cam, int policy, double tol,
   const char* what)
 {
   Render r;
@@ -120,8 +115,7 @@ TEST(AgainstReference, IntersectingDemoGridsUnderEveryPolicy)
   auto prop = rampProperty(0, 1.5, 0.8, 0.5);
   vtkNew<vtkCamera> cam;
   perspective(cam, 2.2, 1.6, 3.0);
-  for (int policy : { vtkScanlineVolumeMapper::AVERAGE,
-         vtkScanlineVolumeMapper::PRIORITY,
+  for (int policy : { vtkScanlineVolumeMapper::AVERAGE, vtkScanlineVolumeMapper::PRIORITY,
          vtkScanlineVolumeMapper::SUM })
     compare(src->GetOutput(), prop, cam, policy, kTol, "overlap demo");
 }

@@ -189,8 +189,8 @@ const double* Pixel(const std::vector<double>& image, int w, int i, int j)
 }
 
 // Every pixel of a constant box: alpha = 1 - exp(-sigma L), colour = rgb * alpha.
-void ExpectConstantBox(const std::vector<double>& image, vtkCamera* cam, int w, int h,
-  const V3& lo, const V3& hi, double sigma, const V3& rgb, int* hitPixels = nullptr)
+void ExpectConstantBox(const std::vector<double>& image, vtkCamera* cam, int w, int h, const V3& lo,
+  const V3& hi, double sigma, const V3& rgb, int* hitPixels = nullptr)
 {
   int hits = 0;
   for (int j = 0; j < h; ++j)
@@ -260,9 +260,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Lattice(int n, Kind kind, double value)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
       {
-        auto c = [&](int a, int b, int d) -> vtkIdType {
-          return (i + a) + m * ((j + b) + m * (k + d));
-        };
+        auto c = [&](int a, int b, int d) -> vtkIdType
+        { return (i + a) + m * ((j + b) + m * (k + d)); };
         if (kind == Kind::Hexahedron)
         {
           const vtkIdType hex[8] = { c(0, 0, 0), c(1, 0, 0), c(1, 1, 0), c(0, 1, 0), c(0, 0, 1),
@@ -341,7 +340,8 @@ vtkSmartPointer<vtkStructuredGrid> WarpedGrid(int n, double value)
 
 vtkSmartPointer<vtkRectilinearGrid> Rectilinear(const std::vector<double>& coords, double value)
 {
-  auto axis = [&]() {
+  auto axis = [&]()
+  {
     auto a = vtkSmartPointer<vtkDoubleArray>::New();
     for (double x : coords)
       a->InsertNextValue(x);
@@ -477,8 +477,8 @@ TEST(ReferenceIntegrator, MeshInvariance)
   const int w = 24, h = 24;
   slvref::Options opt;
   opt.arrayName = "s";
-  const auto single = slvref::Render(Box({ 0, 0, 0 }, { 1, 1, 1 }, 2, 2, 2, Constant(0.5)), prop,
-    cam, w, h, opt);
+  const auto single =
+    slvref::Render(Box({ 0, 0, 0 }, { 1, 1, 1 }, 2, 2, 2, Constant(0.5)), prop, cam, w, h, opt);
   ExpectConstantBox(single, cam, w, h, { 0, 0, 0 }, { 1, 1, 1 }, Sigma(0.5), kRgb);
 
   std::vector<vtkSmartPointer<vtkDataSet>> meshes = {
@@ -510,8 +510,8 @@ struct LinearScene
 
   vtkSmartPointer<vtkImageData> PointData() const
   {
-    return Box({ 0, 0, 0 }, { 1.0 / n, 1, 1 }, n + 1, 2, 2,
-      [](double x, double, double) { return x; });
+    return Box(
+      { 0, 0, 0 }, { 1.0 / n, 1, 1 }, n + 1, 2, 2, [](double x, double, double) { return x; });
   }
 
   // The model on this mesh: one homogeneous segment per cell at its mean value.
@@ -682,7 +682,8 @@ TEST(ReferenceIntegrator, OverlapRules)
   auto piece = [](double s, double L) {
     return std::array<double, 5>{ Sigma(0.8 * s), L, s, 0, 1 - s };
   };
-  auto pixel = [&](vtkDataObject* input, slvref::Overlap mode, slvref::PriorityRule rule) {
+  auto pixel = [&](vtkDataObject* input, slvref::Overlap mode, slvref::PriorityRule rule)
+  {
     slvref::Options opt;
     opt.overlap = mode;
     opt.priority = rule;
@@ -697,8 +698,8 @@ TEST(ReferenceIntegrator, OverlapRules)
   const auto average = Composite({ piece(0.2, 0.5), piece(0.5, 0.5), piece(0.8, 0.5) });
   const double sigmaSum = Sigma(0.16) + Sigma(0.64);
   const double sumR = Sigma(0.64) * 0.8 / sigmaSum + Sigma(0.16) * 0.2 / sigmaSum;
-  const auto sum = Composite({ piece(0.2, 0.5), { sigmaSum, 0.5, sumR, 0, 1 - sumR },
-    piece(0.8, 0.5) });
+  const auto sum =
+    Composite({ piece(0.2, 0.5), { sigmaSum, 0.5, sumR, 0, 1 - sumR }, piece(0.8, 0.5) });
 
   using slvref::Overlap;
   using slvref::PriorityRule;
@@ -756,8 +757,8 @@ TEST(ReferenceIntegrator, ViewDepthLimit)
   auto prop = ConstantProperty(0.7, kRgb);
   const int w = 16, h = 16;
   std::vector<double> depth(w * h, 4.6);
-  depth[0] = 3.0;                                      // in front of the volume
-  depth[1] = std::numeric_limits<double>::infinity();  // no geometry
+  depth[0] = 3.0;                                     // in front of the volume
+  depth[1] = std::numeric_limits<double>::infinity(); // no geometry
   slvref::Options opt;
   opt.viewDepthLimit = &depth;
 
@@ -875,7 +876,8 @@ TEST(ReferenceIntegrator, BlankedAndInvalidCells)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 3; ++i)
         points->InsertNextPoint(i, j, k);
-  auto makeGrid = [&] {
+  auto makeGrid = [&]
+  {
     auto sg = vtkSmartPointer<vtkStructuredGrid>::New();
     sg->SetDimensions(3, 2, 2);
     sg->SetPoints(points);

@@ -84,10 +84,10 @@ const std::vector<Face>& LocalFaces(int cellType)
     { 2, 3, 7, 6 }, { 0, 1, 3, 2 }, { 4, 6, 7, 5 } };
   static const std::vector<Face> hexahedron = { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 },
     { 3, 7, 6, 2 }, { 0, 3, 2, 1 }, { 4, 5, 6, 7 } };
-  static const std::vector<Face> wedge = { { 0, 1, 2 }, { 3, 5, 4 }, { 0, 3, 4, 1 },
-    { 1, 4, 5, 2 }, { 2, 5, 3, 0 } };
-  static const std::vector<Face> pyramid = { { 0, 3, 2, 1 }, { 0, 1, 4 }, { 1, 2, 4 },
-    { 2, 3, 4 }, { 3, 0, 4 } };
+  static const std::vector<Face> wedge = { { 0, 1, 2 }, { 3, 5, 4 }, { 0, 3, 4, 1 }, { 1, 4, 5, 2 },
+    { 2, 5, 3, 0 } };
+  static const std::vector<Face> pyramid = { { 0, 3, 2, 1 }, { 0, 1, 4 }, { 1, 2, 4 }, { 2, 3, 4 },
+    { 3, 0, 4 } };
   static const std::vector<Face> none;
   switch (cellType)
   {
@@ -110,7 +110,7 @@ using Tri = std::array<vtkIdType, 3>;
 
 // Calls f for each triangle of a face given as block point ids in cyclic
 // order. A quad starts at its smallest id, so both cells sharing it agree.
-template <class F>
+template<class F>
 void ForEachTriangle(const vtkIdType* ids, int n, F&& f)
 {
   if (n == 3)
@@ -131,7 +131,7 @@ struct Cell
   size_t first; // into Block::cellPointIds
   int count;
   Vec3 lo, hi;
-  double size; // diagonal of the bounding box, for FinestCell priority
+  double size;  // diagonal of the bounding box, for FinestCell priority
   double value; // cell scalar (cell data only)
 };
 
@@ -309,17 +309,19 @@ void BuildTriangles(Block& block, std::vector<FaceRecord>& faces)
   faces.erase(std::unique(faces.begin(), faces.end(), same), faces.end());
   for (const FaceRecord& f : faces)
   {
-    ForEachTriangle(f.ids.data(), f.count, [&](const Tri& t) {
-      const Vec3& p0 = block.points[t[0]];
-      Triangle tri{ p0, Sub(block.points[t[1]], p0), Sub(block.points[t[2]], p0), 0, 0, 0 };
-      if (!block.cellData)
+    ForEachTriangle(f.ids.data(), f.count,
+      [&](const Tri& t)
       {
-        tri.s0 = block.pointValues[t[0]];
-        tri.s1 = block.pointValues[t[1]];
-        tri.s2 = block.pointValues[t[2]];
-      }
-      block.triangles.push_back(tri);
-    });
+        const Vec3& p0 = block.points[t[0]];
+        Triangle tri{ p0, Sub(block.points[t[1]], p0), Sub(block.points[t[2]], p0), 0, 0, 0 };
+        if (!block.cellData)
+        {
+          tri.s0 = block.pointValues[t[0]];
+          tri.s1 = block.pointValues[t[1]];
+          tri.s2 = block.pointValues[t[2]];
+        }
+        block.triangles.push_back(tri);
+      });
   }
 }
 
@@ -381,7 +383,8 @@ bool BuildBlock(vtkDataSet* ds, const Options& opt, Block& block)
 std::vector<Block> LoadBlocks(vtkDataObject* input, const Options& opt)
 {
   std::vector<Block> blocks;
-  auto add = [&](vtkDataObject* object) {
+  auto add = [&](vtkDataObject* object)
+  {
     auto* ds = vtkDataSet::SafeDownCast(object);
     if (!ds || ds->GetNumberOfCells() == 0 || ds->GetNumberOfPoints() == 0)
       return;
@@ -441,10 +444,12 @@ bool CellContains(const Block& block, const Cell& cell, const Vec3& p)
     std::array<vtkIdType, 4> face;
     for (size_t k = 0; k < local.size(); ++k)
       face[k] = ids[local[k]];
-    ForEachTriangle(face.data(), static_cast<int>(local.size()), [&](const Tri& t) {
-      inside = inside ||
-        InTetrahedron(p, centroid, block.points[t[0]], block.points[t[1]], block.points[t[2]]);
-    });
+    ForEachTriangle(face.data(), static_cast<int>(local.size()),
+      [&](const Tri& t)
+      {
+        inside = inside || InTetrahedron(p, centroid, block.points[t[0]], block.points[t[1]],
+                             block.points[t[2]]);
+      });
     if (inside)
       return true;
   }
@@ -567,8 +572,7 @@ std::vector<Hit> BlockHits(const Block& block, const Ray& ray)
   for (const Triangle& tri : block.triangles)
     if (Intersect(ray, tri, hit))
       hits.push_back(hit);
-  std::stable_sort(
-    hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
+  std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
   auto same = [](const Hit& a, const Hit& b) { return SameT(a.t, b.t); };
   hits.erase(std::unique(hits.begin(), hits.end(), same), hits.end());
   return hits;
@@ -662,7 +666,8 @@ void Combine(const std::vector<Cover>& covers, const Transfer& tf, const Options
   }
   else
   {
-    auto before = [&](const Cover& a, const Cover& b) {
+    auto before = [&](const Cover& a, const Cover& b)
+    {
       // Sizes equal to rounding are a tie, so equal meshes fall back to block order.
       const double larger = std::max(a.cellSize, b.cellSize);
       const bool tie = std::abs(a.cellSize - b.cellSize) <= 1e-12 * larger;
@@ -687,8 +692,8 @@ std::vector<double> SegmentBounds(const std::vector<std::vector<Hit>>& hits)
   return ts;
 }
 
-void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMax,
-  const Transfer& tf, const Options& opt, double* rgba)
+void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMax, const Transfer& tf,
+  const Options& opt, double* rgba)
 {
   std::vector<std::vector<Hit>> hits;
   for (const Block& block : blocks)
@@ -732,8 +737,8 @@ void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMax,
 }
 } // namespace
 
-std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCamera* cam,
-  int width, int height, const Options& opt)
+std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCamera* cam, int width,
+  int height, const Options& opt)
 {
   if (width <= 0 || height <= 0)
     return {};
@@ -749,18 +754,20 @@ std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCam
   const bool useLimits = limits && limits->size() == size_t(width) * height;
 
   // Rows are independent; the result does not depend on the thread count.
-  vtkSMPTools::For(0, height, [&](vtkIdType rowBegin, vtkIdType rowEnd) {
-    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
-      for (int i = 0; i < width; ++i)
-      {
-        const size_t pixel = size_t(j) * width + i;
-        const Ray ray = rays.Through(i, static_cast<int>(j));
-        double tMax = HUGE_VAL;
-        if (useLimits && std::isfinite((*limits)[pixel]))
-          tMax = (*limits)[pixel] / ray.depthPerT;
-        IntegrateRay(blocks, ray, tMax, tf, opt, &image[4 * pixel]);
-      }
-  });
+  vtkSMPTools::For(0, height,
+    [&](vtkIdType rowBegin, vtkIdType rowEnd)
+    {
+      for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+        for (int i = 0; i < width; ++i)
+        {
+          const size_t pixel = size_t(j) * width + i;
+          const Ray ray = rays.Through(i, static_cast<int>(j));
+          double tMax = HUGE_VAL;
+          if (useLimits && std::isfinite((*limits)[pixel]))
+            tMax = (*limits)[pixel] / ray.depthPerT;
+          IntegrateRay(blocks, ray, tMax, tf, opt, &image[4 * pixel]);
+        }
+    });
   return image;
 }
 } // namespace slvref

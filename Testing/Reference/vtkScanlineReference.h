@@ -63,8 +63,8 @@ struct Options
 
 // Returns width*height*4 premultiplied RGBA doubles, row 0 at the bottom; pixel
 // (i,j) is the ray through viewport point (i+0.5, j+0.5) in pixel units.
-std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCamera* cam,
-  int width, int height, const Options& opt);
+std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCamera* cam, int width,
+  int height, const Options& opt);
 }
 
 #endif

@@ -24,8 +24,9 @@ struct RenderStats
   std::uint64_t activeTriangles = 0;      ///< triangles that entered a Y-bucket
   std::uint64_t fragments = 0;            ///< pixel-face crossings
   std::uint64_t nearClippedTriangles = 0; ///< skipped: a vertex at or behind the near limit
-  std::uint64_t stateErrors = 0; ///< inside/outside contradictions: missed crossings, or a grid overlapping itself
-  bool tooManyTriangles = false;          ///< over 2^32 - 1 triangle IDs: nothing rendered
+  std::uint64_t stateErrors =
+    0; ///< inside/outside contradictions: missed crossings, or a grid overlapping itself
+  bool tooManyTriangles = false; ///< over 2^32 - 1 triangle IDs: nothing rendered
   double transformSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
 };
 
@@ -43,12 +44,8 @@ class Renderer
 public:
   /// depthLimit: optional, width*height view depths z_e (opaque geometry):
   /// rays end there exactly, partial segments truncated. nullptr = none.
-  void render(const std::vector<const Grid*>& grids,
-    const ScreenTransform& xf,
-    const TransferTable& tf,
-    const RenderSettings& settings,
-    const double* depthLimit,
-    Image& out,
+  void render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
     RenderStats& stats) const;
 };
 

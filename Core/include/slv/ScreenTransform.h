@@ -36,14 +36,11 @@ public:
   /// viewport: the full-resolution viewport in pixels; image: the pixels
   /// actually rendered (smaller with ImageSampleDistance > 1); sceneCenter:
   /// the point mapped to depth 0.
-  ScreenTransform(const Camera& cam,
-    double viewportWidth,
-    double viewportHeight,
-    int imageWidth,
-    int imageHeight,
-    const Vec3& sceneCenter);
+  ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight, int imageWidth,
+    int imageHeight, const Vec3& sceneCenter);
 
-  /// Returns false when p is at or behind the near limit (perspective only).
+  /// Returns false when p is at or behind the near limit (perspective) or
+  /// behind the camera plane (parallel).
   bool project(const Vec3& p, ScreenVertex& out) const;
   /// Distance of p from the eye along the view direction (z_e).
   double viewDepth(const Vec3& p) const;

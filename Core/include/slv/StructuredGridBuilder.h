@@ -31,8 +31,7 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report);
 class StructuredFaceSet final : public FaceSet
 {
 public:
-  StructuredFaceSet(std::array<int, 3> dims,
-    std::vector<unsigned char> cellValid,
+  StructuredFaceSet(std::array<int, 3> dims, std::vector<unsigned char> cellValid,
     std::vector<signed char> cellHandedness);
   std::size_t size() const override { return Count; }
   bool face(std::size_t id, Face& f) const override;

@@ -21,12 +21,8 @@ struct TransferTable
   std::vector<Entry> entries; ///< samples at lo + k (hi - lo) / (n - 1)
 
   /// Build from n samples of colour (rgb interleaved) and opacity per unit distance.
-  static TransferTable fromSamples(double lo,
-    double hi,
-    const float* rgb,
-    const float* alpha,
-    int n,
-    double unitDistance);
+  static TransferTable fromSamples(
+    double lo, double hi, const float* rgb, const float* alpha, int n, double unitDistance);
 
   /// Linear interpolation between samples, clamped at the ends (as VTK's
   /// transfer functions clamp).
@@ -42,9 +38,7 @@ struct TransferTable
     const float f = static_cast<float>(t - i);
     const Entry& a = entries[i];
     const Entry& b = entries[i + 1];
-    return { a.r + f * (b.r - a.r),
-      a.g + f * (b.g - a.g),
-      a.b + f * (b.b - a.b),
+    return { a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b),
       a.sigma + f * (b.sigma - a.sigma) };
   }
 };

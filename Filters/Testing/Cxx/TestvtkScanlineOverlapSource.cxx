@@ -152,12 +152,8 @@ TEST(vtkScanlineOverlapSource, UnionBoundsIsTheBox)
   for (int mode : { 0, 1 })
   {
     auto mb = Make(mode, 17);
-    double u[6] = { VTK_DOUBLE_MAX,
-      -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX,
-      -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX,
-      -VTK_DOUBLE_MAX };
+    double u[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
     for (unsigned int b = 0; b < mb->GetNumberOfBlocks(); ++b)
     {
       double bb[6];
@@ -219,9 +215,8 @@ TEST(vtkScanlineOverlapSource, GridsCoverTheBoxAndOverlapInVolume)
     {
       for (int i = 0; i < m; ++i)
       {
-        double x[3] = {
-          -0.98 + 1.96 * i / (m - 1), -0.98 + 1.96 * j / (m - 1), -0.98 + 1.96 * k / (m - 1)
-        };
+        double x[3] = { -0.98 + 1.96 * i / (m - 1), -0.98 + 1.96 * j / (m - 1),
+          -0.98 + 1.96 * k / (m - 1) };
         int covering = 0;
         for (int b = 0; b < 3; ++b)
         {
@@ -283,9 +278,8 @@ TEST(vtkScanlineOverlapSource, BoxFacesArePlanarAndInteriorIsCurved)
       for (int i = 0; i < n; ++i)
       {
         const auto p = At(g1, i, j, k);
-        const double q[3] = {
-          -0.35 + 1.35 * i / (n - 1.0), -1 + 2.0 * j / (n - 1.0), -1 + 2.0 * k / (n - 1.0)
-        };
+        const double q[3] = { -0.35 + 1.35 * i / (n - 1.0), -1 + 2.0 * j / (n - 1.0),
+          -1 + 2.0 * k / (n - 1.0) };
         maxDev = std::max(maxDev, std::sqrt(vtkMath::Distance2BetweenPoints(p.data(), q)));
       }
     }
