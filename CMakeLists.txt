@@ -56,6 +56,13 @@ vtk_module_build(
   SOVERSION 1
   TEST_DIRECTORY_NAME NONE)
 
+# Python: `from scanlinevolume import vtkScanlineVolumeMapper` in pvpython, and
+# in Debian's /usr/bin/python3 with PYTHONPATH=<prefix>/lib/python3/dist-packages.
+option(SCANLINE_WRAP_PYTHON "Wrap the VTK modules for Python (package scanlinevolume)" ON)
+if(SCANLINE_WRAP_PYTHON)
+  include(cmake/ScanlineVolumePython.cmake)
+endif()
+
 add_subdirectory(Applications/scanline-render)
 
 if(SCANLINE_WITH_PARAVIEW)

@@ -210,6 +210,13 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   const slv::Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
   const slv::ScreenTransform xf(
     coreCamera(ren->GetActiveCamera()), viewportW, viewportH, imageW, imageH, centre);
+  if (!xf.valid())
+  {
+    vtkErrorMacro("The camera defines no projection (position on the focal point, view-up along "
+                  "the view direction, or a non-positive view angle or parallel scale); nothing "
+                  "rendered.");
+    return false;
+  }
   slv::RenderSettings rs;
   rs.overlap = static_cast<slv::OverlapPolicy>(this->OverlapPolicy);
   rs.priorityRule = static_cast<slv::PriorityRule>(this->PriorityRule);

@@ -47,3 +47,16 @@ add_test(NAME scanline-render.DefaultScene
   COMMAND $<TARGET_FILE:scanline-render> --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/default.png)
 set_tests_properties(scanline-render.DefaultScene PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]")
+
+# Python: the plain-VTK example must render what the C++ tool renders.
+if(SCANLINE_WRAP_PYTHON)
+  add_test(NAME Examples.VtkPythonMatchesCli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Python/vtk_python_example_test.sh
+      ${PROJECT_SOURCE_DIR} $<TARGET_FILE:scanline-render>
+      ${CMAKE_BINARY_DIR}/${SCANLINE_PYTHON_DESTINATION}
+      ${CMAKE_CURRENT_BINARY_DIR}/vtk_python_example ${Python3_EXECUTABLE})
+  add_test(NAME Python.ImportPackage
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/${SCANLINE_PYTHON_DESTINATION}
+      ${Python3_EXECUTABLE} -c "from scanlinevolume import vtkScanlineVolumeMapper, vtkScanlineOverlapSource; m = vtkScanlineVolumeMapper(); m.SetImageSampleDistance(-5); assert m.GetImageSampleDistance() == 1.0; print('ok', m.GetClassName())")
+  set_tests_properties(Python.ImportPackage PROPERTIES PASS_REGULAR_EXPRESSION "ok vtkScanlineVolumeMapper")
+endif()

@@ -126,7 +126,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   out.width = xf.width();
   out.height = xf.height();
   out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);
-  if (grids.empty() || out.width <= 0 || out.height <= 0 || tf.entries.empty())
+  if (grids.empty() || !xf.valid() || tf.entries.empty())
     return;
 
   const auto t0 = Clock::now();

@@ -54,6 +54,10 @@ ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double
     // triangles with a vertex closer than this are skipped and counted.
     Near = 1e-9 * scale;
   }
+  const auto finitePositive = [](double v) { return std::isfinite(v) && v > 0; };
+  Valid = dot(Dir, Dir) > 0.5 && dot(Right, Right) > 0.5 && finitePositive(Ex) &&
+          finitePositive(Ey) && imageWidth > 0 && imageHeight > 0 &&
+          (Parallel || (cam.viewAngle > 0 && cam.viewAngle < 180));
 }
 
 double ScreenTransform::viewDepth(const Vec3& p) const

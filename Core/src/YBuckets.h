@@ -31,13 +31,17 @@ struct YBuckets
 /// half-open range [lo, hi): the top-left fill rule along one axis. The
 /// argument is clamped first: a vertex just in front of the eye projects
 /// to ~1e10 pixels, beyond int, and the callers clamp to the image anyway.
+inline double clampForIndex(double x)
+{
+  return x > -1e9 ? std::min(x, 1e9) : -1e9; // NaN -> -1e9: an empty range
+}
 inline int firstCenterAtOrAbove(double lo)
 {
-  return static_cast<int>(std::ceil(std::clamp(lo, -1e9, 1e9) - 0.5));
+  return static_cast<int>(std::ceil(clampForIndex(lo) - 0.5));
 }
 inline int lastCenterBelow(double hi)
 {
-  return static_cast<int>(std::ceil(std::clamp(hi, -1e9, 1e9) - 0.5)) - 1;
+  return static_cast<int>(std::ceil(clampForIndex(hi) - 0.5)) - 1;
 }
 
 } // namespace slv

@@ -901,9 +901,9 @@ TEST(BadInput, ZeroLengthViewDirection)
     cam->SetPosition(1, 1, 1);
     cam->SetFocalPoint(1, 1, 1);
     const auto img = c.run(g, nullptr, 15, 15);
-    EXPECT_EQ(img.size(), 4u * 15 * 15) << "parallel " << parallel;
-    EXPECT_TRUE(allFinite(img)) << "NaN/Inf in the image, zero view direction, parallel "
-                                << parallel;
+    // No projection is defined: refused with an error, no image at all.
+    EXPECT_TRUE(img.empty()) << "parallel " << parallel;
+    EXPECT_TRUE(c.mentions("camera")) << c.messages->text;
   }
 }
 
@@ -922,12 +922,10 @@ TEST(BadInput, ViewUpAlongTheViewDirection)
       cam->SetFocalPoint(0, 0, 0);
       cam->SetViewUp(0, 0, 1);
       const auto img = c.run(g, nullptr, size, size);
-      EXPECT_EQ(img.size(), 4u * size * size);
-      EXPECT_TRUE(allFinite(img))
-        << "NaN/Inf in the image, view-up along the view direction, parallel " << parallel << ", "
-        << size << "x" << size;
-      for (std::size_t k = 3; k < img.size(); k += 4)
-        EXPECT_LE(img[k], 1.0001f);
+      // vtkCamera keeps a view-up along the view direction; the image plane
+      // is then undefined: refused with an error, no image at all.
+      EXPECT_TRUE(img.empty()) << "parallel " << parallel << ", " << size;
+      EXPECT_TRUE(c.mentions("camera")) << c.messages->text;
     }
 }
 
@@ -972,6 +970,8 @@ TEST(BadInput, ZeroParallelScale)
   c.r.renderer->GetActiveCamera()->SetParallelScale(0);
   const auto img = c.run(g, nullptr, 15, 15);
   EXPECT_TRUE(allFinite(img)) << "parallel scale 0";
+  EXPECT_GE(c.messages->errors, 1) << "an unusable camera must be reported";
+  EXPECT_TRUE(c.mentions("camera")) << c.messages->text;
 }
 
 TEST(BadInput, TransferFunctions)

@@ -55,6 +55,10 @@ public:
   /// Smallest view depth a projected vertex may have (a near limit).
   double nearLimit() const { return Near; }
   bool isParallel() const { return Parallel; }
+  /// False for a camera that defines no projection: position on the focal
+  /// point, view-up along the view direction, a parallel scale or view angle
+  /// that is not positive and finite, or an empty viewport.
+  bool valid() const { return Valid; }
   int width() const { return W; }
   int height() const { return H; }
 
@@ -68,6 +72,7 @@ private:
   double OmegaA = 1, OmegaB = 0;
   double Near = 0;
   int W, H;
+  bool Valid = false;
 };
 
 } // namespace slv
