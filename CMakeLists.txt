@@ -83,3 +83,13 @@ endif()
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
+
+# find_package(ScanlineVolume) for VTK applications built against an install.
+include(CMakePackageConfigHelpers)
+configure_file(cmake/ScanlineVolumeConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/ScanlineVolumeConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/ScanlineVolumeConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/ScanlineVolumeConfig.cmake"
+  "${CMAKE_BINARY_DIR}/ScanlineVolumeConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ScanlineVolume")

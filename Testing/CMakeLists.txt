@@ -60,3 +60,14 @@ if(SCANLINE_WRAP_PYTHON)
       ${Python3_EXECUTABLE} -c "from scanlinevolume import vtkScanlineVolumeMapper, vtkScanlineOverlapSource; m = vtkScanlineVolumeMapper(); m.SetImageSampleDistance(-5); assert m.GetImageSampleDistance() == 1.0; print('ok', m.GetClassName())")
   set_tests_properties(Python.ImportPackage PROPERTIES PASS_REGULAR_EXPRESSION "ok vtkScanlineVolumeMapper")
 endif()
+
+# The installed package serves a plain VTK application (not under sanitizers:
+# the consumer would need their runtime too).
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME Install.PlainVtkApplication
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Install/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DGENERATOR=${CMAKE_GENERATOR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake)
+  set_tests_properties(Install.PlainVtkApplication PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(ScanlineVolumeConsumer CXX)
+find_package(ScanlineVolume REQUIRED)
+add_executable(app app.cxx)
+target_link_libraries(app PRIVATE ScanlineVolume::Rendering ScanlineVolume::Filters VTK::RenderingCore)
