@@ -46,7 +46,27 @@ scanline_add_gtest(TestReferenceIntegrator
 add_test(NAME scanline-render.DefaultScene
   COMMAND $<TARGET_FILE:scanline-render> --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/default.png)
 set_tests_properties(scanline-render.DefaultScene PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]")
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+add_test(NAME scanline-render.BluntFinPlot3D
+  COMMAND $<TARGET_FILE:scanline-render>
+    --xyz ${SCANLINE_DATA_DIR}/bluntfin/bluntfinxyz.bin --q ${SCANLINE_DATA_DIR}/bluntfin/bluntfinq.bin
+    --plot3d-binary 1 --multigrid 0 --byte-count 0 --iblanking 0 --byte-order big --function 100
+    --azimuth 30 --elevation 20 --size 80x60 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin.png)
+set_tests_properties(scanline-render.BluntFinPlot3D PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"triangles\":231632,.*\"fragments\":[1-9].*\"stateErrors\":0"
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+add_test(NAME scanline-render.LegacyVtkTetrahedra
+  COMMAND $<TARGET_FILE:scanline-render> ${SCANLINE_DATA_DIR}/post_tets/post.vtk --array Pressure
+    --size 64x64 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/post.png)
+set_tests_properties(scanline-render.LegacyVtkTetrahedra PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+# Bad usage: a clear message and exit status 2, never a crash.
+foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median")
+  string(MAKE_C_IDENTIFIER "${bad}" bad_name)
+  add_test(NAME scanline-render.Rejects${bad_name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExitCode2.cmake)
+endforeach()
 
 # Python: the plain-VTK example must render what the C++ tool renders.
 if(SCANLINE_WRAP_PYTHON)

@@ -112,3 +112,32 @@ TEST(Overlap, ThreeCurvilinearGridsMatchOneGridOfTheSameField)
     EXPECT_EQ(r1.mapper->GetLastStateErrors(), 0u);
   }
 }
+
+TEST(Overlap, FortyOverlappingGridsHaveNoGridLimit)
+{
+  // The thesis tracked inside/outside in a 32-bit word; 40 overlapping boxes
+  // of one constant field must still render as their union.
+  auto mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  std::vector<vtkSmartPointer<vtkImageData>> parts;
+  for (int k = 0; k < 40; ++k)
+  {
+    const double lo[3] = { -0.8 + 0.02 * k, -0.5, -0.5 }, hi[3] = { -0.3 + 0.02 * k, 0.5, 0.5 };
+    parts.push_back(box(lo, hi, 2 + k % 3));
+    mb->SetBlock(k, parts.back());
+  }
+  const double ulo[3] = { -0.8, -0.5, -0.5 }, uhi[3] = { 0.48, 0.5, 0.5 };
+  auto uni = box(ulo, uhi, 2);
+  auto prop = constantProperty(0.7);
+  for (int policy : { vtkScanlineVolumeMapper::AVERAGE, vtkScanlineVolumeMapper::PRIORITY })
+  {
+    Render r1, r2;
+    tiltedOrtho(r1.renderer->GetActiveCamera());
+    tiltedOrtho(r2.renderer->GetActiveCamera());
+    r2.mapper->SetOverlapPolicy(policy);
+    const auto& i1 = r1.run(uni, prop, 40, 40);
+    const auto& i2 = r2.run(mb, prop, 40, 40);
+    EXPECT_EQ(r2.mapper->GetNumberOfGrids(), 40);
+    EXPECT_LT(maxDiff(i1, i2), 1e-5) << "policy " << policy;
+    EXPECT_EQ(r2.mapper->GetLastStateErrors(), 0u);
+  }
+}

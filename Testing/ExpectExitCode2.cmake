@@ -1,0 +1,10 @@
+# ctest -P script: CLI with ARGS must exit with status 2 and say why on stderr.
+execute_process(COMMAND "${CLI}" ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL "2")
+  message(FATAL_ERROR "expected exit status 2, got '${rc}'\nstdout: ${out}\nstderr: ${err}")
+endif()
+string(STRIP "${err}" err)
+if(err STREQUAL "")
+  message(FATAL_ERROR "exit status 2 but no message on stderr")
+endif()
+message(STATUS "rejected as expected: ${err}")
