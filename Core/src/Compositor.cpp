@@ -37,8 +37,16 @@ double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, doub
   return s0 + (s1 - s0) * 0.5 * (ta + tb);
 }
 
-Compositor::Sample Compositor::segmentSample(
-  const Fragment* f, std::size_t, double ua, double ub) const
+bool Compositor::outranks(std::uint32_t g, std::uint32_t h) const
+{
+  if (Settings.priorityRule == PriorityRule::BlockOrder)
+    return g < h;
+  const float sg = Grids[g]->cellSize[State[g].cell];
+  const float sh = Grids[h]->cellSize[State[h].cell];
+  return sg < sh || (sg == sh && g < h);
+}
+
+TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, double ub) const
 {
   switch (Settings.overlap)
   {
@@ -47,26 +55,15 @@ Compositor::Sample Compositor::segmentSample(
       double sum = 0;
       for (std::uint32_t g : Covering)
         sum += gridValue(g, f, ua, ub);
-      const TransferTable::Entry e = Tf.lookup(sum / Covering.size());
-      return { e.r, e.g, e.b, e.sigma };
+      return Tf.lookup(sum / Covering.size());
     }
     case OverlapPolicy::Priority:
     {
       std::uint32_t best = Covering[0];
       for (std::uint32_t g : Covering)
-      {
-        if (Settings.priorityRule == PriorityRule::BlockOrder)
-        {
-          best = std::min(best, g);
-          continue;
-        }
-        const float sg = Grids[g]->cellSize[State[g].cell];
-        const float sb = Grids[best]->cellSize[State[best].cell];
-        if (sg < sb || (sg == sb && g < best))
+        if (outranks(g, best))
           best = g;
-      }
-      const TransferTable::Entry e = Tf.lookup(gridValue(best, f, ua, ub));
-      return { e.r, e.g, e.b, e.sigma };
+      return Tf.lookup(gridValue(best, f, ua, ub));
     }
     case OverlapPolicy::Sum:
     default:
@@ -167,7 +164,7 @@ unsigned Compositor::shade(
     const double L = ub - ua;
     if (!(L > 0))
       continue;
-    const Sample smp = segmentSample(f, k, ua, ub);
+    const TransferTable::Entry smp = segmentSample(f, ua, ub);
     // Exponential homogeneous integration: alpha = 1 - exp(-sigma L), and the
     // emitted colour E/sigma (1 - exp(-sigma L)) premultiplied (3.1.6).
     const double a = -std::expm1(-double(smp.sigma) * L);

@@ -49,12 +49,10 @@ private:
     int depth = 0;          ///< how many times the ray is inside this grid (1 unless it folds)
     std::int32_t cell = -1; ///< the cell the ray is in (cell scalars, Priority)
   };
-  struct Sample
-  {
-    float r, g, b, sigma;
-  };
-
-  Sample segmentSample(const Fragment* f, std::size_t k, double ua, double ub) const;
+  /// Colour and extinction of the covered depth interval [ua, ub] (3.1.6).
+  TransferTable::Entry segmentSample(const Fragment* f, double ua, double ub) const;
+  /// Under OverlapPolicy::Priority, does grid g win over grid h here?
+  bool outranks(std::uint32_t g, std::uint32_t h) const;
   double gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const;
 
   const std::vector<const Grid*>& Grids;

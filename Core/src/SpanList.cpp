@@ -46,6 +46,16 @@ inline bool before(const SpanList::Entry& a, const SpanList::Entry& b, const std
 }
 } // namespace
 
+/// Moves List[k] down to its place among the sorted List[0..k).
+inline void sinkIntoPlace(
+  std::vector<SpanList::Entry>& list, std::size_t k, const std::vector<Span>& spans)
+{
+  const SpanList::Entry e = list[k];
+  for (; k > 0 && before(e, list[k - 1], spans); --k)
+    list[k] = list[k - 1];
+  list[k] = e;
+}
+
 void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
   const std::uint32_t* startLast)
 {
@@ -61,30 +71,15 @@ void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_
     ++n;
   }
   List.resize(n);
-  // Insertion sort: nearly sorted input, so this is linear in practice.
+  // Insertion sort: the order only changes where faces cross, so the list is
+  // nearly sorted and this is linear in practice.
   for (std::size_t k = 1; k < n; ++k)
-  {
-    const Entry e = List[k];
-    std::size_t m = k;
-    while (m > 0 && before(e, List[m - 1], spans))
-    {
-      List[m] = List[m - 1];
-      --m;
-    }
-    List[m] = e;
-  }
+    sinkIntoPlace(List, k, spans);
   for (const std::uint32_t* it = startFirst; it != startLast; ++it)
   {
     const Span& s = spans[*it];
-    const Entry e{ s.z0 + s.dz * (px - s.x0), *it };
-    List.push_back(e);
-    std::size_t m = List.size() - 1;
-    while (m > 0 && before(e, List[m - 1], spans))
-    {
-      List[m] = List[m - 1];
-      --m;
-    }
-    List[m] = e;
+    List.push_back({ s.z0 + s.dz * (px - s.x0), *it });
+    sinkIntoPlace(List, List.size() - 1, spans);
   }
 }
 
