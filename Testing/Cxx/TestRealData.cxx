@@ -714,3 +714,18 @@ TEST(RealData, PostTetsTwoCellsAcrossTheSeam)
   EXPECT_LT(maxDiff(img, ref), kTwoValuedTol)
     << "pixel (24, 11) alpha: engine " << img[k + 3] << ", reference " << ref[k + 3];
 }
+
+TEST(RealData, SmallUnstructuredGrids)
+{
+  // tetraMesh: 160 tetrahedra; CylinderLinear: 1522 tetrahedra (pipe flow).
+  for (const char* name : { "tetraMesh.vtk", "CylinderLinear.vtk" })
+  {
+    vtkNew<vtkUnstructuredGridReader> reader;
+    reader->SetFileName((std::string(SCANLINE_DATA_DIR) + "/small_ugrids/" + name).c_str());
+    reader->Update();
+    vtkUnstructuredGrid* ug = reader->GetOutput();
+    ASSERT_GT(ug->GetNumberOfCells(), 0) << name;
+    const char* array = ug->GetPointData()->GetArray("vel_norm") ? "vel_norm" : "scalars";
+    compareWithReference(ug, array, false, 0.3, 30, 20, true, name);
+  }
+}
