@@ -75,6 +75,22 @@ if(SCANLINE_WRAP_PYTHON)
       ${PROJECT_SOURCE_DIR} $<TARGET_FILE:scanline-render>
       ${CMAKE_BINARY_DIR}/${SCANLINE_PYTHON_DESTINATION}
       ${CMAKE_CURRENT_BINARY_DIR}/vtk_python_example ${Python3_EXECUTABLE})
+  if(SCANLINE_WITH_PARAVIEW)
+    find_program(SCANLINE_PVPYTHON_EXECUTABLE NAMES pvpython REQUIRED)
+    add_test(NAME Examples.PvpythonBluntFinMatchesCli
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/${SCANLINE_PYTHON_DESTINATION}
+        ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/Python/test_pvpython_example_matches_cli.py
+        --source-dir ${PROJECT_SOURCE_DIR} --pvpython ${SCANLINE_PVPYTHON_EXECUTABLE}
+        --plugin $<TARGET_FILE:ScanlineVolume> --cli $<TARGET_FILE:scanline-render>
+        --data ${SCANLINE_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/pvpython_example)
+    set_tests_properties(Examples.PvpythonBluntFinMatchesCli PROPERTIES TIMEOUT 300)
+    add_test(NAME Examples.PvpythonOverlapVersusStockVolume
+      COMMAND bash -c "\"$0\" \"$1\" --plugin \"$2\" -o \"$3\" && \"$4\" \"$5\" \"$3\""
+        ${SCANLINE_PVPYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/pvpython_overlap_vs_volume.py
+        $<TARGET_FILE:ScanlineVolume> ${CMAKE_CURRENT_BINARY_DIR}/overlap_vs_volume.png
+        ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/Python/check_side_by_side.py)
+    set_tests_properties(Examples.PvpythonOverlapVersusStockVolume PROPERTIES TIMEOUT 300)
+  endif()
   add_test(NAME Python.ImportPackage
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/${SCANLINE_PYTHON_DESTINATION}
       ${Python3_EXECUTABLE} -c "from scanlinevolume import vtkScanlineVolumeMapper, vtkScanlineOverlapSource; m = vtkScanlineVolumeMapper(); m.SetImageSampleDistance(-5); assert m.GetImageSampleDistance() == 1.0; print('ok', m.GetClassName())")

@@ -6,5 +6,5 @@ bash scripts/setup-debian.sh
 cmake --preset release
 cmake --build --preset release
 # Debian's VTK is GLX only: an X server is needed even for offscreen windows.
-xvfb-run -a build/release/bin/scanline-render --stats -o scanline.png "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/release/bin/scanline-render --stats -o scanline.png "$@"
 echo "wrote $(pwd)/scanline.png"

@@ -7,7 +7,9 @@ bash scripts/setup-debian.sh
 
 run_ctest() { # preset
   # Rendering tests open (offscreen) windows: Debian's VTK needs an X server.
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset "$1"
+  # -noreset: Xvfb otherwise resets when its last client leaves, and a
+  # client connecting during the reset fails ("bad X server connection").
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --preset "$1"
 }
 
 echo "== ParaView build (release)"

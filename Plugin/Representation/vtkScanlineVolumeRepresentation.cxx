@@ -1,0 +1,610 @@
+#include "vtkScanlineVolumeRepresentation.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkBoundingBox.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVRenderView.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkScanlineVolumeMapper.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+vtkStandardNewMacro(vtkScanlineVolumeRepresentation);
+
+namespace
+{
+/// Calls f(dataset) for the input itself or for each dataset leaf of a tree.
+template<typename F>
+void forEachDataSet(vtkDataObject* obj, F&& f)
+{
+  if (auto* ds = vtkDataSet::SafeDownCast(obj))
+  {
+    f(ds);
+  }
+  else if (auto* cd = vtkCompositeDataSet::SafeDownCast(obj))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    it->SkipEmptyNodesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        f(leaf);
+      }
+    }
+  }
+}
+
+const char* associationName(int association)
+{
+  switch (association)
+  {
+    case vtkDataObject::FIELD_ASSOCIATION_POINTS:
+      return "point";
+    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
+      return "cell";
+    case vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS:
+      return "point or cell";
+    default:
+      return "field";
+  }
+}
+
+/// What the delivered data holds for the selected colour array.
+struct ArrayScan
+{
+  int leaves = 0;                                // dataset leaves with points
+  int withPointArray = 0;                        // leaves whose point data has it (numeric)
+  int withCellArray = 0;                         // leaves whose cell data has it (numeric)
+  int maxComponents = 0;                         // of the arrays found
+  std::set<std::string> pointArrays, cellArrays; // numeric arrays there are
+};
+
+ArrayScan scanArrays(vtkDataObject* data, const std::string& name)
+{
+  ArrayScan s;
+  forEachDataSet(data,
+    [&](vtkDataSet* ds)
+    {
+      if (ds->GetNumberOfPoints() == 0)
+      {
+        return;
+      }
+      ++s.leaves;
+      auto scanAttributes = [&](vtkDataSetAttributes* attr, std::set<std::string>& names)
+      {
+        vtkDataArray* found = nullptr;
+        for (int i = 0; i < attr->GetNumberOfArrays(); ++i)
+        {
+          vtkDataArray* a = attr->GetArray(i); // numeric arrays only
+          if (a && a->GetName())
+          {
+            names.insert(a->GetName());
+            if (name == a->GetName())
+            {
+              found = a;
+            }
+          }
+        }
+        if (found)
+        {
+          s.maxComponents = std::max(s.maxComponents, found->GetNumberOfComponents());
+        }
+        return found != nullptr;
+      };
+      s.withPointArray += scanAttributes(ds->GetPointData(), s.pointArrays) ? 1 : 0;
+      s.withCellArray += scanAttributes(ds->GetCellData(), s.cellArrays) ? 1 : 0;
+    });
+  return s;
+}
+
+std::string joinNames(const std::set<std::string>& names)
+{
+  if (names.empty())
+  {
+    return "none";
+  }
+  std::ostringstream os;
+  bool first = true;
+  for (const auto& n : names)
+  {
+    os << (first ? "'" : ", '") << n << "'";
+    first = false;
+  }
+  return os.str();
+}
+} // namespace
+
+//----------------------------------------------------------------------------
+vtkScanlineVolumeRepresentation::vtkScanlineVolumeRepresentation()
+{
+  this->Volume->SetMapper(this->Mapper);
+  this->Volume->SetProperty(this->Property);
+  // The view gets the bounds from SetGeometryBounds (all-reduced over the
+  // ranks); prop bounds would make vtkPVRenderView::Update query the mapper
+  // before this process has its data delivered.
+  this->Volume->SetUseBounds(false);
+  this->Property->SetScalarOpacityUnitDistance(1.0);
+  vtkMath::UninitializeBounds(this->DataBounds);
+}
+
+//----------------------------------------------------------------------------
+vtkScanlineVolumeRepresentation::~vtkScanlineVolumeRepresentation()
+{
+  if (vtkRenderer* ren = this->ObservedRenderer)
+  {
+    ren->RemoveObserver(this->StartObserver);
+    ren->RemoveObserver(this->EndObserver);
+  }
+}
+
+//----------------------------------------------------------------------------
+vtkScanlineVolumeMapper* vtkScanlineVolumeRepresentation::GetMapper()
+{
+  return this->Mapper;
+}
+
+//----------------------------------------------------------------------------
+int vtkScanlineVolumeRepresentation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObjectTree");
+  // Optional: the client of a client-server session has no input.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//----------------------------------------------------------------------------
+int vtkScanlineVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMath::UninitializeBounds(this->DataBounds);
+  this->DataSize = 0;
+
+  vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+                           ? vtkDataObject::GetData(inputVector[0], 0)
+                           : nullptr;
+  if (input)
+  {
+    // A shallow copy, so the upstream pipeline can move on while the view
+    // holds what this representation delivered.
+    vtkSmartPointer<vtkDataObject> cache;
+    cache.TakeReference(input->NewInstance());
+    cache->ShallowCopy(input);
+    this->Cache = cache;
+
+    vtkBoundingBox box;
+    forEachDataSet(cache,
+      [&](vtkDataSet* ds)
+      {
+        if (ds->GetNumberOfPoints() > 0)
+        {
+          box.AddBounds(ds->GetBounds());
+        }
+      });
+    if (box.IsValid())
+    {
+      box.GetBounds(this->DataBounds);
+    }
+    this->DataSize = cache->GetActualMemorySize();
+  }
+  else
+  {
+    // Client side of client-server: nothing here, the server renders. A bare
+    // vtkDataObject is the placeholder the view and the mapper ignore.
+    this->Cache = vtkSmartPointer<vtkDataObject>::New();
+  }
+  this->LastArrayMessageKey.clear();
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+//----------------------------------------------------------------------------
+int vtkScanlineVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0; // invisible, or not ready
+  }
+
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    vtkPVRenderView::SetPiece(inInfo, this, this->Cache, this->DataSize);
+    // The volume is rendered where the data is, never shipped to the client.
+    vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this,
+      /*deliver_to_client=*/false, /*gather_before_delivery=*/false);
+    vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+    // Several ranks: let the view redistribute cells (kd-tree) and composite
+    // the ranks' images in depth order, as for unstructured volumes.
+    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
+    vtkPVRenderView::SetOrderedCompositingConfiguration(inInfo, this,
+      vtkPVRenderView::DATA_IS_REDISTRIBUTABLE | vtkPVRenderView::USE_DATA_FOR_LOAD_BALANCING);
+    vtkPVRenderView::SetRedistributionModeToUniquelyAssignBoundaryCells(inInfo, this);
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
+  }
+  else if (request_type == vtkPVView::REQUEST_UPDATE_LOD())
+  {
+    // No separate LOD geometry: interactive renders use a coarser image.
+    vtkPVRenderView::SetRequiresDistributedRenderingLOD(inInfo, this, true);
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    vtkAlgorithmOutput* producer = vtkPVRenderView::GetPieceProducer(inInfo, this);
+    this->Mapper->SetInputConnection(producer);
+    vtkDataObject* delivered = nullptr;
+    if (producer && producer->GetProducer())
+    {
+      producer->GetProducer()->Update(producer->GetIndex());
+      delivered = producer->GetProducer()->GetOutputDataObject(producer->GetIndex());
+    }
+    const bool drawable = this->UpdateMapperParameters(inInfo, delivered);
+    this->Volume->SetVisibility(this->GetVisibility() && drawable ? 1 : 0);
+    this->UpdateRendererObservers();
+  }
+  return 1;
+}
+
+//----------------------------------------------------------------------------
+bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
+  vtkInformation* inInfo, vtkDataObject* delivered)
+{
+  // Interactive render: the view asks for LOD, or the window for an
+  // interactive frame rate (vtkPVRenderView::InteractiveRender sets 5,
+  // StillRender 0.002).
+  bool interactive =
+    inInfo->Has(vtkPVRenderView::USE_LOD()) != 0 && inInfo->Get(vtkPVRenderView::USE_LOD()) != 0;
+  if (auto* view = vtkPVView::SafeDownCast(this->GetView()))
+  {
+    if (vtkRenderWindow* win = view->GetRenderWindow())
+    {
+      interactive = interactive || win->GetDesiredUpdateRate() > 1.0;
+    }
+  }
+  const double distance =
+    interactive ? std::max(this->ImageSampleDistance, this->InteractiveImageSampleDistance)
+                : this->ImageSampleDistance;
+  this->Mapper->SetImageSampleDistance(distance);
+  this->LastRenderImageSampleDistance = distance;
+  this->LastRenderInteractive = interactive ? 1 : 0;
+
+  this->Mapper->SetOverlapPolicy(this->OverlapPolicy);
+  this->Mapper->SetPriorityRule(this->PriorityRule);
+  this->Mapper->SetEarlyTerminationOpacity(this->EarlyTerminationOpacity);
+
+  // The colour array (ColorArrayName -> SetInputArrayToProcess).
+  std::string name;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  if (arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()))
+  {
+    const char* n = arrayInfo->Get(vtkDataObject::FIELD_NAME());
+    name = n ? n : "";
+    if (arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION()))
+    {
+      association = arrayInfo->Get(vtkDataObject::FIELD_ASSOCIATION());
+    }
+  }
+
+  // Report each distinct problem once (per data, array and association).
+  std::ostringstream keyStream;
+  keyStream << name << '|' << association << '|' << static_cast<void*>(delivered) << '|'
+            << (delivered ? delivered->GetMTime() : 0);
+  const std::string key = keyStream.str();
+  const bool report = key != this->LastArrayMessageKey;
+  this->LastArrayMessageKey = key;
+
+  const ArrayScan scan = scanArrays(delivered, name);
+  if (scan.leaves == 0)
+  {
+    // ParaView's placeholder (a bare vtkDataObject) where the data is not,
+    // e.g. on the client of a client-server session: silently nothing.
+    if (report &&
+        (vtkDataSet::SafeDownCast(delivered) || vtkCompositeDataSet::SafeDownCast(delivered)))
+    {
+      vtkWarningMacro("Scan-line Volume: the input " << delivered->GetClassName()
+                                                     << " has no points; nothing is drawn.");
+    }
+    return false;
+  }
+
+  if (name.empty())
+  {
+    if (report)
+    {
+      vtkWarningMacro("Scan-line Volume: no colour array is selected (solid colour); nothing is "
+                      "drawn. Colour by a point or cell array to render the volume.");
+    }
+    return false;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+      association != vtkDataObject::FIELD_ASSOCIATION_CELLS &&
+      association != vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
+  {
+    if (report)
+    {
+      vtkErrorMacro(
+        "Scan-line Volume: the colour array '"
+        << name << "' is " << associationName(association)
+        << " data; only point or cell arrays can be volume rendered. Nothing is drawn.");
+    }
+    return false;
+  }
+
+  bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  if (association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
+  {
+    cells = scan.withPointArray == 0 && scan.withCellArray > 0;
+  }
+  {
+    const int found = cells ? scan.withCellArray : scan.withPointArray;
+    if (found == 0)
+    {
+      if (report)
+      {
+        vtkErrorMacro("Scan-line Volume: no block of the input has the "
+                      << (cells ? "cell" : "point") << " array '" << name
+                      << "'; nothing is drawn. Point arrays: " << joinNames(scan.pointArrays)
+                      << "; cell arrays: " << joinNames(scan.cellArrays) << ".");
+      }
+      return false;
+    }
+    if (report && found < scan.leaves)
+    {
+      vtkWarningMacro("Scan-line Volume: " << scan.leaves - found << " of " << scan.leaves
+                                           << " blocks lack the " << (cells ? "cell" : "point")
+                                           << " array '" << name << "' and are not drawn.");
+    }
+    if (report && scan.maxComponents > 1)
+    {
+      vtkWarningMacro("Scan-line Volume: '" << name << "' has " << scan.maxComponents
+                                            << " components; component 0 is rendered.");
+    }
+  }
+
+  this->Mapper->SelectScalarArray(name.c_str());
+  if (cells)
+  {
+    this->Mapper->SetScalarModeToUseCellFieldData();
+  }
+  else
+  {
+    this->Mapper->SetScalarModeToUsePointFieldData();
+  }
+  return true;
+}
+
+//----------------------------------------------------------------------------
+bool vtkScanlineVolumeRepresentation::AddToView(vtkView* view)
+{
+  auto* rview = vtkPVRenderView::SafeDownCast(view);
+  if (!rview)
+  {
+    return false;
+  }
+  rview->GetRenderer()->AddVolume(this->Volume);
+  const bool added = this->Superclass::AddToView(view);
+  this->UpdateRendererObservers();
+  return added;
+}
+
+//----------------------------------------------------------------------------
+bool vtkScanlineVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  auto* rview = vtkPVRenderView::SafeDownCast(view);
+  if (!rview)
+  {
+    return false;
+  }
+  rview->GetRenderer()->RemoveVolume(this->Volume);
+  const bool removed = this->Superclass::RemoveFromView(view);
+  this->UpdateRendererObservers(); // GetView() is now null: stop observing
+  return removed;
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetVisibility(bool val)
+{
+  this->Superclass::SetVisibility(val);
+  this->Volume->SetVisibility(val ? 1 : 0);
+  this->UpdateRendererObservers();
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::UpdateRendererObservers()
+{
+  vtkRenderer* wanted = nullptr;
+  if (this->GetVisibility())
+  {
+    if (auto* rview = vtkPVRenderView::SafeDownCast(this->GetView()))
+    {
+      wanted = rview->GetRenderer();
+    }
+  }
+  if (wanted == this->ObservedRenderer)
+  {
+    return;
+  }
+  if (vtkRenderer* old = this->ObservedRenderer)
+  {
+    old->RemoveObserver(this->StartObserver);
+    old->RemoveObserver(this->EndObserver);
+    if (this->RestoreDepthPeelingForVolumes) // hidden in the middle of a render
+    {
+      old->SetUseDepthPeelingForVolumes(true);
+    }
+  }
+  this->RestoreDepthPeelingForVolumes = false;
+  this->StartObserver = this->EndObserver = 0;
+  this->ObservedRenderer = wanted;
+  if (wanted)
+  {
+    this->StartObserver = wanted->AddObserver(
+      vtkCommand::StartEvent, this, &vtkScanlineVolumeRepresentation::OnRendererStart);
+    this->EndObserver = wanted->AddObserver(
+      vtkCommand::EndEvent, this, &vtkScanlineVolumeRepresentation::OnRendererEnd);
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::OnRendererStart()
+{
+  vtkRenderer* ren = this->ObservedRenderer;
+  if (!ren)
+  {
+    return;
+  }
+  // Another visible Scan-line Volume representation may have switched it off
+  // already; then that one restores it.
+  this->RestoreDepthPeelingForVolumes = ren->GetUseDepthPeelingForVolumes();
+  if (this->RestoreDepthPeelingForVolumes)
+  {
+    ren->SetUseDepthPeelingForVolumes(false);
+  }
+  this->LastRenderSuspendedDepthPeelingForVolumes = this->RestoreDepthPeelingForVolumes ? 1 : 0;
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::OnRendererEnd()
+{
+  vtkRenderer* ren = this->ObservedRenderer;
+  if (ren && this->RestoreDepthPeelingForVolumes)
+  {
+    ren->SetUseDepthPeelingForVolumes(true);
+  }
+  this->RestoreDepthPeelingForVolumes = false;
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetLookupTable(vtkScalarsToColors* lut)
+{
+  auto* ctf = vtkColorTransferFunction::SafeDownCast(lut);
+  if (lut && !ctf)
+  {
+    vtkErrorMacro("Scan-line Volume: the lookup table must be a vtkColorTransferFunction, not "
+                  << lut->GetClassName() << "; ignored.");
+    return;
+  }
+  if (ctf)
+  {
+    this->Property->SetColor(ctf);
+  }
+  else
+  {
+    this->Property->SetColor(static_cast<vtkColorTransferFunction*>(nullptr));
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetScalarOpacity(vtkPiecewiseFunction* pwf)
+{
+  this->Property->SetScalarOpacity(pwf);
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetScalarOpacityUnitDistance(double val)
+{
+  if (!(val > 0.0) || !std::isfinite(val))
+  {
+    vtkErrorMacro("Scan-line Volume: ScalarOpacityUnitDistance must be a positive number, not "
+                  << val << "; kept " << this->Property->GetScalarOpacityUnitDistance() << ".");
+    return;
+  }
+  this->Property->SetScalarOpacityUnitDistance(val);
+}
+
+//----------------------------------------------------------------------------
+double vtkScanlineVolumeRepresentation::GetScalarOpacityUnitDistance()
+{
+  return this->Property->GetScalarOpacityUnitDistance();
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
+{
+  if (std::isnan(val))
+  {
+    vtkErrorMacro("Scan-line Volume: EarlyTerminationOpacity cannot be NaN; kept "
+                  << this->EarlyTerminationOpacity << ".");
+    return;
+  }
+  val = std::min(1.0, std::max(0.0, val));
+  if (val != this->EarlyTerminationOpacity)
+  {
+    this->EarlyTerminationOpacity = val;
+    this->Modified();
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetImageSampleDistance(double val)
+{
+  if (std::isnan(val))
+  {
+    vtkErrorMacro("Scan-line Volume: ImageSampleDistance cannot be NaN; kept "
+                  << this->ImageSampleDistance << ".");
+    return;
+  }
+  val = std::min(32.0, std::max(1.0, val));
+  if (val != this->ImageSampleDistance)
+  {
+    this->ImageSampleDistance = val;
+    this->Modified();
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetInteractiveImageSampleDistance(double val)
+{
+  if (std::isnan(val))
+  {
+    vtkErrorMacro("Scan-line Volume: InteractiveImageSampleDistance cannot be NaN; kept "
+                  << this->InteractiveImageSampleDistance << ".");
+    return;
+  }
+  val = std::min(32.0, std::max(1.0, val));
+  if (val != this->InteractiveImageSampleDistance)
+  {
+    this->InteractiveImageSampleDistance = val;
+    this->Modified();
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OverlapPolicy: " << this->OverlapPolicy << "\n";
+  os << indent << "PriorityRule: " << this->PriorityRule << "\n";
+  os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "InteractiveImageSampleDistance: " << this->InteractiveImageSampleDistance
+     << "\n";
+  os << indent << "LastRenderImageSampleDistance: " << this->LastRenderImageSampleDistance << "\n";
+  os << indent << "LastRenderInteractive: " << this->LastRenderInteractive << "\n";
+  os << indent << "LastRenderSuspendedDepthPeelingForVolumes: "
+     << this->LastRenderSuspendedDepthPeelingForVolumes << "\n";
+  os << indent << "DataSize (KiB): " << this->DataSize << "\n";
+  os << indent << "Mapper:\n";
+  this->Mapper->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,194 @@
+/**
+ * @class   vtkScanlineVolumeRepresentation
+ * @brief   ParaView's "Scan-line Volume" representation: vtkScanlineVolumeMapper
+ *          on a plain vtkVolume, for multiblock, partitioned and single
+ *          datasets whose blocks may intersect.
+ *
+ * vtkScanlineVolumeRepresentation is a vtkPVDataRepresentation (not a
+ * vtkVolumeRepresentation): ParaView's vtkPVLODVolume skips any volume mapper
+ * whose input is not a single dataset with scalars, unless it is a
+ * vtkMultiBlockVolumeMapper, so this class renders through its own vtkVolume.
+ *
+ * Data movement: the input is shallow-copied in RequestData, handed to the
+ * view with vtkPVRenderView::SetPiece() and taken back from
+ * vtkPVRenderView::GetPieceProducer() in REQUEST_RENDER. The volume is always
+ * rendered where the data is (SetRequiresDistributedRendering): in
+ * client-server mode the server renders and the client's mapper gets the
+ * empty placeholder, which it ignores. The data bounds go to
+ * vtkPVRenderView::SetGeometryBounds() so Reset Camera and the clipping range
+ * see the volume.
+ *
+ * Colour and opacity come from ParaView's transfer functions: LookupTable
+ * (a vtkColorTransferFunction, e.g. PVLookupTable), ScalarOpacityFunction and
+ * ScalarOpacityUnitDistance fill the volume's vtkVolumeProperty; ColorArrayName
+ * (SetInputArrayToProcess) selects the mapper's scalars (point or cell data).
+ * A colour array that no block has gives one error naming the array and the
+ * arrays there are; no colour array (solid colour) draws nothing, with one
+ * warning.
+ *
+ * Sampling: ImageSampleDistance (1..32, default 1) applies to still renders;
+ * InteractiveImageSampleDistance (1..32, default 4) to interactive ones, i.e.
+ * renders where the view requests LOD (vtkPVRenderView::USE_LOD() in
+ * REQUEST_RENDER, the LOD threshold being met) or whose render window asks for
+ * an interactive update rate (vtkPVRenderView::InteractiveRender() sets 5 Hz,
+ * StillRender() 0.002 Hz). The larger of the two distances is used while
+ * interacting, so 1 disables the coarser interactive images.
+ *
+ * Depth peeling: with DepthPeelingForVolumes on (ParaView's default),
+ * VTK renders volumes inside the dual depth peeling passes, calling the
+ * mapper once per peel; this mapper composites its full image each call. So,
+ * while this representation is visible in a view, the view's renderer has
+ * UseDepthPeelingForVolumes switched off for the duration of each of its
+ * renders (StartEvent) and switched back right after (EndEvent): the view's
+ * own setting is never lost, and other frames are untouched.
+ *
+ * The vtkVolume's position, orientation and scale are not exposed: the
+ * mapper draws in world coordinates and ignores the prop matrix.
+ */
+#ifndef vtkScanlineVolumeRepresentation_h
+#define vtkScanlineVolumeRepresentation_h
+
+#include "ScanlineVolumeRepresentationModule.h" // For export macro
+#include "vtkNew.h"                             // For vtkNew
+#include "vtkPVDataRepresentation.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+#include "vtkWeakPointer.h"  // For vtkWeakPointer
+
+#include <string> // For std::string
+
+class vtkColorTransferFunction;
+class vtkPiecewiseFunction;
+class vtkRenderer;
+class vtkScalarsToColors;
+class vtkScanlineVolumeMapper;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class SCANLINEVOLUMEREPRESENTATION_EXPORT vtkScanlineVolumeRepresentation
+  : public vtkPVDataRepresentation
+{
+public:
+  static vtkScanlineVolumeRepresentation* New();
+  vtkTypeMacro(vtkScanlineVolumeRepresentation, vtkPVDataRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  void SetVisibility(bool val) override;
+
+  ///@{
+  /**
+   * Transfer functions, forwarded to the volume's vtkVolumeProperty.
+   * SetLookupTable accepts any vtkColorTransferFunction (ParaView's
+   * PVLookupTable); nullptr (solid colouring) leaves VTK's default.
+   */
+  void SetLookupTable(vtkScalarsToColors* lut);
+  void SetScalarOpacity(vtkPiecewiseFunction* pwf);
+  void SetScalarOpacityUnitDistance(double val);
+  double GetScalarOpacityUnitDistance();
+  ///@}
+
+  ///@{
+  /**
+   * Mapper settings (see vtkScanlineVolumeMapper): OverlapPolicy 0..2
+   * (Average, Priority, Sum; default 0), PriorityRule 0..1 (FinestCell,
+   * BlockOrder; default 0), EarlyTerminationOpacity 0..1 (default 0.99).
+   * Out-of-range values are clamped, NaN is refused with an error.
+   */
+  vtkSetClampMacro(OverlapPolicy, int, 0, 2);
+  vtkGetMacro(OverlapPolicy, int);
+  vtkSetClampMacro(PriorityRule, int, 0, 1);
+  vtkGetMacro(PriorityRule, int);
+  void SetEarlyTerminationOpacity(double val);
+  vtkGetMacro(EarlyTerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Image sample distance of still renders (default 1) and interactive
+   * renders (default 4), each clamped to 1..32; NaN is refused with an error.
+   * Interactive renders use max(ImageSampleDistance,
+   * InteractiveImageSampleDistance).
+   */
+  void SetImageSampleDistance(double val);
+  vtkGetMacro(ImageSampleDistance, double);
+  void SetInteractiveImageSampleDistance(double val);
+  vtkGetMacro(InteractiveImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * What the last REQUEST_RENDER on this process chose: the image sample
+   * distance given to the mapper, and whether it was an interactive render.
+   * 0 before the first render.
+   */
+  vtkGetMacro(LastRenderImageSampleDistance, double);
+  vtkGetMacro(LastRenderInteractive, int);
+  ///@}
+
+  /**
+   * 1 if this representation switched the renderer's depth peeling for
+   * volumes off for the last render of its view on this process (it was on
+   * and this representation visible), else 0.
+   */
+  vtkGetMacro(LastRenderSuspendedDepthPeelingForVolumes, int);
+
+  /**
+   * The mapper (for tests and statistics).
+   */
+  vtkScanlineVolumeMapper* GetMapper();
+
+protected:
+  vtkScanlineVolumeRepresentation();
+  ~vtkScanlineVolumeRepresentation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  /**
+   * Pushes the array selection, the transfer-function settings and the
+   * sample distance for this render to the mapper. Returns false when there
+   * is nothing to draw (no colour array, or none the data has).
+   */
+  bool UpdateMapperParameters(vtkInformation* inInfo, vtkDataObject* delivered);
+
+  int OverlapPolicy = 0;
+  int PriorityRule = 0;
+  double EarlyTerminationOpacity = 0.99;
+  double ImageSampleDistance = 1.0;
+  double InteractiveImageSampleDistance = 4.0;
+  double LastRenderImageSampleDistance = 0.0;
+  int LastRenderInteractive = 0;
+  int LastRenderSuspendedDepthPeelingForVolumes = 0;
+
+  vtkNew<vtkScanlineVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+
+  vtkSmartPointer<vtkDataObject> Cache;
+  double DataBounds[6];
+  vtkTypeUInt64 DataSize = 0; // KiB
+
+private:
+  vtkScanlineVolumeRepresentation(const vtkScanlineVolumeRepresentation&) = delete;
+  void operator=(const vtkScanlineVolumeRepresentation&) = delete;
+
+  // Depth peeling for volumes, switched off around each render of the
+  // renderer this representation is visible in.
+  void UpdateRendererObservers();
+  void OnRendererStart();
+  void OnRendererEnd();
+  vtkWeakPointer<vtkRenderer> ObservedRenderer;
+  unsigned long StartObserver = 0;
+  unsigned long EndObserver = 0;
+  bool RestoreDepthPeelingForVolumes = false;
+
+  // One message per distinct problem, not one per frame.
+  std::string LastArrayMessageKey;
+};
+
+#endif

@@ -1,0 +1,367 @@
+<ServerManagerConfiguration>
+  <!--
+    The "Scan-line Volume" representation (vtkScanlineVolumeRepresentation) and
+    the extensions that offer it for every dataset type the mapper renders:
+    GeometryRepresentation (multiblocks and partitioned collections with mixed
+    block types), UnstructuredGridRepresentation, StructuredGridRepresentation
+    and UniformGridRepresentation (each single or in multiblocks).
+  -->
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="ScanlineVolumeRepresentation"
+                         class="vtkScanlineVolumeRepresentation"
+                         processes="client|renderserver|dataserver">
+      <Documentation
+        short_help="Scan-line direct volume rendering of intersecting grids."
+        long_help="CPU scan-line volume rendering of multiblock, partitioned and single structured or unstructured grids whose blocks may intersect.">
+        Renders the input with vtkScanlineVolumeMapper (Tarantino 1996): cell
+        faces are scan converted and every ray tracks, grid by grid, whether
+        it is inside; where grids overlap their values are combined by
+        OverlapPolicy. Blocks may be vtkStructuredGrid, vtkUnstructuredGrid
+        (tetrahedra, hexahedra, wedges, pyramids, voxels), vtkImageData or
+        vtkRectilinearGrid. Colour with a point or cell array and ParaView's
+        colour map and opacity editors (component 0 of multi-component
+        arrays). Position, Orientation and Scale of the actor are not applied.
+      </Documentation>
+      <InputProperty command="SetInputConnection"
+                     name="Input">
+        <DataTypeDomain composite_data_supported="1"
+                        name="input_type">
+          <DataType value="vtkDataSet" />
+          <DataType value="vtkDataObjectTree" child_match="any">
+            <DataType value="vtkDataSet" />
+          </DataType>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array_any" />
+        <Documentation>Set the input to the representation.</Documentation>
+      </InputProperty>
+      <IntVectorProperty command="SetVisibility"
+                         default_values="1"
+                         name="Visibility"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Set the visibility for this
+        representation.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetForceUseCache"
+                         default_values="0"
+                         is_internal="1"
+                         name="ForceUseCache"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Cache the delivered data whatever the view says (used
+        by comparative views).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetForcedCacheKey"
+                            default_values="none"
+                            is_internal="1"
+                            name="ForcedCacheKey"
+                            number_of_elements="1">
+        <DoubleRangeDomain name="range" />
+        <Documentation>Cache key used when ForceUseCache is on.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty command="SetInputArrayToProcess"
+                            element_types="0 0 0 0 2"
+                            name="ColorArrayName"
+                            no_custom_default="1"
+                            number_of_elements="5">
+        <Documentation>
+          The point or cell array to volume render (component 0). An array
+          that no block has gives an error naming the arrays there are, and
+          nothing is drawn; with no array (solid colour) nothing is drawn.
+        </Documentation>
+        <RepresentedArrayListDomain name="array_list"
+                                    input_domain_name="input_array_any">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </RepresentedArrayListDomain>
+      </StringVectorProperty>
+      <ProxyProperty command="SetLookupTable"
+                     name="LookupTable">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables" />
+        </ProxyGroupDomain>
+        <Documentation>The colour transfer function (PVLookupTable) mapping
+        the array to colour.</Documentation>
+      </ProxyProperty>
+      <ProxyProperty command="SetScalarOpacity"
+                     name="ScalarOpacityFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions" />
+        </ProxyGroupDomain>
+        <Documentation>The opacity transfer function mapping the array to
+        opacity per ScalarOpacityUnitDistance.</Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty command="SetScalarOpacityUnitDistance"
+                            default_values="1"
+                            name="ScalarOpacityUnitDistance"
+                            number_of_elements="1">
+        <BoundsDomain mode="approximate_cell_length"
+                      name="bounds">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          The distance over which a segment reaches the opacity of the
+          opacity transfer function. Default: about the length of a cell of
+          the input (1 without input); must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetOverlapPolicy"
+                         default_values="0"
+                         name="OverlapPolicy"
+                         number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Average" value="0" />
+          <Entry text="Priority" value="1" />
+          <Entry text="Sum" value="2" />
+        </EnumerationDomain>
+        <Documentation>
+          How the values of overlapping grids combine. Average (0, default):
+          the mean of the covering grids' own interpolated fields. Priority
+          (1): the covering grid chosen by PriorityRule wins. Sum (2): the
+          grids are separate media whose extinction and emission add.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetPriorityRule"
+                         default_values="0"
+                         name="PriorityRule"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry text="Finest Cell" value="0" />
+          <Entry text="Block Order" value="1" />
+        </EnumerationDomain>
+        <Documentation>
+          Under OverlapPolicy Priority: Finest Cell (0, default), the grid
+          whose local cell is smallest wins; Block Order (1), the first block
+          wins. Advanced.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetEarlyTerminationOpacity"
+                            default_values="0.99"
+                            name="EarlyTerminationOpacity"
+                            number_of_elements="1">
+        <DoubleRangeDomain min="0" max="1" name="range" />
+        <Documentation>
+          A ray stops compositing once its opacity reaches this value. Default
+          0.99, range 0..1 (values outside are clamped); 1 composites every
+          segment.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetImageSampleDistance"
+                            default_values="1"
+                            name="ImageSampleDistance"
+                            number_of_elements="1">
+        <DoubleRangeDomain min="1" max="32" name="range" />
+        <Documentation>
+          Still renders are computed at 1/ImageSampleDistance of the view's
+          resolution in each direction and upsampled. Default 1, range 1..32
+          (values outside are clamped).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetInteractiveImageSampleDistance"
+                            default_values="4"
+                            name="InteractiveImageSampleDistance"
+                            number_of_elements="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain min="1" max="32" name="range" />
+        <Documentation>
+          Image sample distance while the camera moves: interactive renders,
+          and renders where ParaView uses LOD (its LOD threshold), use the
+          larger of this and ImageSampleDistance; the next still render goes
+          back to ImageSampleDistance. Default 4, range 1..32 (values outside
+          are clamped); 1 keeps full resolution. Advanced.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetImageSampleDistance"
+                            information_only="1"
+                            name="ImageSampleDistanceInfo">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The ImageSampleDistance in effect (after
+        clamping).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderImageSampleDistance"
+                            information_only="1"
+                            name="LastRenderImageSampleDistance">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The image sample distance of the last render (0 before
+        the first).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="GetLastRenderInteractive"
+                         information_only="1"
+                         name="LastRenderInteractive">
+        <SimpleIntInformationHelper />
+        <Documentation>1 if the last render was interactive (LOD or
+        interactive frame rate), else 0.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="GetLastRenderSuspendedDepthPeelingForVolumes"
+                         information_only="1"
+                         name="LastRenderSuspendedDepthPeelingForVolumes">
+        <SimpleIntInformationHelper />
+        <Documentation>1 if this representation switched the view's depth
+        peeling for volumes off during its last render (it is switched back
+        after every render).</Documentation>
+      </IntVectorProperty>
+      <!-- End of ScanlineVolumeRepresentation -->
+    </RepresentationProxy>
+
+    <!-- ================================================================ -->
+    <Extension name="GeometryRepresentation">
+      <!-- Adds Scan-line Volume for multiblock, partitioned and other trees of mixed block types. LookupTable and ColorArrayName are shared with the Surface representation; ScalarOpacityFunction and ScalarOpacityUnitDistance are exposed here. -->
+      <RepresentationType subproxy="ScanlineVolumeRepresentation"
+                          text="Scan-line Volume" />
+      <SubProxy>
+        <Proxy name="ScanlineVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="ScanlineVolumeRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Scan-line Volume">
+            <Property name="ScalarOpacityFunction" />
+            <Property name="ScalarOpacityUnitDistance" panel_visibility="advanced" />
+            <Property name="OverlapPolicy" />
+            <Property name="PriorityRule" panel_visibility="advanced" />
+            <Property name="EarlyTerminationOpacity" />
+            <Property name="ImageSampleDistance" />
+            <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Scan-line Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
+            <Property name="ImageSampleDistanceInfo" />
+            <Property name="LastRenderImageSampleDistance" />
+            <Property name="LastRenderInteractive" />
+            <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <!-- ================================================================ -->
+    <Extension name="UnstructuredGridRepresentation">
+      <!-- Adds Scan-line Volume for unstructured grids (single or in multiblocks). LookupTable, ColorArrayName, ScalarOpacityFunction and ScalarOpacityUnitDistance follow ParaView's Volume representation (shared one way from it); ScanlineScalarOpacityUnitDistance edits this representation's own unit distance in the panel. -->
+      <RepresentationType subproxy="ScanlineVolumeRepresentation"
+                          text="Scan-line Volume" />
+      <SubProxy>
+        <Proxy name="ScanlineVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="ScanlineVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Scan-line Volume">
+            <Property name="ScalarOpacityUnitDistance" exposed_name="ScanlineScalarOpacityUnitDistance" panel_visibility="advanced" />
+            <Property name="OverlapPolicy" />
+            <Property name="PriorityRule" panel_visibility="advanced" />
+            <Property name="EarlyTerminationOpacity" />
+            <Property name="ImageSampleDistance" />
+            <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Scan-line Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
+            <Property name="ImageSampleDistanceInfo" />
+            <Property name="LastRenderImageSampleDistance" />
+            <Property name="LastRenderInteractive" />
+            <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <!-- ================================================================ -->
+    <Extension name="StructuredGridRepresentation">
+      <!-- Adds Scan-line Volume for structured grids (single or in multiblocks). LookupTable, ColorArrayName, ScalarOpacityFunction and ScalarOpacityUnitDistance follow ParaView's Volume representation (shared one way from it); ScanlineScalarOpacityUnitDistance edits this representation's own unit distance in the panel. -->
+      <RepresentationType subproxy="ScanlineVolumeRepresentation"
+                          text="Scan-line Volume" />
+      <SubProxy>
+        <Proxy name="ScanlineVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="ScanlineVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Scan-line Volume">
+            <Property name="ScalarOpacityUnitDistance" exposed_name="ScanlineScalarOpacityUnitDistance" panel_visibility="advanced" />
+            <Property name="OverlapPolicy" />
+            <Property name="PriorityRule" panel_visibility="advanced" />
+            <Property name="EarlyTerminationOpacity" />
+            <Property name="ImageSampleDistance" />
+            <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Scan-line Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
+            <Property name="ImageSampleDistanceInfo" />
+            <Property name="LastRenderImageSampleDistance" />
+            <Property name="LastRenderInteractive" />
+            <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <!-- ================================================================ -->
+    <Extension name="UniformGridRepresentation">
+      <!-- Adds Scan-line Volume for image data and rectilinear grids (single or in multiblocks). LookupTable, ColorArrayName, ScalarOpacityFunction and ScalarOpacityUnitDistance follow ParaView's Volume representation (shared one way from it); ScanlineScalarOpacityUnitDistance edits this representation's own unit distance in the panel. -->
+      <RepresentationType subproxy="ScanlineVolumeRepresentation"
+                          text="Scan-line Volume" />
+      <SubProxy>
+        <Proxy name="ScanlineVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="ScanlineVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Scan-line Volume">
+            <Property name="ScalarOpacityUnitDistance" exposed_name="ScanlineScalarOpacityUnitDistance" panel_visibility="advanced" />
+            <Property name="OverlapPolicy" />
+            <Property name="PriorityRule" panel_visibility="advanced" />
+            <Property name="EarlyTerminationOpacity" />
+            <Property name="ImageSampleDistance" />
+            <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Scan-line Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
+            <Property name="ImageSampleDistanceInfo" />
+            <Property name="LastRenderImageSampleDistance" />
+            <Property name="LastRenderInteractive" />
+            <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,109 @@
+# Tests of the ParaView plugin. Everything that renders needs an X server:
+# run ctest under `xvfb-run -a` (as scripts/test.sh and .ci/run do). Xvfb
+# resets when its last client leaves and refuses connections meanwhile, so
+# the scripts first open and hold a display connection
+# (scanline_test_utils.hold_x_display; run_holding_display.py for the GUI).
+#
+#   ScanlineVolumePlugin.Render          (a) demo source as Scan-line Volume, images checked
+#   ScanlineVolumePlugin.Switch          (b) Surface / Scan-line Volume / Volume back and forth
+#   ScanlineVolumePlugin.BadProperties   (c) clamped and refused values, unknown arrays
+#   ScanlineVolumePlugin.Interaction     interactive LOD sample distance, depth peeling, occlusion
+#   ScanlineVolumePlugin.ClientServer    pvserver + client
+#   ScanlineVolumePlugin.PluginPath      auto-load from PV_PLUGIN_PATH (build tree)
+#   ScanlineVolumePlugin.GUI             (d) paraview --dr --script=... under the caller's X server
+#   ScanlineVolumePlugin.Install         cmake --install into a scratch prefix, layout checked
+#   ScanlineVolumePlugin.InstalledPluginPath  auto-load from the installed tree
+
+if(TARGET ParaView::pvpython)
+  set(scanline_pvpython "$<TARGET_FILE:ParaView::pvpython>")
+else()
+  find_program(SCANLINE_PVPYTHON NAMES pvpython REQUIRED)
+  set(scanline_pvpython "${SCANLINE_PVPYTHON}")
+endif()
+if(TARGET ParaView::pvserver)
+  set(scanline_pvserver "$<TARGET_FILE:ParaView::pvserver>")
+else()
+  find_program(SCANLINE_PVSERVER NAMES pvserver)
+  set(scanline_pvserver "${SCANLINE_PVSERVER}")
+endif()
+if(TARGET ParaView::paraview)
+  set(scanline_paraview "$<TARGET_FILE:ParaView::paraview>")
+else()
+  find_program(SCANLINE_PARAVIEW NAMES paraview)
+  set(scanline_paraview "${SCANLINE_PARAVIEW}")
+endif()
+
+set(scanline_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+set(scanline_out "${CMAKE_CURRENT_BINARY_DIR}/output")
+set(scanline_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ScanlineVolume")
+
+# scanline_plugin_test(<name> <script> [PLUGIN_PATH <dir>] [EXPECT_DIR <dir>] [ENV k=v...])
+function(scanline_plugin_test name script)
+  cmake_parse_arguments(arg "" "PLUGIN_PATH;EXPECT_DIR" "ENV" ${ARGN})
+  set(env
+    PYTHONDONTWRITEBYTECODE=1 # no __pycache__ in the source tree
+    "SCANLINE_TEST_OUTPUT=${scanline_out}/${name}"
+    "SCANLINE_TEST_PYTHON_DIR=${scanline_py}")
+  if(arg_PLUGIN_PATH)
+    list(APPEND env "PV_PLUGIN_PATH=${arg_PLUGIN_PATH}")
+  else()
+    list(APPEND env "SCANLINE_PLUGIN=$<TARGET_FILE:ScanlineVolume>")
+  endif()
+  if(arg_EXPECT_DIR)
+    list(APPEND env "SCANLINE_EXPECT_DIR=${arg_EXPECT_DIR}")
+  endif()
+  list(APPEND env ${arg_ENV})
+  add_test(NAME ScanlineVolumePlugin.${name}
+    COMMAND "${CMAKE_COMMAND}" -E env ${env}
+            "${scanline_pvpython}" "${scanline_py}/${script}")
+  set_tests_properties(ScanlineVolumePlugin.${name} PROPERTIES
+    TIMEOUT 300
+    LABELS "ScanlineVolumePlugin"
+    FAIL_REGULAR_EXPRESSION "SIGSEGV;Segmentation fault")
+endfunction()
+
+scanline_plugin_test(Render TestScanlineVolumeRender.py)
+scanline_plugin_test(Switch TestScanlineVolumeSwitch.py)
+scanline_plugin_test(BadProperties TestScanlineVolumeBadProperties.py)
+scanline_plugin_test(Interaction TestScanlineVolumeInteraction.py)
+if(scanline_pvserver)
+  scanline_plugin_test(ClientServer TestScanlineVolumeClientServer.py
+    ENV "SCANLINE_PVSERVER=${scanline_pvserver}")
+endif()
+scanline_plugin_test(PluginPath TestScanlineVolumePluginPath.py
+  PLUGIN_PATH "${scanline_plugin_dir}" EXPECT_DIR "${scanline_plugin_dir}")
+
+if(scanline_paraview)
+  add_test(NAME ScanlineVolumePlugin.GUI
+    COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
+            "SCANLINE_PLUGIN=$<TARGET_FILE:ScanlineVolume>"
+            "SCANLINE_TEST_OUTPUT=${scanline_out}/GUI"
+            "SCANLINE_TEST_PYTHON_DIR=${scanline_py}"
+            "${scanline_pvpython}" "${scanline_py}/run_holding_display.py"
+            "${scanline_paraview}" --dr "--script=${scanline_py}/CheckScanlineVolumeGUI.py")
+  set_tests_properties(ScanlineVolumePlugin.GUI PROPERTIES
+    TIMEOUT 300
+    LABELS "ScanlineVolumePlugin"
+    PASS_REGULAR_EXPRESSION "CheckScanlineVolumeGUI: exit status 0")
+endif()
+
+# The install tree: everything `cmake --install` puts in a scratch prefix,
+# then the installed plugin loaded through PV_PLUGIN_PATH.
+set(scanline_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-tree")
+set(scanline_installed_plugin_dir
+  "${scanline_prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ScanlineVolume")
+add_test(NAME ScanlineVolumePlugin.Install
+  COMMAND "${CMAKE_COMMAND}"
+          "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+          "-DPREFIX=${scanline_prefix}"
+          "-DPLUGIN_DIR=${scanline_installed_plugin_dir}"
+          "-DLIB_DIR=${scanline_prefix}/${CMAKE_INSTALL_LIBDIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckInstallTree.cmake")
+set_tests_properties(ScanlineVolumePlugin.Install PROPERTIES
+  TIMEOUT 300
+  LABELS "ScanlineVolumePlugin"
+  FIXTURES_SETUP ScanlineVolumeInstallTree)
+scanline_plugin_test(InstalledPluginPath TestScanlineVolumePluginPath.py
+  PLUGIN_PATH "${scanline_installed_plugin_dir}" EXPECT_DIR "${scanline_installed_plugin_dir}")
+set_tests_properties(ScanlineVolumePlugin.InstalledPluginPath PROPERTIES
+  FIXTURES_REQUIRED ScanlineVolumeInstallTree)

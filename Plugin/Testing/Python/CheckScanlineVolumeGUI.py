@@ -1,0 +1,61 @@
+"""(d) GUI smoke test, run as `paraview --dr --script=CheckScanlineVolumeGUI.py`
+under Xvfb: load the plugin in the GUI's session, show the demo source as
+'Scan-line Volume' in the GUI's render view, render, check the screenshot and
+quit with the result as exit status (os._exit: the GUI would keep running).
+"""
+import os
+import sys
+import traceback
+
+here = os.environ.get("SCANLINE_TEST_PYTHON_DIR") or \
+    (os.path.dirname(os.path.abspath(__file__)) if "__file__" in globals() else os.getcwd())
+sys.path.insert(0, here)
+
+# The GUI sends print() to its Python shell: log to a file, copied to the
+# process's stdout (fd 1) at the end for ctest.
+log_dir = os.environ.get("SCANLINE_TEST_OUTPUT") or os.getcwd()
+os.makedirs(log_dir, exist_ok=True)
+log_path = os.path.join(log_dir, "gui_check.log")
+real_stdout, real_stderr = sys.stdout, sys.stderr
+sys.stdout = sys.stderr = open(log_path, "w")
+
+code = 1
+try:
+    import scanline_test_utils as u
+    from paraview.simple import *
+
+    u.load_plugin(globals())
+    check = u.check
+    src = ScanlineOverlapDemo()
+    src.Resolution = 13
+    view = GetActiveViewOrCreate("RenderView")
+    u.log("GUI view: %s" % view.GetXMLName())
+    rep = Show(src, view)
+    check("Scan-line Volume" in list(rep.Representation.Available), "'Scan-line Volume' offered in the GUI")
+    rep.SetRepresentationType("Scan-line Volume")
+    u.colour_volume(rep)
+    rep.SetScalarBarVisibility(view, True)
+    view.ResetCamera()
+    Render(view)
+    view.OrientationAxesVisibility = 0
+    if view.GetProperty("UseColorPaletteForBackground") is not None:
+        view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    path = u.output_path("gui_render.png")
+    SaveScreenshot(path, view, ImageResolution=[400, 400], TransparentBackground=0)
+    u.check_volume_image(path, "GUI render")
+    view.SMProxy.InteractiveRender()
+    check(u.info(rep, "LastRenderImageSampleDistance") == 4.0, "GUI interactive render at distance 4")
+    view.StillRender()
+    check(u.info(rep, "LastRenderImageSampleDistance") == 1.0, "GUI still render at distance 1")
+    code = u.finish("CheckScanlineVolumeGUI")
+except BaseException as e:  # SystemExit too: the GUI must not keep running
+    traceback.print_exc()
+    print("CheckScanlineVolumeGUI: stopped by %r" % e, flush=True)
+    code = 1
+sys.stdout.flush()
+sys.stdout, sys.stderr = real_stdout, real_stderr
+with open(log_path) as f:
+    os.write(1, f.read().encode())
+os.write(1, ("CheckScanlineVolumeGUI: exit status %d\n" % code).encode())
+os._exit(code)

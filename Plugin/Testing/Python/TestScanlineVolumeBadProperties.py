@@ -1,0 +1,129 @@
+"""(c) Incorrect property values: out-of-range sample distances are clamped
+(negative ImageSampleDistance -> 1), NaN and non-positive values are refused
+with an error, an unknown or wrongly associated ColorArrayName gives a clear
+error naming the array, solid colouring a warning; nothing crashes and the
+representation renders again once the values are fixed.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scanline_test_utils as u
+from paraview.simple import *
+
+u.load_plugin(globals())
+check = u.check
+info = u.info
+
+view = u.make_view((300, 300))
+src = ScanlineOverlapDemo()
+src.Resolution = 11
+rep = Show(src, view)
+rep.SetRepresentationType("Scan-line Volume")
+u.colour_volume(rep)
+view.ResetCamera()
+Render(view)
+good = u.check_volume_image(u.screenshot(view, "bad_reference.png"), "reference")
+
+u.log("ImageSampleDistance = -3")
+rep.ImageSampleDistance = -3
+Render(view)
+check(info(rep, "ImageSampleDistanceInfo") == 1.0,
+      "negative ImageSampleDistance clamped to 1 (got %g)" % info(rep, "ImageSampleDistanceInfo"))
+check(info(rep, "LastRenderImageSampleDistance") == 1.0, "the render used 1")
+img = u.check_volume_image(u.screenshot(view, "bad_isd_negative.png"), "ImageSampleDistance -3")
+check(img.max_difference(good) <= 2, "clamped render equals the ImageSampleDistance 1 render")
+
+u.log("ImageSampleDistance = 1000")
+rep.ImageSampleDistance = 1000
+Render(view)
+check(info(rep, "ImageSampleDistanceInfo") == 32.0, "ImageSampleDistance 1000 clamped to 32")
+
+u.log("ImageSampleDistance = NaN")
+rep.ImageSampleDistance = 2
+with u.CapturedMessages() as m:
+    rep.ImageSampleDistance = float("nan")
+    Render(view)
+check("ImageSampleDistance cannot be NaN" in m.text, "NaN ImageSampleDistance gives an error")
+check(info(rep, "ImageSampleDistanceInfo") == 2.0, "NaN ImageSampleDistance kept the previous value 2")
+rep.ImageSampleDistance = 1
+
+u.log("InteractiveImageSampleDistance = 0, then 99")
+rep.InteractiveImageSampleDistance = 0
+view.SMProxy.InteractiveRender()
+check(info(rep, "LastRenderImageSampleDistance") == 1.0,
+      "InteractiveImageSampleDistance 0 clamped to 1 (interactive render at 1)")
+rep.InteractiveImageSampleDistance = 99
+view.SMProxy.InteractiveRender()
+check(info(rep, "LastRenderImageSampleDistance") == 32.0,
+      "InteractiveImageSampleDistance 99 clamped to 32")
+rep.InteractiveImageSampleDistance = 4
+Render(view)
+
+u.log("EarlyTerminationOpacity = 7 and -1 (clamped), ScalarOpacityUnitDistance = -1 (refused)")
+rep.EarlyTerminationOpacity = 7
+Render(view)
+u.check_volume_image(u.screenshot(view, "bad_eto_7.png"), "EarlyTerminationOpacity 7")
+rep.EarlyTerminationOpacity = -1
+Render(view)  # terminates every ray at once: may be empty, must not crash
+rep.EarlyTerminationOpacity = 0.99
+with u.CapturedMessages() as m:
+    rep.ScalarOpacityUnitDistance = -1.0
+    Render(view)
+check("ScalarOpacityUnitDistance must be a positive number" in m.text,
+      "negative ScalarOpacityUnitDistance gives an error")
+rep.ScalarOpacityUnitDistance = 0.15
+
+u.log("ColorArrayName = ['POINTS', 'NoSuchArray']")
+with u.CapturedMessages() as m:
+    rep.ColorArrayName = ["POINTS", "NoSuchArray"]
+    Render(view)
+    Render(view)  # reported once, not per frame
+check("no block of the input has the point array 'NoSuchArray'" in m.text,
+      "unknown colour array: the error names it")
+check("'Field'" in m.text, "unknown colour array: the error lists the arrays there are")
+check(m.text.count("NoSuchArray") == 1, "unknown colour array: reported once, not per frame")
+empty = u.Image(u.screenshot(view, "bad_unknown_array.png"))
+check(empty.stats()["foreground_fraction"] < 0.001, "unknown colour array: nothing drawn")
+
+u.log("ColorArrayName = ['CELLS', 'Field'] (a point array)")
+with u.CapturedMessages() as m:
+    rep.ColorArrayName = ["CELLS", "Field"]
+    Render(view)
+check("no block of the input has the cell array 'Field'" in m.text,
+      "point array asked as cell data: the error says so")
+check("cell arrays: 'CellField'" in m.text, "the error lists the cell arrays")
+
+u.log("solid colour (no array)")
+with u.CapturedMessages() as m:
+    ColorBy(rep, None)
+    Render(view)
+check("no colour array is selected" in m.text, "solid colouring gives a warning")
+
+u.log("fixed again")
+u.colour_volume(rep)
+Render(view)
+fixed = u.check_volume_image(u.screenshot(view, "bad_fixed.png"), "after fixing the values")
+
+u.log("a block without the array")
+other = ScanlineOverlapDemo()
+other.Mode = "Single"
+other.Resolution = 5
+calc = Calculator(Input=other)
+calc.ResultArrayName = "Other"
+calc.Function = "coordsX"
+renamed = PassArrays(Input=calc)
+renamed.PointDataArrays = ["Other"]
+renamed.CellDataArrays = []
+group = GroupDatasets(Input=[src, renamed])
+Hide(src, view)
+grep = Show(group, view)
+grep.SetRepresentationType("Scan-line Volume")
+with u.CapturedMessages() as m:
+    u.colour_volume(grep)
+    Render(view)
+check("lack the point array 'Field'" in m.text, "a block without the array gives a warning")
+u.check_volume_image(u.screenshot(view, "bad_partial_array.png"), "the other blocks still render")
+
+u.exit_with("TestScanlineVolumeBadProperties")
