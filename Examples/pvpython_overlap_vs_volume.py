@@ -55,16 +55,17 @@ def main(argv):
 
     LoadPlugin(args.plugin, remote=False, ns=globals())
     demo = ScanlineOverlapDemo()  # noqa: F821 (defined by LoadPlugin)
+    left, right = make_view(size), make_view(size)
+    show(demo, left, "Scan-line Volume")
+    show(MergeBlocks(Input=demo), right, "Volume")
+    # After ColorBy, which rescales the colour and opacity functions to the
+    # data range; both views share them.
     lut = GetColorTransferFunction("Field")
     lut.AutomaticRescaleRangeMode = "Never"
     lut.ColorSpace = "RGB"
     lut.RGBPoints = [0.0, 0.23, 0.30, 0.75, 0.5, 0.87, 0.87, 0.87, 1.0, 0.71, 0.02, 0.15]
     pwf = GetOpacityTransferFunction("Field")
     pwf.Points = [0.0, 0.0, 0.5, 0.0, 1.0, 0.7, 0.5, 0.0]
-
-    left, right = make_view(size), make_view(size)
-    show(demo, left, "Scan-line Volume")
-    show(MergeBlocks(Input=demo), right, "Volume")
     halves = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, view in (("scanline", left), ("volume", right)):

@@ -85,10 +85,10 @@ if(SCANLINE_WRAP_PYTHON)
         --data ${SCANLINE_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/pvpython_example)
     set_tests_properties(Examples.PvpythonBluntFinMatchesCli PROPERTIES TIMEOUT 300)
     add_test(NAME Examples.PvpythonOverlapVersusStockVolume
-      COMMAND bash -c "\"$0\" \"$1\" --plugin \"$2\" -o \"$3\" && \"$4\" \"$5\" \"$3\""
-        ${SCANLINE_PVPYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/Examples/pvpython_overlap_vs_volume.py
-        $<TARGET_FILE:ScanlineVolume> ${CMAKE_CURRENT_BINARY_DIR}/overlap_vs_volume.png
-        ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/Python/check_side_by_side.py)
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Python/overlap_vs_volume_test.sh
+        ${SCANLINE_PVPYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ScanlineVolume>
+        $<TARGET_FILE:scanline-render> ${Python3_EXECUTABLE}
+        ${CMAKE_CURRENT_BINARY_DIR}/overlap_vs_volume)
     set_tests_properties(Examples.PvpythonOverlapVersusStockVolume PROPERTIES TIMEOUT 300)
   endif()
   add_test(NAME Python.ImportPackage
