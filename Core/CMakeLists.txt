@@ -24,6 +24,12 @@ add_library(ScanlineVolume::Core ALIAS ScanlineVolumeCore)
 target_include_directories(ScanlineVolumeCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(ScanlineVolumeCore PUBLIC cxx_std_17)
+# OpenMP from the compiler; without it the core still builds, single-threaded.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(ScanlineVolumeCore PUBLIC OpenMP::OpenMP_CXX)
+endif()
+set(SCANLINE_HAVE_OPENMP "${OpenMP_CXX_FOUND}" CACHE INTERNAL "The core uses OpenMP")
 target_compile_options(ScanlineVolumeCore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 

@@ -150,6 +150,17 @@
           segment.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty command="SetNumberOfThreads"
+                         default_values="0"
+                         name="NumberOfThreads"
+                         number_of_elements="1">
+        <IntRangeDomain min="0" max="1024" name="range" />
+        <Documentation>
+          Threads that share the queue of scan-line bands (OpenMP). Default 0:
+          all available; range 0..1024 (clamped). The image is bitwise
+          identical for any value.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty command="SetImageSampleDistance"
                             default_values="1"
                             name="ImageSampleDistance"
@@ -230,6 +241,7 @@
             <Property name="EarlyTerminationOpacity" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -269,6 +281,7 @@
             <Property name="EarlyTerminationOpacity" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -308,6 +321,7 @@
             <Property name="EarlyTerminationOpacity" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -347,6 +361,7 @@
             <Property name="EarlyTerminationOpacity" />
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
+            <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -221,6 +221,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.overlap = static_cast<slv::OverlapPolicy>(this->OverlapPolicy);
   rs.priorityRule = static_cast<slv::PriorityRule>(this->PriorityRule);
   rs.earlyTerminationOpacity = this->EarlyTerminationOpacity;
+  rs.threads = this->NumberOfThreads;
   slv::RenderStats stats;
   slv::Renderer().render(d.GridPointers, xf, d.Table, rs, depthLimit, d.Image, stats);
   this->LastTriangleCount = stats.triangles;
@@ -337,6 +338,7 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "TransferFunctionSamples: " << this->TransferFunctionSamples << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "LastActiveTriangleCount: " << this->LastActiveTriangleCount << "\n";
   os << indent << "LastFragmentCount: " << this->LastFragmentCount << "\n";

@@ -103,6 +103,16 @@ public:
 
   ///@{
   /**
+   * Threads that share the queue of scan-line bands (OpenMP). 0 (default)
+   * uses all OpenMP offers; range 0..1024. Without OpenMP, 1. The image is
+   * bitwise identical for any value.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * Size of the sampled transfer-function table. Default 4096, range 2..65536.
    */
   vtkSetClampMacro(TransferFunctionSamples, int, 2, 65536);
@@ -172,6 +182,7 @@ protected:
   double EarlyTerminationOpacity = 0.99;
   double ImageSampleDistance = 1.0;
   int TransferFunctionSamples = 4096;
+  int NumberOfThreads = 0;
 
   vtkTypeUInt64 LastTriangleCount = 0;
   vtkTypeUInt64 LastActiveTriangleCount = 0;

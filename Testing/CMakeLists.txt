@@ -51,7 +51,7 @@ add_test(NAME scanline-render.BluntFinPlot3D
   COMMAND $<TARGET_FILE:scanline-render>
     --xyz ${SCANLINE_DATA_DIR}/bluntfin/bluntfinxyz.bin --q ${SCANLINE_DATA_DIR}/bluntfin/bluntfinq.bin
     --plot3d-binary 1 --multigrid 0 --byte-count 0 --iblanking 0 --byte-order big --function 100
-    --azimuth 30 --elevation 20 --size 80x60 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin.png)
+    --azimuth 30 --elevation 20 --size 80x60 --threads 2 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin.png)
 set_tests_properties(scanline-render.BluntFinPlot3D PROPERTIES
   PASS_REGULAR_EXPRESSION "\"triangles\":231632,.*\"fragments\":[1-9].*\"stateErrors\":0"
   FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")

@@ -22,6 +22,11 @@ cmake --preset vtk-only
 cmake --build --preset vtk-only
 run_ctest vtk-only
 
+echo "== Core without OpenMP (single-threaded)"
+cmake --preset no-openmp
+cmake --build --preset no-openmp
+ctest --preset no-openmp
+
 echo "== Debug build with AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake --preset asan
 cmake --build --preset asan

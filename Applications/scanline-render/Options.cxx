@@ -221,6 +221,7 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --priority finest|order          priority rule (default finest)\n"
      << "  --early-termination X            opacity in [0,1] (default 0.99)\n"
      << "  --image-sample-distance X        in [1,32] (default 1)\n"
+     << "  --threads N                      scan-line threads, 0 = all (default 0)\n"
      << "\n"
      << "Camera (relative to renderer->ResetCamera() on the data bounds, applied in\n"
      << "this order: Azimuth, Elevation, OrthogonalizeViewUp, Zoom):\n"
@@ -430,6 +431,10 @@ Options ParseOptions(int argc, char* argv[])
     else if (arg == "--image-sample-distance")
     {
       opt.imageSampleDistance = ParseDoubleIn(arg, value(), 1.0, 32.0);
+    }
+    else if (arg == "--threads")
+    {
+      opt.threads = ParseInt(arg, value(), 0, 1024);
     }
     else if (arg == "--azimuth")
     {

@@ -63,6 +63,7 @@ struct Options
   int priorityRule = 0;
   std::optional<double> earlyTermination;
   std::optional<double> imageSampleDistance;
+  std::optional<int> threads;
 
   // Camera.
   std::optional<double> azimuth;

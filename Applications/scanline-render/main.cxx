@@ -240,6 +240,8 @@ void SetupVolume(
   {
     mapper->SetEarlyTerminationOpacity(*options.earlyTermination);
   }
+  if (options.threads)
+    mapper->SetNumberOfThreads(*options.threads);
   if (options.imageSampleDistance)
   {
     mapper->SetImageSampleDistance(*options.imageSampleDistance);
@@ -396,6 +398,7 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"sceneBuilds\":" << mapper->GetSceneBuildCount() << ",\"width\":" << size[0]
      << ",\"height\":" << size[1]
      << ",\"imageSampleDistance\":" << Number(mapper->GetImageSampleDistance())
+     << ",\"threads\":" << mapper->GetNumberOfThreads()
      << ",\"input\":" << String(loaded.description) << ",\"array\":" << String(sel.name)
      << ",\"association\":" << String(sel.cell ? "cell" : "point") << ",\"scalarRange\":["
      << Number(scene.tf.range[0]) << "," << Number(scene.tf.range[1]) << "]"

@@ -6,9 +6,14 @@
 #include "SpanList.h"
 #include "YBuckets.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace slv
 {
@@ -40,8 +45,8 @@ struct ScanState
   }
 };
 
-void transformVertices(
-  const std::vector<const Grid*>& grids, const ScreenTransform& xf, FrameData& frame)
+void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  [[maybe_unused]] int threads, FrameData& frame)
 {
   frame.grids = grids;
   frame.vertexOffset.assign(grids.size() + 1, 0);
@@ -59,7 +64,11 @@ void transformVertices(
   {
     const Grid& grid = *grids[g];
     const std::size_t base = frame.vertexOffset[g];
-    for (std::size_t v = 0; v < grid.points.size(); ++v)
+    const std::int64_t count = static_cast<std::int64_t>(grid.points.size());
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static)
+#endif
+    for (std::int64_t v = 0; v < count; ++v)
     {
       ScreenVertex& sv = frame.screen[base + v];
       frame.projected[base + v] = xf.project(grid.points[v], sv) ? 1 : 0;
@@ -131,7 +140,12 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
 
   const auto t0 = Clock::now();
   FrameData frame;
-  transformVertices(grids, xf, frame);
+#ifdef _OPENMP
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+#else
+  const int threads = 1;
+#endif
+  transformVertices(grids, xf, threads, frame);
   stats.triangles = frame.triangleOffset.back();
   if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit
   {
@@ -146,18 +160,45 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   stats.nearClippedTriangles = buckets.nearClipped;
   const auto t2 = Clock::now();
 
-  ScanState st(grids, xf, tf, settings);
-  for (int line = 0; line < out.height; ++line)
+  // The shared queue of scan-lines (3.2) is OpenMP's dynamic schedule over
+  // bands. The thesis' critical section (update the active list, copy it)
+  // capped its speedup at 3.25 on 4 processors; here nothing is shared
+  // while scanning: each band starts from its own precomputed initial
+  // active list (YBuckets::carryIds), and each thread owns its ScanState.
+  // The only synchronised steps are taking the next band and adding the
+  // counters at the end.
+  const int bands = buckets.bands();
+  std::uint64_t fragments = 0, stateErrors = 0;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
+#endif
   {
-    // Update the active Y list: retire, then add this line's Y-bucket.
-    st.activeY.retire(line);
-    st.activeY.add(
-      frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
-    if (!st.activeY.empty())
-      scanLine(frame, xf, line, depthLimit, st, out);
+    ScanState st(grids, xf, tf, settings);
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 1)
+#endif
+    for (int band = 0; band < bands; ++band)
+    {
+      st.activeY.clear();
+      st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],
+        buckets.carryIds.data() + buckets.carryOffsets[band + 1]);
+      const int first = band * YBuckets::kBandLines;
+      const int last = std::min(out.height, first + YBuckets::kBandLines);
+      for (int line = first; line < last; ++line)
+      {
+        // Update the active Y list: retire, then add this line's Y-bucket.
+        st.activeY.retire(line);
+        st.activeY.add(
+          frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
+        if (!st.activeY.empty())
+          scanLine(frame, xf, line, depthLimit, st, out);
+      }
+    }
+    fragments += st.fragmentCount;
+    stateErrors += st.stateErrors;
   }
-  stats.fragments = st.fragmentCount;
-  stats.stateErrors = st.stateErrors;
+  stats.fragments = fragments;
+  stats.stateErrors = stateErrors;
   const auto t3 = Clock::now();
   stats.transformSeconds = seconds(t0, t1);
   stats.bucketSeconds = seconds(t1, t2);

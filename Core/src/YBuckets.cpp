@@ -10,6 +10,9 @@ void YBuckets::build(const FrameData& frame, int width, int height)
 {
   const std::size_t total = frame.triangleOffset.back();
   std::vector<std::int32_t> bucketOf(total, -1); // the thesis' bucket_clip_info
+  std::vector<std::int32_t> lastOf(total, -1);
+  const int bandCount = (height + kBandLines - 1) / kBandLines;
+  carryOffsets.assign(static_cast<std::size_t>(bandCount) + 1, 0);
   offsets.assign(static_cast<std::size_t>(height) + 1, 0);
   nearClipped = 0;
 
@@ -41,16 +44,28 @@ void YBuckets::build(const FrameData& frame, int width, int height)
       if (j0 > j1 || i0 > i1)
         continue; // crosses no scan-line or no pixel centre (3.1.1)
       bucketOf[tbase + id] = j0;
+      lastOf[tbase + id] = j1;
       ++offsets[j0 + 1];
+      for (int b = j0 / kBandLines + 1; b <= j1 / kBandLines; ++b)
+        ++carryOffsets[b + 1];
     }
   }
   for (int j = 0; j < height; ++j)
     offsets[j + 1] += offsets[j];
   ids.resize(offsets[height]);
   std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+  for (int b = 0; b < bandCount; ++b)
+    carryOffsets[b + 1] += carryOffsets[b];
+  carryIds.resize(carryOffsets[bandCount]);
+  std::vector<std::size_t> carryFill(carryOffsets.begin(), carryOffsets.end() - 1);
   for (std::size_t t = 0; t < total; ++t)
-    if (bucketOf[t] >= 0)
-      ids[fill[bucketOf[t]]++] = static_cast<std::uint32_t>(t);
+  {
+    if (bucketOf[t] < 0)
+      continue;
+    ids[fill[bucketOf[t]]++] = static_cast<std::uint32_t>(t);
+    for (int b = bucketOf[t] / kBandLines + 1; b <= lastOf[t] / kBandLines; ++b)
+      carryIds[carryFill[b]++] = static_cast<std::uint32_t>(t);
+  }
 }
 
 } // namespace slv

@@ -18,6 +18,16 @@ struct YBuckets
   std::vector<std::size_t> offsets; ///< height + 1 entries
   std::uint64_t nearClipped = 0;
 
+  /// Scan-lines are processed in bands of this many lines, each band on its
+  /// own from an initial active list: the unit of the shared scan-line queue
+  /// (3.2). Every thread count processes the same bands the same way, so the
+  /// image is bitwise identical for 1, 2 or N threads.
+  static constexpr int kBandLines = 8;
+  /// For each band, the triangles that started above it and are still active
+  /// on its first line (the band's initial active Y list), in ID order.
+  std::vector<std::uint32_t> carryIds;
+  std::vector<std::size_t> carryOffsets; ///< bands + 1 entries
+
   /// Two passes as in 3.2: first the bucket of each triangle (or -1 when it
   /// covers no pixel centre, is off screen or crosses the near limit) and the
   /// counts, then a conflict-free fill from the prefix sums.
@@ -25,6 +35,7 @@ struct YBuckets
 
   std::size_t begin(int line) const { return offsets[line]; }
   std::size_t end(int line) const { return offsets[line + 1]; }
+  int bands() const { return static_cast<int>(carryOffsets.size()) - 1; }
 };
 
 /// First and last scan-line / pixel whose centre (index + 0.5) lies in the

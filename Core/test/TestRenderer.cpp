@@ -184,3 +184,45 @@ TEST(Renderer, EarlyTerminationStopsAtThreshold)
   const double after3 = 1 - std::pow(1 - per, 3);
   EXPECT_NEAR(alphaAt(im, 4, 4), after3, 1e-5);
 }
+
+TEST(Renderer, ImagesAreBitwiseIdenticalForAnyThreadCount)
+{
+  // Overlapping grids with a varying field, a perspective view and an
+  // awkward height (not a multiple of the band size): every thread count
+  // must give the same bits, fragments and statistics.
+  auto field = [](const Vec3& p)
+  { return 0.5 + 0.4 * std::sin(3 * p.x) * std::cos(2 * p.y) + 0.2 * p.z; };
+  Grid a = boxGrid({ -0.6, -0.5, -0.5 }, { 0.3, 0.5, 0.5 }, 9, field);
+  Grid b = boxGrid({ -0.2, -0.6, -0.4 }, { 0.7, 0.4, 0.6 }, 7, field);
+  std::vector<float> rgb, alpha;
+  for (int k = 0; k < 64; ++k)
+  {
+    rgb.insert(rgb.end(), { k / 63.0f, 0.5f, 1 - k / 63.0f });
+    alpha.push_back(0.8f * k / 63.0f);
+  }
+  TransferTable tf = TransferTable::fromSamples(0, 1, rgb.data(), alpha.data(), 64, 0.3);
+  Camera c;
+  c.position = { 1.5, 1.2, 2.5 };
+  RenderSettings rs;
+  std::vector<float> first;
+  RenderStats firstStats;
+  for (int threads : { 1, 2, 3, 7 })
+  {
+    rs.threads = threads;
+    RenderStats st;
+    Image im = slvtest::renderGrids({ &a, &b }, c, 61, 53, tf, rs, &st);
+    if (first.empty())
+    {
+      first = im.rgba;
+      firstStats = st;
+      continue;
+    }
+    EXPECT_EQ(im.rgba, first) << threads << " threads";
+    EXPECT_EQ(st.fragments, firstStats.fragments);
+    EXPECT_EQ(st.activeTriangles, firstStats.activeTriangles);
+  }
+  double sum = 0;
+  for (std::size_t k = 3; k < first.size(); k += 4)
+    sum += first[k];
+  EXPECT_GT(sum, 100.0);
+}

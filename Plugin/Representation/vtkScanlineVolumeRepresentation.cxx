@@ -291,6 +291,7 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetOverlapPolicy(this->OverlapPolicy);
   this->Mapper->SetPriorityRule(this->PriorityRule);
   this->Mapper->SetEarlyTerminationOpacity(this->EarlyTerminationOpacity);
+  this->Mapper->SetNumberOfThreads(this->NumberOfThreads);
 
   // The colour array (ColorArrayName -> SetInputArrayToProcess).
   std::string name;

@@ -93,9 +93,12 @@ public:
   /**
    * Mapper settings (see vtkScanlineVolumeMapper): OverlapPolicy 0..2
    * (Average, Priority, Sum; default 0), PriorityRule 0..1 (FinestCell,
-   * BlockOrder; default 0), EarlyTerminationOpacity 0..1 (default 0.99).
+   * BlockOrder; default 0), EarlyTerminationOpacity 0..1 (default 0.99),
+   * NumberOfThreads 0..1024 (0 = all, default 0).
    * Out-of-range values are clamped, NaN is refused with an error.
    */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
   vtkSetClampMacro(OverlapPolicy, int, 0, 2);
   vtkGetMacro(OverlapPolicy, int);
   vtkSetClampMacro(PriorityRule, int, 0, 1);
@@ -159,6 +162,7 @@ protected:
   int OverlapPolicy = 0;
   int PriorityRule = 0;
   double EarlyTerminationOpacity = 0.99;
+  int NumberOfThreads = 0;
   double ImageSampleDistance = 1.0;
   double InteractiveImageSampleDistance = 4.0;
   double LastRenderImageSampleDistance = 0.0;

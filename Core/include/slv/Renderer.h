@@ -16,6 +16,7 @@ struct RenderSettings
   OverlapPolicy overlap = OverlapPolicy::Average;
   PriorityRule priorityRule = PriorityRule::FinestCell;
   double earlyTerminationOpacity = 0.99; ///< stop compositing a ray at this opacity
+  int threads = 0; ///< scan-line threads; 0 = all OpenMP offers (1 without OpenMP)
 };
 
 struct RenderStats

@@ -254,3 +254,28 @@ TEST(vtkScanlineVolumeMapper, DrawsThePremultipliedImageOverTheBackground)
   // the silhouette.
   EXPECT_LT(worst, 1.5 / 255) << "worst " << worst * 255 << " levels";
 }
+
+TEST(vtkScanlineVolumeMapper, NumberOfThreadsNeverChangesTheImage)
+{
+  // VTK's fixed-point ray caster warns it is not deterministic across thread
+  // counts; this mapper must be, bit for bit.
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 9, [](double x, double y, double z) { return 1 + x * y - z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  std::vector<float> first;
+  for (int threads : { 1, 2, 5, 0 })
+  {
+    Render r;
+    r.renderer->GetActiveCamera()->SetPosition(1.5, 1.1, 2.2);
+    r.mapper->SetNumberOfThreads(threads);
+    const auto& img = r.run(im, prop, 45, 37);
+    ASSERT_FALSE(img.empty());
+    if (first.empty())
+      first = img;
+    EXPECT_EQ(img, first) << threads << " threads";
+  }
+  vtkNew<vtkScanlineVolumeMapper> m;
+  EXPECT_EQ(m->GetNumberOfThreads(), 0);
+  m->SetNumberOfThreads(-4);
+  EXPECT_EQ(m->GetNumberOfThreads(), 0);
+}
