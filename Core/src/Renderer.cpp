@@ -155,7 +155,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   const auto t1 = Clock::now();
 
   YBuckets buckets;
-  buckets.build(frame, out.width, out.height);
+  buckets.build(frame, out.width, out.height, threads);
   stats.activeTriangles = buckets.ids.size();
   stats.nearClippedTriangles = buckets.nearClipped;
   const auto t2 = Clock::now();

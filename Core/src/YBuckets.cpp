@@ -5,67 +5,112 @@
 
 namespace slv
 {
+namespace
+{
+/// First pass for global triangle IDs [lo, hi): the first and last covered
+/// scan-line of each (or -1), counted per line and per carried band.
+void classify(const FrameData& frame, int width, int height, std::size_t lo, std::size_t hi,
+  std::int32_t* bucketOf, std::int32_t* lastOf, std::size_t* lineCount, std::size_t* bandCount,
+  std::uint64_t& nearClipped)
+{
+  std::size_t g = 0;
+  while (g + 1 < frame.triangleOffset.size() && frame.triangleOffset[g + 1] <= lo)
+    ++g;
+  Face f;
+  for (std::size_t t = lo; t < hi; ++t)
+  {
+    while (frame.triangleOffset[g + 1] <= t)
+      ++g;
+    if (!frame.grids[g]->faces->face(t - frame.triangleOffset[g], f))
+      continue;
+    const std::size_t vbase = frame.vertexOffset[g];
+    const std::size_t a = vbase + f.v[0], b = vbase + f.v[1], c = vbase + f.v[2];
+    if (!frame.projected[a] || !frame.projected[b] || !frame.projected[c])
+    {
+      ++nearClipped;
+      continue;
+    }
+    const ScreenVertex& A = frame.screen[a];
+    const ScreenVertex& B = frame.screen[b];
+    const ScreenVertex& C = frame.screen[c];
+    const double ylo = std::min({ A.y, B.y, C.y }), yhi = std::max({ A.y, B.y, C.y });
+    const double xlo = std::min({ A.x, B.x, C.x }), xhi = std::max({ A.x, B.x, C.x });
+    const int j0 = std::max(0, firstCenterAtOrAbove(ylo));
+    const int j1 = std::min(height - 1, lastCenterBelow(yhi));
+    const int i0 = std::max(0, firstCenterAtOrAbove(xlo));
+    const int i1 = std::min(width - 1, lastCenterBelow(xhi));
+    if (j0 > j1 || i0 > i1)
+      continue; // crosses no scan-line or no pixel centre (3.1.1)
+    bucketOf[t] = j0;
+    lastOf[t] = j1;
+    ++lineCount[j0];
+    for (int band = j0 / YBuckets::kBandLines + 1; band <= j1 / YBuckets::kBandLines; ++band)
+      ++bandCount[band];
+  }
+}
 
-void YBuckets::build(const FrameData& frame, int width, int height)
+/// Figure 3.7: bucket k of thread p starts after all of bucket k's entries
+/// of threads 0..p-1. Turns per-thread counts into per-thread start
+/// offsets and fills `offsets` (buckets + 1 entries) with the totals' prefix.
+void startOffsets(std::vector<std::vector<std::size_t>>& counts, std::size_t buckets,
+  std::vector<std::size_t>& offsets)
+{
+  offsets.assign(buckets + 1, 0);
+  for (std::size_t k = 0; k < buckets; ++k)
+  {
+    std::size_t run = offsets[k];
+    for (std::vector<std::size_t>& c : counts)
+    {
+      const std::size_t n = c[k];
+      c[k] = run;
+      run += n;
+    }
+    offsets[k + 1] = run;
+  }
+}
+} // namespace
+
+void YBuckets::build(const FrameData& frame, int width, int height, int threads)
 {
   const std::size_t total = frame.triangleOffset.back();
+  const int bandCount = (height + kBandLines - 1) / kBandLines;
+  const int nt = std::max(1, threads);
   std::vector<std::int32_t> bucketOf(total, -1); // the thesis' bucket_clip_info
   std::vector<std::int32_t> lastOf(total, -1);
-  const int bandCount = (height + kBandLines - 1) / kBandLines;
-  carryOffsets.assign(static_cast<std::size_t>(bandCount) + 1, 0);
-  offsets.assign(static_cast<std::size_t>(height) + 1, 0);
-  nearClipped = 0;
+  std::vector<std::vector<std::size_t>> lineStart(nt, std::vector<std::size_t>(height, 0));
+  std::vector<std::vector<std::size_t>> bandStart(nt, std::vector<std::size_t>(bandCount, 0));
+  std::vector<std::uint64_t> clipped(nt, 0);
+  // Each thread owns one contiguous ID range in both passes, so the arrays
+  // come out in ID order whatever the thread count.
+  const auto lo = [&](int p) { return total * p / nt; };
 
-  for (std::size_t g = 0; g < frame.grids.size(); ++g)
-  {
-    const FaceSet& faces = *frame.grids[g]->faces;
-    const std::size_t vbase = frame.vertexOffset[g];
-    const std::size_t tbase = frame.triangleOffset[g];
-    Face f;
-    for (std::size_t id = 0; id < faces.size(); ++id)
-    {
-      if (!faces.face(id, f))
-        continue;
-      const std::size_t a = vbase + f.v[0], b = vbase + f.v[1], c = vbase + f.v[2];
-      if (!frame.projected[a] || !frame.projected[b] || !frame.projected[c])
-      {
-        ++nearClipped;
-        continue;
-      }
-      const ScreenVertex& A = frame.screen[a];
-      const ScreenVertex& B = frame.screen[b];
-      const ScreenVertex& C = frame.screen[c];
-      const double ylo = std::min({ A.y, B.y, C.y }), yhi = std::max({ A.y, B.y, C.y });
-      const double xlo = std::min({ A.x, B.x, C.x }), xhi = std::max({ A.x, B.x, C.x });
-      const int j0 = std::max(0, firstCenterAtOrAbove(ylo));
-      const int j1 = std::min(height - 1, lastCenterBelow(yhi));
-      const int i0 = std::max(0, firstCenterAtOrAbove(xlo));
-      const int i1 = std::min(width - 1, lastCenterBelow(xhi));
-      if (j0 > j1 || i0 > i1)
-        continue; // crosses no scan-line or no pixel centre (3.1.1)
-      bucketOf[tbase + id] = j0;
-      lastOf[tbase + id] = j1;
-      ++offsets[j0 + 1];
-      for (int b = j0 / kBandLines + 1; b <= j1 / kBandLines; ++b)
-        ++carryOffsets[b + 1];
-    }
-  }
-  for (int j = 0; j < height; ++j)
-    offsets[j + 1] += offsets[j];
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+#endif
+  for (int p = 0; p < nt; ++p)
+    classify(frame, width, height, lo(p), lo(p + 1), bucketOf.data(), lastOf.data(),
+      lineStart[p].data(), bandStart[p].data(), clipped[p]);
+
+  startOffsets(lineStart, height, offsets);
+  startOffsets(bandStart, bandCount, carryOffsets);
   ids.resize(offsets[height]);
-  std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-  for (int b = 0; b < bandCount; ++b)
-    carryOffsets[b + 1] += carryOffsets[b];
   carryIds.resize(carryOffsets[bandCount]);
-  std::vector<std::size_t> carryFill(carryOffsets.begin(), carryOffsets.end() - 1);
-  for (std::size_t t = 0; t < total; ++t)
-  {
-    if (bucketOf[t] < 0)
-      continue;
-    ids[fill[bucketOf[t]]++] = static_cast<std::uint32_t>(t);
-    for (int b = bucketOf[t] / kBandLines + 1; b <= lastOf[t] / kBandLines; ++b)
-      carryIds[carryFill[b]++] = static_cast<std::uint32_t>(t);
-  }
+  nearClipped = 0;
+  for (std::uint64_t c : clipped)
+    nearClipped += c;
+
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+#endif
+  for (int p = 0; p < nt; ++p)
+    for (std::size_t t = lo(p); t < lo(p + 1); ++t)
+    {
+      if (bucketOf[t] < 0)
+        continue;
+      ids[lineStart[p][bucketOf[t]]++] = static_cast<std::uint32_t>(t);
+      for (int band = bucketOf[t] / kBandLines + 1; band <= lastOf[t] / kBandLines; ++band)
+        carryIds[bandStart[p][band]++] = static_cast<std::uint32_t>(t);
+    }
 }
 
 } // namespace slv

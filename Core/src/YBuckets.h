@@ -28,10 +28,12 @@ struct YBuckets
   std::vector<std::uint32_t> carryIds;
   std::vector<std::size_t> carryOffsets; ///< bands + 1 entries
 
-  /// Two passes as in 3.2: first the bucket of each triangle (or -1 when it
-  /// covers no pixel centre, is off screen or crosses the near limit) and the
-  /// counts, then a conflict-free fill from the prefix sums.
-  void build(const FrameData& frame, int width, int height);
+  /// Two passes as in 3.2, each split over `threads` contiguous ID ranges:
+  /// first the bucket of each triangle (or -1 when it covers no pixel
+  /// centre, is off screen or crosses the near limit) and per-thread counts,
+  /// then a conflict-free fill from per-thread offsets (Figure 3.7). The
+  /// result is the same for any thread count.
+  void build(const FrameData& frame, int width, int height, int threads = 1);
 
   std::size_t begin(int line) const { return offsets[line]; }
   std::size_t end(int line) const { return offsets[line + 1]; }

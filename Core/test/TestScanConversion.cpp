@@ -87,6 +87,16 @@ TEST(ScanConversion, FanAroundAVertexOnAPixelCentreCoversEachCentreOnce)
   f.triangleOffset = { 0, faces.size() };
   YBuckets buckets;
   buckets.build(f, 12, 12);
+  // The two-pass build split over threads (Figure 3.7) gives the same arrays.
+  for (int threads : { 2, 3, 16 })
+  {
+    YBuckets parallel;
+    parallel.build(f, 12, 12, threads);
+    EXPECT_EQ(parallel.ids, buckets.ids) << threads;
+    EXPECT_EQ(parallel.offsets, buckets.offsets) << threads;
+    EXPECT_EQ(parallel.carryIds, buckets.carryIds) << threads;
+    EXPECT_EQ(parallel.carryOffsets, buckets.carryOffsets) << threads;
+  }
   ActiveTriangleList active;
   int covered[12][12] = {};
   for (int line = 0; line < 12; ++line)
