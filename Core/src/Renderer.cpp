@@ -166,7 +166,9 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   // while scanning: each band starts from its own precomputed initial
   // active list (YBuckets::carryIds), and each thread owns its ScanState.
   // The only synchronised steps are taking the next band and adding the
-  // counters at the end.
+  // counters at the end. The price is re-deriving each band's first active
+  // list (a triangle taller than a band is listed once per band it enters).
+  // Measured (Testing/Benchmarks/Threads.md): 1.95x scan speed-up on 2 cores.
   const int bands = buckets.bands();
   std::uint64_t fragments = 0, stateErrors = 0;
 #ifdef _OPENMP
