@@ -22,6 +22,11 @@
  * Colours and opacities come from the vtkVolumeProperty of the vtkVolume
  * (component 0, scalar opacity unit distance honoured).
  *
+ * Blanked points and cells are outside their grid: vtkGhostType HIDDEN
+ * points and cells, and points of a PLOT3D "IBlank" array with values <= 0
+ * (0 is a hole, negative a fringe point owned by another grid;
+ * vtkMultiBlockPLOT3DReader itself hides only 0).
+ *
  * Blocks with bad content are skipped or repaired with a warning naming the
  * block: empty blocks, missing or non-numeric arrays, NaN/Inf points or
  * scalars (the cells touching them are left out), degenerate cells and
