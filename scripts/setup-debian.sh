@@ -8,7 +8,7 @@ packages=(
   paraview paraview-dev python3-paraview
   mpi-default-dev libdouble-conversion-dev liblz4-dev libtiff-dev libglew-dev
   libutfcpp-dev libeigen3-dev python3-dev
-  libhdf5-dev libnetcdf-dev libx11-dev
+  libhdf5-dev libnetcdf-dev libx11-dev libgl1-mesa-dri
   cmake ninja-build build-essential libgtest-dev xvfb xauth
 )
 missing=()
@@ -19,6 +19,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   SUDO=""
   [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update -q
-  # With recommends, as verified: Mesa's GL drivers (llvmpipe under Xvfb) come that way.
+  # With recommends, as in the verified installation.
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${missing[@]}"
 fi
