@@ -541,54 +541,39 @@ double vtkScanlineVolumeRepresentation::GetScalarOpacityUnitDistance()
 }
 
 //----------------------------------------------------------------------------
-void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
+void vtkScanlineVolumeRepresentation::SetClamped(
+  double& member, double val, double lo, double hi, const char* name)
 {
   if (std::isnan(val))
   {
-    vtkErrorMacro("Scan-line Volume: EarlyTerminationOpacity cannot be NaN; kept "
-                  << this->EarlyTerminationOpacity << ".");
+    vtkErrorMacro("Scan-line Volume: " << name << " cannot be NaN; kept " << member << ".");
     return;
   }
-  val = std::min(1.0, std::max(0.0, val));
-  if (val != this->EarlyTerminationOpacity)
+  val = std::min(hi, std::max(lo, val));
+  if (val != member)
   {
-    this->EarlyTerminationOpacity = val;
+    member = val;
     this->Modified();
   }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
+{
+  this->SetClamped(this->EarlyTerminationOpacity, val, 0.0, 1.0, "EarlyTerminationOpacity");
 }
 
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetImageSampleDistance(double val)
 {
-  if (std::isnan(val))
-  {
-    vtkErrorMacro("Scan-line Volume: ImageSampleDistance cannot be NaN; kept "
-                  << this->ImageSampleDistance << ".");
-    return;
-  }
-  val = std::min(32.0, std::max(1.0, val));
-  if (val != this->ImageSampleDistance)
-  {
-    this->ImageSampleDistance = val;
-    this->Modified();
-  }
+  this->SetClamped(this->ImageSampleDistance, val, 1.0, 32.0, "ImageSampleDistance");
 }
 
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetInteractiveImageSampleDistance(double val)
 {
-  if (std::isnan(val))
-  {
-    vtkErrorMacro("Scan-line Volume: InteractiveImageSampleDistance cannot be NaN; kept "
-                  << this->InteractiveImageSampleDistance << ".");
-    return;
-  }
-  val = std::min(32.0, std::max(1.0, val));
-  if (val != this->InteractiveImageSampleDistance)
-  {
-    this->InteractiveImageSampleDistance = val;
-    this->Modified();
-  }
+  this->SetClamped(
+    this->InteractiveImageSampleDistance, val, 1.0, 32.0, "InteractiveImageSampleDistance");
 }
 
 //----------------------------------------------------------------------------

@@ -181,6 +181,9 @@ private:
   vtkScanlineVolumeRepresentation(const vtkScanlineVolumeRepresentation&) = delete;
   void operator=(const vtkScanlineVolumeRepresentation&) = delete;
 
+  /// Clamp `val` to [lo, hi] into `member`; NaN is refused with an error.
+  void SetClamped(double& member, double val, double lo, double hi, const char* name);
+
   // Depth peeling for volumes, switched off around each render of the
   // renderer this representation is visible in.
   void UpdateRendererObservers();
