@@ -8,7 +8,11 @@ set(core_sources
   src/ActiveTriangleList.cpp
   src/SpanList.cpp
   src/Compositor.cpp
-  src/Renderer.cpp)
+  src/Renderer.cpp
+  src/KdTree.cpp
+  src/KdApproximation.cpp
+  src/SceneIndex.cpp
+  src/PreviewGrid.cpp)
 
 # Layering check: the core must never include VTK.
 file(GLOB_RECURSE core_files "${CMAKE_CURRENT_SOURCE_DIR}/*.h" "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")

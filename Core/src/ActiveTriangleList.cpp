@@ -47,7 +47,7 @@ void ActiveTriangleList::add(
     ActiveTriangle t;
     t.grid = g;
     t.cellAfter = front ? f.cellNeg : f.cellPos;
-    t.cameFromInside = (front ? f.cellPos : f.cellNeg) >= 0;
+    t.cellBefore = front ? f.cellPos : f.cellNeg;
     t.key = (static_cast<std::uint64_t>(g) << 40) | id;
     // Bottom vertex, then the other two in CCW order (right, left, bottom).
     std::uint32_t lo = v[0];
@@ -119,7 +119,7 @@ void ActiveTriangleList::spans(
     s.last = last;
     s.grid = t.grid;
     s.cellAfter = t.cellAfter;
-    s.cameFromInside = t.cameFromInside;
+    s.cellBefore = t.cellBefore;
     s.dzdx = t.dzdx;
     s.dzdy = t.dzdy;
     s.key = t.key;

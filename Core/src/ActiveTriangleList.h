@@ -18,8 +18,8 @@ struct Span
   double x0, z0, dz, q0, dq; ///< values at x0 and their slopes per pixel
   int first, last;           ///< covered pixels, inclusive
   std::uint32_t grid;
-  std::int32_t cellAfter; ///< cell of `grid` the ray is in behind the face; -1 = outside
-  bool cameFromInside;    ///< the ray was inside `grid` in front of the face
+  std::int32_t cellAfter;  ///< cell of `grid` the ray is in behind the face; -1 = outside
+  std::int32_t cellBefore; ///< cell of `grid` in front of the face; -1 = outside
   /// Equal depths are ordered as the fill rule's perturbed ray (x + eps,
   /// y + eps^2) meets them: by the plane's depth gradient in x, then in y.
   /// This keeps entry/exit consistent where a ray passes exactly through an
@@ -39,7 +39,7 @@ struct ActiveTriangle
   int switchLine;                    ///< first scan-line at or above the intermediate vertex
   std::uint32_t grid;
   std::int32_t cellAfter;
-  bool cameFromInside;
+  std::int32_t cellBefore;
   double dzdx, dzdy; ///< depth gradient of the triangle's plane on screen
   std::uint64_t key;
 };

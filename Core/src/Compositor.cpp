@@ -23,6 +23,8 @@ double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, doub
   const Grid& grid = *Grids[g];
   if (grid.cellScalars)
     return grid.scalars[State[g].cell]; // constant within the cell
+  if (State[g].ahead)
+    return f[p].s; // no crossing in front of the restrict box: homogeneous
   const std::int32_t nx = Next[p];
   if (nx < 0)
     return f[p].s;
@@ -86,7 +88,7 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
 }
 
 unsigned Compositor::shade(
-  const Fragment* f, std::size_t n, double px, double py, double zLimit, float rgba[4])
+  const Fragment* f, std::size_t n, double px, double py, double zBegin, double zEnd, float rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
   if (n == 0)
@@ -103,16 +105,29 @@ unsigned Compositor::shade(
   const double factor = Xf.rayFactor(px, py);
   for (std::size_t k = 0; k < n; ++k)
     U[k] = factor * Xf.viewDistance(f[0].z, f[k].z);
-  double uLimit = std::numeric_limits<double>::infinity();
-  if (zLimit < std::numeric_limits<double>::infinity())
-    uLimit = zLimit <= f[0].z ? 0.0 : factor * Xf.viewDistance(f[0].z, zLimit);
+  const double inf = std::numeric_limits<double>::infinity();
+  double uLimit = inf;
+  if (zEnd < inf)
+    uLimit = zEnd <= f[0].z ? 0.0 : factor * Xf.viewDistance(f[0].z, zEnd);
+  // The restrict box's entry (3.1.5): crossings in front of it only tell
+  // which grids and cells the ray is in when it gets there.
+  std::size_t kb = 0;
+  double uBegin = 0;
+  if (zBegin > f[0].z)
+  {
+    while (kb < n && f[kb].z < zBegin)
+      ++kb;
+    if (kb == n)
+      return 0;
+    uBegin = factor * Xf.viewDistance(f[0].z, zBegin);
+  }
 
   // Link each crossing to the next crossing of the same grid (back to front).
   for (std::size_t k = n; k-- > 0;)
   {
     GridState& s = State[f[k].grid];
     if (s.stamp != Stamp)
-      s = { Stamp, -1, -1, -1, 0, -1 };
+      s = GridState{ Stamp };
     Next[k] = s.next;
     s.next = static_cast<std::int32_t>(k);
   }
@@ -121,14 +136,73 @@ unsigned Compositor::shade(
   Covering.clear();
   double C[3] = { 0, 0, 0 }, A = 0;
   const double stopAt = Settings.earlyTerminationOpacity;
-  for (std::size_t k = 0; k < n; ++k)
+  // Exponential homogeneous integration of [ua, ub]: alpha = 1 - exp(-sigma
+  // L), emitted colour E/sigma (1 - exp(-sigma L)) premultiplied (3.1.6).
+  // Returns true once the ray is opaque enough to stop.
+  const auto composite = [&](double ua, double ub)
+  {
+    const double L = ub - ua;
+    if (Covering.empty() || !(L > 0))
+      return false;
+    const TransferTable::Entry smp = segmentSample(f, ua, ub);
+    const double a = -std::expm1(-double(smp.sigma) * L);
+    const double w = (1 - A) * a;
+    C[0] += w * smp.r;
+    C[1] += w * smp.g;
+    C[2] += w * smp.b;
+    A += w;
+    return A >= stopAt;
+  };
+  const auto enter = [&](std::uint32_t g)
+  {
+    State[g].slot = static_cast<std::int32_t>(Covering.size());
+    Covering.push_back(g);
+  };
+
+  bool done = false;
+  if (kb > 0)
+  {
+    // The grids covering the box entry are those the next crossing says the
+    // ray came from (faces outside the box may have been culled by the k-d
+    // tree; those of cells the box cuts never are, see SceneBoxes). A grid's field there is
+    // interpolated from its last crossing in front when that crossing entered the same cell, else
+    // taken as homogeneous from the crossing behind (the thesis' fallback).
+    for (std::size_t k = 0; k < kb; ++k)
+      State[f[k].grid].prev = static_cast<std::int32_t>(k);
+    for (std::size_t k = kb; k < n; ++k)
+    {
+      GridState& s = State[f[k].grid];
+      if (s.synced)
+        continue;
+      s.synced = true;
+      if (f[k].cellBefore < 0)
+        continue;
+      const bool consistent = s.prev >= 0 && f[s.prev].cellAfter == f[k].cellBefore;
+      // Behind the box a grid's entry face may have been culled: a crossing
+      // there counts only if the cell it leaves is the one entered in front.
+      if (f[k].z > zEnd && !consistent)
+        continue;
+      s.depth = 1;
+      s.cell = f[k].cellBefore;
+      if (!consistent)
+      {
+        s.prev = static_cast<std::int32_t>(k);
+        s.ahead = true;
+      }
+      enter(f[k].grid);
+    }
+    if (U[kb] > uBegin && uBegin < uLimit)
+      done = composite(uBegin, std::min(U[kb], uLimit));
+  }
+
+  for (std::size_t k = kb; k < n && !done; ++k)
   {
     // 3.1.5 with a nesting count instead of the in_out bit: a grid that
     // folds onto itself (a crushed shell) is entered twice before it is left.
     const std::uint32_t g = f[k].grid;
     GridState& s = State[g];
     const bool wasInside = s.depth > 0;
-    const bool before = f[k].cameFromInside, after = f[k].cellAfter >= 0;
+    const bool before = f[k].cellBefore >= 0, after = f[k].cellAfter >= 0;
     if (before != wasInside)
       ++errors; // a missed crossing or a self-overlap; trust the face
     if (after && !before)
@@ -139,10 +213,7 @@ unsigned Compositor::shade(
       s.depth = 1;
     const bool isInside = s.depth > 0;
     if (isInside && !wasInside)
-    {
-      s.slot = static_cast<std::int32_t>(Covering.size());
-      Covering.push_back(g);
-    }
+      enter(g);
     else if (!isInside && wasInside)
     {
       const std::uint32_t moved = Covering.back();
@@ -152,29 +223,13 @@ unsigned Compositor::shade(
       s.slot = -1;
     }
     s.prev = static_cast<std::int32_t>(k);
+    s.ahead = false;
     if (after)
       s.cell = f[k].cellAfter; // an exit inside a fold keeps the cell entered before
 
     if (k + 1 == n || U[k] >= uLimit)
       break;
-    if (Covering.empty())
-      continue;
-    const double ua = U[k];
-    const double ub = std::min(U[k + 1], uLimit);
-    const double L = ub - ua;
-    if (!(L > 0))
-      continue;
-    const TransferTable::Entry smp = segmentSample(f, ua, ub);
-    // Exponential homogeneous integration: alpha = 1 - exp(-sigma L), and the
-    // emitted colour E/sigma (1 - exp(-sigma L)) premultiplied (3.1.6).
-    const double a = -std::expm1(-double(smp.sigma) * L);
-    const double w = (1 - A) * a;
-    C[0] += w * smp.r;
-    C[1] += w * smp.g;
-    C[2] += w * smp.b;
-    A += w;
-    if (A >= stopAt)
-      break;
+    done = composite(std::max(U[k], uBegin), std::min(U[k + 1], uLimit));
   }
   rgba[0] = float(C[0]);
   rgba[1] = float(C[1]);

@@ -18,8 +18,8 @@ struct Fragment
   double z; ///< screen depth
   double s; ///< the grid's scalar at the crossing (point scalars)
   std::uint32_t grid;
-  std::int32_t cellAfter; ///< cell the ray is in behind the face, -1 = outside
-  bool cameFromInside;
+  std::int32_t cellAfter;  ///< cell the ray is in behind the face, -1 = outside
+  std::int32_t cellBefore; ///< cell in front of the face, -1 = outside
 };
 
 /// Walks a pixel's sorted fragments, tracking per grid whether the ray is
@@ -33,11 +33,12 @@ public:
   Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
     const TransferTable& tf, const RenderSettings& settings);
 
-  /// Composite `n` fragments for the ray through (px, py); rays stop at
-  /// screen depth zLimit (opaque geometry; +inf when none). Writes
-  /// premultiplied RGBA and returns the inside/outside contradictions met.
-  unsigned shade(
-    const Fragment* frags, std::size_t n, double px, double py, double zLimit, float rgba[4]);
+  /// Composite `n` fragments for the ray through (px, py) between screen
+  /// depths zBegin (the restrict box's entry; -inf when none) and zEnd (its
+  /// exit or opaque geometry; +inf when none). Writes premultiplied RGBA and
+  /// returns the inside/outside contradictions met.
+  unsigned shade(const Fragment* frags, std::size_t n, double px, double py, double zBegin,
+    double zEnd, float rgba[4]);
 
 private:
   struct GridState
@@ -48,6 +49,8 @@ private:
     std::int32_t slot = -1; ///< position in Covering, -1 = outside
     int depth = 0;          ///< how many times the ray is inside this grid (1 unless it folds)
     std::int32_t cell = -1; ///< the cell the ray is in (cell scalars, Priority)
+    bool synced = false;    ///< state taken at the restrict box's entry
+    bool ahead = false;     ///< prev is the crossing behind: value is homogeneous
   };
   /// Colour and extinction of the covered depth interval [ua, ub] (3.1.6).
   TransferTable::Entry segmentSample(const Fragment* f, double ua, double ub) const;

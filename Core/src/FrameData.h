@@ -19,6 +19,7 @@ struct FrameData
   std::vector<ScreenVertex> screen;        ///< all vertices, grid after grid
   std::vector<double> q;                   ///< s * omega(z) per vertex (point scalars)
   std::vector<unsigned char> projected;    ///< 0: vertex at or behind the near limit
+  std::vector<unsigned char> selected;     ///< per triangle, 0 = culled; empty = all
 
   /// Grid of a global triangle ID.
   std::uint32_t gridOf(std::size_t globalTri) const

@@ -82,7 +82,7 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
 /// One scan-line: X-buckets, then pixel by pixel the depth-sorted list and
 /// the compositor (Figures 3.4-3.6).
 void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const double* depthLimit,
-  ScanState& st, Image& out)
+  const RenderSettings& settings, ScanState& st, Image& out)
 {
   const int width = xf.width();
   st.spans.clear();
@@ -101,6 +101,9 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const
     if (list.empty())
       continue;
     const double px = i + 0.5, py = line + 0.5;
+    double zBegin = -inf, zEnd = inf;
+    if (settings.crop && !xf.boxDepthRange(px, py, settings.cropBox, zBegin, zEnd))
+      continue; // the ray misses the restrict box
     st.fragments.resize(list.size());
     for (std::size_t k = 0; k < list.size(); ++k)
     {
@@ -110,20 +113,79 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const
       fr.s = (s.q0 + s.dq * (px - s.x0)) / xf.omega(fr.z);
       fr.grid = s.grid;
       fr.cellAfter = s.cellAfter;
-      fr.cameFromInside = s.cameFromInside;
+      fr.cellBefore = s.cellBefore;
     }
     st.fragmentCount += list.size();
-    double zLimit = inf;
     if (depthLimit)
     {
       const double ze = depthLimit[static_cast<std::size_t>(line) * width + i];
       if (ze < inf)
-        zLimit = xf.screenDepthOfViewDepth(ze);
+        zEnd = std::min(zEnd, xf.screenDepthOfViewDepth(ze));
     }
     float* px4 = &out.rgba[4 * (static_cast<std::size_t>(line) * width + i)];
     st.stateErrors +=
-      st.compositor.shade(st.fragments.data(), st.fragments.size(), px, py, zLimit, px4);
+      st.compositor.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4);
   }
+}
+/// The view-frustum test of a node's element bounds against the image.
+KdTree::Overlap viewTest(const KdNode& n, const ScreenTransform& xf)
+{
+  if (n.bounds.empty())
+    return KdTree::Overlap::Outside;
+  double xlo = std::numeric_limits<double>::infinity(), ylo = xlo, xhi = -xlo, yhi = -xlo;
+  int behind = 0;
+  for (int k = 0; k < 8; ++k)
+  {
+    ScreenVertex v;
+    if (!xf.project(n.bounds.corner(k), v))
+    {
+      ++behind;
+      continue;
+    }
+    xlo = std::min(xlo, v.x);
+    xhi = std::max(xhi, v.x);
+    ylo = std::min(ylo, v.y);
+    yhi = std::max(yhi, v.y);
+  }
+  if (behind == 8)
+    return KdTree::Overlap::Outside; // wholly behind the near limit
+  if (behind > 0)
+    return KdTree::Overlap::Partial; // projection unbounded: look inside
+  // A box in front of the eye projects into the hull of its corners.
+  if (xhi < 0 || yhi < 0 || xlo > xf.width() || ylo > xf.height())
+    return KdTree::Overlap::Outside;
+  if (xlo >= 0 && ylo >= 0 && xhi <= xf.width() && yhi <= xf.height())
+    return KdTree::Overlap::Inside;
+  return KdTree::Overlap::Partial;
+}
+
+/// Thesis 3.4.2: mark the triangles of the subtrees the restrict box and
+/// the view keep. Leaves frame.selected empty when everything is kept.
+std::uint64_t cull(
+  const KdTree& tree, const ScreenTransform& xf, const RenderSettings& settings, FrameData& frame)
+{
+  const auto test = [&](const KdNode& n)
+  {
+    KdTree::Overlap o = viewTest(n, xf);
+    if (o != KdTree::Overlap::Outside && settings.crop)
+      o = std::min(o, KdTree::boxTest(n, settings.cropBox));
+    return o;
+  };
+  std::vector<KdTree::Range> ranges;
+  tree.select(test, ranges);
+  const std::size_t total = frame.triangleOffset.back();
+  if (ranges.size() == 1 && ranges[0].whole && ranges[0].begin == 0 &&
+      ranges[0].end == tree.ids().size() && tree.ids().size() == total)
+    return 0;
+  frame.selected.assign(total, 0);
+  std::uint64_t kept = 0;
+  for (const KdTree::Range& r : ranges)
+  {
+    kept += r.end - r.begin;
+    for (std::uint32_t k = r.begin; k < r.end; ++k)
+      frame.selected[tree.ids()[k]] = 1;
+  }
+  return total - kept;
 }
 } // namespace
 
@@ -153,6 +215,11 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
     return;
   }
   const auto t1 = Clock::now();
+  if (settings.tree && settings.tree->elementCount() != stats.triangles)
+    stats.treeMismatch = true;
+  else if (settings.tree)
+    stats.culledTriangles = cull(*settings.tree, xf, settings, frame);
+  const auto tc = Clock::now();
 
   YBuckets buckets;
   buckets.build(frame, out.width, out.height, threads);
@@ -193,7 +260,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
         st.activeY.add(
           frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
         if (!st.activeY.empty())
-          scanLine(frame, xf, line, depthLimit, st, out);
+          scanLine(frame, xf, line, depthLimit, settings, st, out);
       }
     }
     fragments += st.fragmentCount;
@@ -203,7 +270,8 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   stats.stateErrors = stateErrors;
   const auto t3 = Clock::now();
   stats.transformSeconds = seconds(t0, t1);
-  stats.bucketSeconds = seconds(t1, t2);
+  stats.cullSeconds = seconds(t1, tc);
+  stats.bucketSeconds = seconds(tc, t2);
   stats.scanSeconds = seconds(t2, t3);
 }
 

@@ -21,6 +21,8 @@ void classify(const FrameData& frame, int width, int height, std::size_t lo, std
   {
     while (frame.triangleOffset[g + 1] <= t)
       ++g;
+    if (!frame.selected.empty() && !frame.selected[t])
+      continue;
     if (!frame.grids[g]->faces->face(t - frame.triangleOffset[g], f))
       continue;
     const std::size_t vbase = frame.vertexOffset[g];

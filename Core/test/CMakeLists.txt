@@ -6,7 +6,10 @@ add_executable(CoreTests
   TestStructuredGridBuilder.cpp
   TestUnstructuredGridBuilder.cpp
   TestScanConversion.cpp
-  TestRenderer.cpp)
+  TestRenderer.cpp
+  TestKdTree.cpp
+  TestCropAndCulling.cpp
+  TestPreview.cpp)
 target_include_directories(CoreTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(CoreTests PRIVATE ScanlineVolumeCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(CoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,9 @@
 // The scan-line volume renderer (thesis 3.1): the per-frame driver.
 #pragma once
 
+#include "slv/Box.h"
 #include "slv/Grid.h"
+#include "slv/KdTree.h"
 #include "slv/ScreenTransform.h"
 #include "slv/TransferTable.h"
 
@@ -17,6 +19,14 @@ struct RenderSettings
   PriorityRule priorityRule = PriorityRule::FinestCell;
   double earlyTerminationOpacity = 0.99; ///< stop compositing a ray at this opacity
   int threads = 0; ///< scan-line threads; 0 = all OpenMP offers (1 without OpenMP)
+  /// The restrict box (3.1.5; vtkVolumeMapper's cropping planes): only the
+  /// parts of rays inside it are composited, partial segments included.
+  bool crop = false;
+  Box cropBox;
+  /// Optional k-d tree over the global triangle IDs of exactly these grids
+  /// (KdTree built from sceneTriangleBoxes): subtrees outside the restrict
+  /// box or the view are skipped before the Y-buckets (3.4.2).
+  const KdTree* tree = nullptr;
 };
 
 struct RenderStats
@@ -27,8 +37,10 @@ struct RenderStats
   std::uint64_t nearClippedTriangles = 0; ///< skipped: a vertex at or behind the near limit
   std::uint64_t stateErrors =
     0; ///< inside/outside contradictions: missed crossings, or a grid overlapping itself
-  bool tooManyTriangles = false; ///< over 2^32 - 1 triangle IDs: nothing rendered
-  double transformSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
+  std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
+  bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
+  bool treeMismatch = false;         ///< the tree's ID space is not these grids': not used
+  double transformSeconds = 0, cullSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
 };
 
 /// Premultiplied RGBA, float, row 0 at the bottom (as VTK's framebuffer).

@@ -1,6 +1,7 @@
 // World -> screen transform with the thesis' numerically stable depth (3.3).
 #pragma once
 
+#include "slv/Box.h"
 #include "slv/Types.h"
 
 namespace slv
@@ -52,6 +53,9 @@ public:
   /// 3.4-3.5): rayFactor(px, py) * viewDistance(z1, z2).
   double viewDistance(double z1, double z2) const;
   double rayFactor(double px, double py) const;
+  /// Screen depths where the ray through pixel point (px, py) enters and
+  /// leaves box b (z0 = -inf when it starts inside). False when it misses.
+  bool boxDepthRange(double px, double py, const Box& b, double& z0, double& z1) const;
   /// Smallest view depth a projected vertex may have (a near limit).
   double nearLimit() const { return Near; }
   bool isParallel() const { return Parallel; }
