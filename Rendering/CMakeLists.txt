@@ -1,4 +1,5 @@
 set(classes
+  vtkScanlineKdTreeBuilder
   vtkScanlineVolumeMapper)
 set(private_classes
   vtkScanlineImageDrawer
@@ -6,6 +7,8 @@ set(private_classes
 
 vtk_module_add_module(ScanlineVolume::Rendering
   CLASSES ${classes}
-  PRIVATE_CLASSES ${private_classes})
+  PRIVATE_CLASSES ${private_classes}
+  SOURCES vtkScanlineKdTreeArrays.cxx
+  PRIVATE_HEADERS vtkScanlineKdTreeArrays.h)
 # The core is static and private: it never appears in the installed interface.
 vtk_module_link(ScanlineVolume::Rendering PRIVATE ScanlineVolumeCore)

@@ -95,6 +95,8 @@ std::size_t vtkScanlineSceneBuilder::Build(
   vtkDataObject* input, const Selection& sel, vtkObject* owner)
 {
   this->Grids.clear();
+  this->ArrayName.clear();
+  this->CellScalars = false;
   this->Bounds[0] = this->Bounds[2] = this->Bounds[4] = VTK_DOUBLE_MAX;
   this->Bounds[1] = this->Bounds[3] = this->Bounds[5] = VTK_DOUBLE_MIN;
   if (auto* ds = vtkDataSet::SafeDownCast(input))
@@ -153,9 +155,12 @@ bool vtkScanlineSceneBuilder::AddBlock(
   }
 
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(ds, sel.scalarMode, sel.arrayAccessMode,
-    sel.arrayId, sel.arrayName.empty() ? nullptr : sel.arrayName.c_str(), cellFlag);
-  if (!scalars)
+  vtkDataArray* scalars =
+    sel.geometryOnly
+      ? nullptr
+      : vtkAbstractMapper::GetScalars(ds, sel.scalarMode, sel.arrayAccessMode, sel.arrayId,
+          sel.arrayName.empty() ? nullptr : sel.arrayName.c_str(), cellFlag);
+  if (!scalars && !sel.geometryOnly)
   {
     const bool named = !sel.arrayName.empty();
     vtkAbstractArray* other = named
@@ -180,17 +185,17 @@ bool vtkScanlineSceneBuilder::AddBlock(
   }
   const bool cellScalars = cellFlag == 1;
   const vtkIdType nvals = cellScalars ? ds->GetNumberOfCells() : ds->GetNumberOfPoints();
-  if (scalars->GetNumberOfTuples() != nvals)
+  if (scalars && scalars->GetNumberOfTuples() != nvals)
   {
     vtkErrorWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "
                                    << scalars->GetNumberOfTuples() << " tuples, expected " << nvals
                                    << "; block skipped.");
     return false;
   }
-  if (scalars->GetNumberOfComponents() > 1)
+  if (scalars && scalars->GetNumberOfComponents() > 1)
     vtkDebugWithObjectMacro(owner, << name << ": using component 0 of " << scalars->GetName());
-  std::vector<float> values(nvals);
-  for (vtkIdType i = 0; i < nvals; ++i)
+  std::vector<float> values(nvals, 0.0f);
+  for (vtkIdType i = 0; scalars && i < nvals; ++i)
     values[i] = static_cast<float>(scalars->GetComponent(i, 0));
 
   const vtkIdType np = ds->GetNumberOfPoints();
@@ -280,6 +285,11 @@ bool vtkScanlineSceneBuilder::AddBlock(
     return false;
   }
   grid.name = name;
+  if (this->Grids.empty() && scalars)
+  {
+    this->ArrayName = scalars->GetName() ? scalars->GetName() : "";
+    this->CellScalars = cellScalars;
+  }
   // Bounds of the finite points only: vtkDataSet::GetBounds skips NaN but
   // not Inf, and one Inf point would push the depth centre to infinity.
   for (const slv::Vec3& p : grid.points)

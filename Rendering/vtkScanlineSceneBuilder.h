@@ -35,10 +35,13 @@ public:
     int arrayAccessMode = 0;
     int arrayId = -1;
     std::string arrayName;
+    /// No scalars at all (zeros): the geometry and triangles the k-d tree
+    /// indexes, the same as with any array free of NaN/Inf.
+    bool geometryOnly = false;
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
-             arrayId == o.arrayId && arrayName == o.arrayName;
+             arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly;
     }
   };
 
@@ -48,6 +51,10 @@ public:
 
   const std::vector<slv::Grid>& GetGrids() const { return this->Grids; }
   const double* GetBounds() const { return this->Bounds; }
+  /// The scalar array the first grid was built from (empty: none), and
+  /// whether it is cell data.
+  const std::string& GetArrayName() const { return this->ArrayName; }
+  bool GetCellScalars() const { return this->CellScalars; }
 
 protected:
   vtkScanlineSceneBuilder() = default;
@@ -61,6 +68,8 @@ private:
 
   std::vector<slv::Grid> Grids;
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  std::string ArrayName;
+  bool CellScalars = false;
 };
 
 #endif

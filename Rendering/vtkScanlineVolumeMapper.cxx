@@ -6,6 +6,7 @@
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -22,9 +23,12 @@
 #include "vtkVolumeProperty.h"
 
 #include "vtkScanlineImageDrawer.h"
+#include "vtkScanlineKdTreeArrays.h"
 #include "vtkScanlineSceneBuilder.h"
 
+#include "slv/PreviewGrid.h"
 #include "slv/Renderer.h"
+#include "slv/SceneIndex.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +45,22 @@ struct vtkScanlineVolumeMapper::Internals
   vtkDataObject* BuiltFrom = nullptr;
   vtkMTimeType BuiltTime = 0;
   vtkScanlineSceneBuilder::Selection BuiltSelection;
+  int BuiltUseTree = -1;
   bool Built = false;
   std::vector<const slv::Grid*> GridPointers;
+
+  // The attached k-d tree, read and checked once per scene build.
+  vtkScanlineKdTreeArrays::Contents Tree;
+  bool TreeUsable = false;
+  bool PreviewWarned = false;
+  // The preview grid of the last preview frame and what it was cut for.
+  slv::Grid Preview;
+  int PreviewDepth = -2;
+  double PreviewTolerance = -1;
+  bool PreviewCrop = false;
+  slv::Box PreviewBox;
+  const slv::KdApproximation* PreviewSource = nullptr;
+  slv::PreviewInfo PreviewInfo;
 
   slv::TransferTable Table;
   vtkVolumeProperty* TableProperty = nullptr;
@@ -148,17 +166,20 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.arrayId = this->ArrayId;
   sel.arrayName = this->ArrayName ? this->ArrayName : "";
   const vtkMTimeType t = input ? deepMTime(input) : 0;
-  if (d.Built && d.BuiltFrom == input && d.BuiltTime == t && d.BuiltSelection == sel)
+  if (d.Built && d.BuiltFrom == input && d.BuiltTime == t && d.BuiltSelection == sel &&
+      d.BuiltUseTree == this->UseKdTree)
     return !d.GridPointers.empty();
   d.Scene->Build(input, sel, this);
   d.BuiltFrom = input;
   d.BuiltTime = t;
   d.BuiltSelection = sel;
+  d.BuiltUseTree = this->UseKdTree;
   d.Built = true;
   ++this->SceneBuildCount;
   d.GridPointers.clear();
   for (const slv::Grid& g : d.Scene->GetGrids())
     d.GridPointers.push_back(&g);
+  this->UpdateTree(input);
   // Said once per build, not per frame. ParaView's client-side placeholder
   // (a bare vtkDataObject) is silently empty.
   if (d.GridPointers.empty() &&
@@ -166,6 +187,52 @@ bool vtkScanlineVolumeMapper::UpdateScene()
     vtkWarningMacro("Nothing to render: the input " << input->GetClassName()
                                                     << " has no block with renderable cells.");
   return !d.GridPointers.empty();
+}
+
+void vtkScanlineVolumeMapper::UpdateTree(vtkDataObject* input)
+{
+  Internals& d = *this->Impl;
+  d.TreeUsable = false;
+  d.PreviewWarned = false;
+  d.PreviewSource = nullptr;
+  d.PreviewDepth = -2;
+  d.Tree = {};
+  vtkFieldData* fd = input ? input->GetFieldData() : nullptr;
+  if (!this->UseKdTree || !vtkScanlineKdTreeArrays::Present(fd) || d.GridPointers.empty())
+    return;
+  std::string why;
+  if (!vtkScanlineKdTreeArrays::Read(fd, d.Tree, why))
+  {
+    vtkWarningMacro(
+      "The k-d tree attached to the input is unusable (" << why << "); rendering without it.");
+    d.Tree = {};
+    return;
+  }
+  if (d.Tree.signatures.size() != d.GridPointers.size())
+  {
+    vtkWarningMacro(
+      "The k-d tree attached to the input indexes "
+      << d.Tree.signatures.size() << " blocks, but " << d.GridPointers.size()
+      << " are rendered (blocks without the array are skipped); rendering without it.");
+    d.Tree = {};
+    return;
+  }
+  for (std::size_t g = 0; g < d.GridPointers.size(); ++g)
+    if (slv::gridSignature(*d.GridPointers[g]) != d.Tree.signatures[g])
+    {
+      vtkWarningMacro(<< d.GridPointers[g]->name
+                      << " differs from the block the attached k-d tree was built for (other "
+                         "geometry, or NaN/Inf in the chosen array left other cells out); "
+                         "rendering without the tree.");
+      d.Tree = {};
+      return;
+    }
+  d.TreeUsable = true;
+}
+
+bool vtkScanlineVolumeMapper::GetKdTreeInUse() const
+{
+  return this->Impl->TreeUsable;
 }
 
 int vtkScanlineVolumeMapper::GetNumberOfGrids() const
@@ -222,8 +289,84 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.priorityRule = static_cast<slv::PriorityRule>(this->PriorityRule);
   rs.earlyTerminationOpacity = this->EarlyTerminationOpacity;
   rs.threads = this->NumberOfThreads;
+  if (this->Cropping)
+  {
+    if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
+    {
+      vtkErrorMacro("CroppingRegionFlags " << this->CroppingRegionFlags
+                                           << " are not supported: only VTK_CROP_SUBVOLUME (one "
+                                              "restrict box); nothing rendered.");
+      return false;
+    }
+    rs.crop = true;
+    rs.cropBox = slv::Box::fromBounds(this->CroppingRegionPlanes);
+    for (double v : this->CroppingRegionPlanes)
+      if (!std::isfinite(v))
+        rs.cropBox = slv::Box{};
+    if (rs.cropBox.empty())
+    {
+      vtkErrorMacro("CroppingRegionPlanes ("
+                    << this->CroppingRegionPlanes[0] << ", " << this->CroppingRegionPlanes[1]
+                    << ", ...) are not "
+                    << "a box (min > max or not finite); nothing rendered.");
+      return false;
+    }
+  }
+  if (d.TreeUsable)
+    rs.tree = &d.Tree.tree;
+
+  // The preview (3.4.3): the tree's cut drawn as boxes, instead of the cells.
+  const slv::KdApproximation* approx = nullptr;
+  if (this->PreviewDepth >= 0)
+  {
+    const std::string& name = d.Scene->GetArrayName();
+    const auto& fields = d.Scene->GetCellScalars() ? d.Tree.cellFields : d.Tree.pointFields;
+    const auto it = fields.find(name);
+    if (d.TreeUsable && it != fields.end())
+      approx = &it->second;
+    else if (!d.PreviewWarned)
+    {
+      vtkWarningMacro("PreviewDepth " << this->PreviewDepth << " needs "
+                                      << (d.TreeUsable ? "an approximation of the array '" + name +
+                                                           "' in the k-d tree"
+                                                       : std::string("a k-d tree on the input "
+                                                                     "(vtkScanlineKdTreeFilter)"))
+                                      << "; rendering exactly.");
+      d.PreviewWarned = true;
+    }
+  }
   slv::RenderStats stats;
-  slv::Renderer().render(d.GridPointers, xf, d.Table, rs, depthLimit, d.Image, stats);
+  if (approx)
+  {
+    if (d.PreviewSource != approx || d.PreviewDepth != this->PreviewDepth ||
+        d.PreviewTolerance != this->PreviewTolerance || d.PreviewCrop != rs.crop ||
+        (rs.crop && !(d.PreviewBox.contains(rs.cropBox) && rs.cropBox.contains(d.PreviewBox))))
+    {
+      slv::PreviewOptions po;
+      po.depth = this->PreviewDepth;
+      po.tolerance = this->PreviewTolerance;
+      po.crop = rs.crop;
+      po.cropBox = rs.cropBox;
+      d.Preview = slv::buildPreviewGrid(d.Tree.tree, *approx, po, &d.PreviewInfo);
+      d.PreviewSource = approx;
+      d.PreviewDepth = this->PreviewDepth;
+      d.PreviewTolerance = this->PreviewTolerance;
+      d.PreviewCrop = rs.crop;
+      d.PreviewBox = rs.cropBox;
+    }
+    rs.tree = nullptr; // the tree indexes the cells, not the boxes
+    slv::Renderer().render({ &d.Preview }, xf, d.Table, rs, depthLimit, d.Image, stats);
+    this->LastPreviewBoxCount = d.PreviewInfo.boxes;
+    this->LastPreviewError = d.PreviewInfo.maxError;
+  }
+  else
+  {
+    slv::Renderer().render(d.GridPointers, xf, d.Table, rs, depthLimit, d.Image, stats);
+    this->LastPreviewBoxCount = 0;
+    this->LastPreviewError = 0;
+  }
+  this->LastCulledTriangleCount = stats.culledTriangles;
+  this->LastCullTime = stats.cullSeconds;
   this->LastTriangleCount = stats.triangles;
   this->LastActiveTriangleCount = stats.activeTriangles;
   this->LastFragmentCount = stats.fragments;
@@ -339,6 +482,10 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "TransferFunctionSamples: " << this->TransferFunctionSamples << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "UseKdTree: " << this->UseKdTree << "\n";
+  os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
+  os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";
+  os << indent << "KdTreeInUse: " << this->GetKdTreeInUse() << "\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "LastActiveTriangleCount: " << this->LastActiveTriangleCount << "\n";
   os << indent << "LastFragmentCount: " << this->LastFragmentCount << "\n";

@@ -31,6 +31,21 @@
  * block: empty blocks, missing or non-numeric arrays, NaN/Inf points or
  * scalars (the cells touching them are left out), degenerate cells and
  * unsupported cell types (polyhedra, quadratic cells).
+ *
+ * Restrict box (thesis 3.1.5): vtkVolumeMapper's cropping. With Cropping on
+ * and CroppingRegionFlags VTK_CROP_SUBVOLUME (the only flags supported; others
+ * are an error and nothing is drawn), only the parts of rays inside the box
+ * CroppingRegionPlanes (xmin, xmax, ymin, ymax, zmin, zmax, data
+ * coordinates) are composited, partial segments at its faces included.
+ *
+ * k-d tree (thesis 3.4): when the input carries the tree that
+ * vtkScanlineKdTreeFilter attaches, and UseKdTree is on, subtrees outside
+ * the restrict box or the view are skipped before scan conversion (the
+ * image does not change), and PreviewDepth >= 0 draws the tree's
+ * approximation instead of the cells: the fast preview of 3.4.3. A tree
+ * whose block signatures do not match the blocks rendered (other geometry,
+ * or NaN/Inf in the chosen array blanking other cells) is ignored with a
+ * warning.
  */
 #ifndef vtkScanlineVolumeMapper_h
 #define vtkScanlineVolumeMapper_h
@@ -124,6 +139,38 @@ public:
   vtkGetMacro(TransferFunctionSamples, int);
   ///@}
 
+  ///@{
+  /**
+   * Use the k-d tree attached to the input (vtkScanlineKdTreeFilter), if
+   * any, for culling and previews. Default on.
+   */
+  vtkSetClampMacro(UseKdTree, int, 0, 1);
+  vtkGetMacro(UseKdTree, int);
+  vtkBooleanMacro(UseKdTree, int);
+  ///@}
+
+  ///@{
+  /**
+   * -1 (default): render the cells exactly. 0..64: draw the k-d tree's
+   * approximation instead (thesis 3.4.3): the nodes at this depth (or
+   * leaves above it) inside the restrict box, each a box with trilinear
+   * corner values. Needs an attached tree that approximated the chosen
+   * array; otherwise the exact image is drawn, with a warning.
+   */
+  vtkSetClampMacro(PreviewDepth, int, -1, 64);
+  vtkGetMacro(PreviewDepth, int);
+  ///@}
+
+  ///@{
+  /**
+   * With PreviewDepth >= 0, a node whose error term (largest deviation of
+   * the data from its approximation) is at most this is drawn whole rather
+   * than refined. Default 0 (depth alone decides), range 0..1e30.
+   */
+  vtkSetClampMacro(PreviewTolerance, double, 0.0, 1e30);
+  vtkGetMacro(PreviewTolerance, double);
+  ///@}
+
   /**
    * Render the volume into the renderer's viewport (called by vtkVolume).
    */
@@ -160,6 +207,21 @@ public:
   vtkGetMacro(LastScanTime, double);
   ///@}
 
+  ///@{
+  /**
+   * k-d tree statistics of the last render: triangles the traversal skipped,
+   * the traversal's seconds, boxes drawn by a preview (0 for an exact
+   * render), the preview's error (the largest error term of its boxes: how
+   * far the data deviate from what is drawn; it never grows with depth),
+   * and whether a tree was used at all.
+   */
+  vtkGetMacro(LastCulledTriangleCount, vtkTypeUInt64);
+  vtkGetMacro(LastCullTime, double);
+  vtkGetMacro(LastPreviewBoxCount, vtkTypeUInt64);
+  vtkGetMacro(LastPreviewError, double);
+  bool GetKdTreeInUse() const;
+  ///@}
+
   /**
    * How many times the triangle data were built (for tests: a camera change
    * must not rebuild them).
@@ -188,6 +250,9 @@ protected:
   double ImageSampleDistance = 1.0;
   int TransferFunctionSamples = 4096;
   int NumberOfThreads = 0;
+  int UseKdTree = 1;
+  int PreviewDepth = -1;
+  double PreviewTolerance = 0.0;
 
   vtkTypeUInt64 LastTriangleCount = 0;
   vtkTypeUInt64 LastActiveTriangleCount = 0;
@@ -197,6 +262,10 @@ protected:
   double LastTransformTime = 0;
   double LastBucketTime = 0;
   double LastScanTime = 0;
+  vtkTypeUInt64 LastCulledTriangleCount = 0;
+  double LastCullTime = 0;
+  vtkTypeUInt64 LastPreviewBoxCount = 0;
+  double LastPreviewError = 0;
   int SceneBuildCount = 0;
 
 private:
@@ -209,6 +278,7 @@ private:
   bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
     int imageH, const double* depthLimit);
   bool UpdateScene();
+  void UpdateTree(vtkDataObject* input);
 };
 
 #endif

@@ -13,6 +13,7 @@ struct Builder
 {
   const std::vector<Box>& elements;
   const std::vector<Box>& volumes;
+  const std::function<Box(std::uint32_t)>& reach;
   KdTree::BuildOptions options;
   std::vector<KdNode>& nodes;
   std::vector<std::uint32_t>& ids;
@@ -34,13 +35,22 @@ struct Builder
       for (std::uint32_t v : vols)
         n.occupied.add(volumes[v].intersection(region));
     }
-    Box own;
+    Box own, ownReach;
+    const auto addOwn = [&](std::uint32_t from, std::uint32_t to)
+    {
+      for (std::uint32_t k = from; k < to; ++k)
+      {
+        own.add(elements[ids[k]]);
+        ownReach.add(reach ? reach(ids[k]) : elements[ids[k]]);
+      }
+    };
     if (e - b < options.leafThreshold || depth >= options.maxDepth)
     {
-      for (std::uint32_t k = b; k < e; ++k)
-        own.add(elements[ids[k]]);
+      addOwn(b, e);
       nodes[self].ownEnd = e;
       nodes[self].bounds = own;
+      nodes[self].reach = ownReach;
+      nodes[self].reach.add(own);
       return self;
     }
     // 3.4.1: an element wholly on the lesser side goes left, wholly on the
@@ -61,8 +71,7 @@ struct Builder
         }
     std::copy(scratch.begin(), scratch.end(), ids.begin() + b);
     const std::uint32_t ownEnd = b + count[0], leftEnd = ownEnd + count[1];
-    for (std::uint32_t k = b; k < ownEnd; ++k)
-      own.add(elements[ids[k]]);
+    addOwn(b, ownEnd);
 
     Box leftRegion = region, rightRegion = region;
     leftRegion.hi[a] = split;
@@ -85,6 +94,10 @@ struct Builder
     n.bounds = own;
     n.bounds.add(nodes[l].bounds);
     n.bounds.add(nodes[r].bounds);
+    n.reach = ownReach;
+    n.reach.add(own);
+    n.reach.add(nodes[l].reach);
+    n.reach.add(nodes[r].reach);
     return self;
   }
 };
@@ -113,8 +126,8 @@ void visit(const std::vector<KdNode>& nodes, std::int32_t i,
 }
 } // namespace
 
-void KdTree::build(
-  const std::vector<Box>& elements, const std::vector<Box>& volumes, const BuildOptions& options)
+void KdTree::build(const std::vector<Box>& elements, const std::vector<Box>& volumes,
+  const BuildOptions& options, const std::function<Box(std::uint32_t)>& reach)
 {
   Nodes.clear();
   Ids.clear();
@@ -138,7 +151,7 @@ void KdTree::build(
   BuildOptions opt = options;
   opt.leafThreshold = std::max<std::uint32_t>(1, opt.leafThreshold);
   opt.maxDepth = std::min(std::max(0, opt.maxDepth), kMaxStoredDepth);
-  Builder b{ elements, volumes, opt, Nodes, Ids, {} };
+  Builder b{ elements, volumes, reach, opt, Nodes, Ids, {} };
   b.node(root, 0, 0, static_cast<std::uint32_t>(Ids.size()), vols);
 }
 
@@ -152,9 +165,9 @@ void KdTree::select(
 
 KdTree::Overlap KdTree::boxTest(const KdNode& node, const Box& box)
 {
-  if (node.bounds.empty() || !box.overlaps(node.bounds))
+  if (node.reach.empty() || !box.overlaps(node.reach))
     return Overlap::Outside;
-  return box.contains(node.bounds) ? Overlap::Inside : Overlap::Partial;
+  return box.contains(node.reach) ? Overlap::Inside : Overlap::Partial;
 }
 
 bool KdTree::assign(std::vector<KdNode> nodes, std::vector<std::uint32_t> ids,

@@ -1,5 +1,6 @@
 #include "slv/SceneIndex.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace slv
@@ -17,7 +18,7 @@ SceneBoxes sceneBoxes(const std::vector<const Grid*>& grids)
     out.triangles.resize(tbase + nt);
     out.cells.resize(cellBase + nc);
     Face f;
-    // Pass 1: a cell's bounds are those of its faces' vertices.
+    // A cell's bounds are those of its faces' vertices.
     for (std::size_t t = 0; t < nt; ++t)
     {
       if (!g->faces->face(t, f))
@@ -30,18 +31,38 @@ SceneBoxes sceneBoxes(const std::vector<const Grid*>& grids)
           out.cells[cellBase + c].add(tri);
       out.triangles[tbase + t] = tri;
     }
-    // Pass 2: a triangle's box grows to its cells'.
-    for (std::size_t t = 0; t < nt; ++t)
-    {
-      if (!g->faces->face(t, f))
-        continue;
-      for (std::int32_t c : { f.cellPos, f.cellNeg })
-        if (c >= 0 && static_cast<std::size_t>(c) < nc)
-          out.triangles[tbase + t].add(out.cells[cellBase + c]);
-    }
     cellBase += nc;
   }
   return out;
+}
+
+SceneReach::SceneReach(const std::vector<const Grid*>& grids, const SceneBoxes& boxes)
+  : Grids(grids)
+  , Boxes(boxes)
+  , TriangleOffset(1, 0)
+  , CellOffset(1, 0)
+{
+  for (const Grid* g : grids)
+  {
+    TriangleOffset.push_back(TriangleOffset.back() + g->faces->size());
+    CellOffset.push_back(CellOffset.back() + g->numberOfCells());
+  }
+}
+
+Box SceneReach::operator()(std::uint32_t t) const
+{
+  const std::size_t g =
+    std::upper_bound(TriangleOffset.begin(), TriangleOffset.end(), std::size_t(t)) -
+    TriangleOffset.begin() - 1;
+  Box r = Boxes.triangles[t];
+  Face f;
+  if (g >= Grids.size() || !Grids[g]->faces->face(t - TriangleOffset[g], f))
+    return r;
+  const std::size_t nc = Grids[g]->numberOfCells();
+  for (std::int32_t c : { f.cellPos, f.cellNeg })
+    if (c >= 0 && static_cast<std::size_t>(c) < nc)
+      r.add(Boxes.cells[CellOffset[g] + c]);
+  return r;
 }
 
 namespace

@@ -33,7 +33,7 @@ KdTree treeFor(const std::vector<const Grid*>& grids, std::uint32_t leaf = 16)
 {
   const SceneBoxes sb = sceneBoxes(grids);
   KdTree t;
-  t.build(sb.triangles, sb.cells, { leaf, 30 });
+  t.build(sb.triangles, sb.cells, { leaf, 30 }, SceneReach(grids, sb));
   return t;
 }
 /// Red-to-blue colour, opacity 0.2 to 0.9 over the scalar range [0, 1].
@@ -245,10 +245,12 @@ TEST(Culling, TreeOfOtherGridsIsNotUsed)
   EXPECT_EQ(im.rgba, ref.rgba);
 }
 
-TEST(Culling, InfluenceBoxesCoverBothCells)
+TEST(Culling, ReachCoversBothCells)
 {
   Grid g = boxGrid({ 0, 0, 0 }, { 1, 1, 1 }, 3);
-  const SceneBoxes sb = sceneBoxes({ &g });
+  const std::vector<const Grid*> grids{ &g };
+  const SceneBoxes sb = sceneBoxes(grids);
+  const SceneReach reach(grids, sb);
   ASSERT_EQ(sb.cells.size(), 8u);
   for (const Box& c : sb.cells)
     for (int a = 0; a < 3; ++a)
@@ -258,7 +260,11 @@ TEST(Culling, InfluenceBoxesCoverBothCells)
     if (g.faces->face(t, f))
       for (std::int32_t c : { f.cellPos, f.cellNeg })
         if (c >= 0)
-          EXPECT_TRUE(sb.triangles[t].contains(sb.cells[c]));
+        {
+          EXPECT_TRUE(reach(t).contains(sb.cells[c]));
+          EXPECT_TRUE(reach(t).contains(sb.triangles[t]));
+          EXPECT_TRUE(sb.cells[c].contains(sb.triangles[t]));
+        }
   EXPECT_NE(gridSignature(g), gridSignature(boxGrid({ 0, 0, 0 }, { 1, 1, 1.001 }, 3)));
   EXPECT_EQ(gridSignature(g), gridSignature(boxGrid({ 0, 0, 0 }, { 1, 1, 1 }, 3)));
 }

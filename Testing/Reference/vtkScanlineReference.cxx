@@ -692,8 +692,29 @@ std::vector<double> SegmentBounds(const std::vector<std::vector<Hit>>& hits)
   return ts;
 }
 
-void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMax, const Transfer& tf,
-  const Options& opt, double* rgba)
+// Narrows [tMin, tMax] to the ray's part inside the box; false if none.
+bool ClipToBox(const Ray& ray, const double* b, double& tMin, double& tMax)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double o = ray.origin[a], d = ray.dir[a];
+    if (d == 0)
+    {
+      if (o < b[2 * a] || o > b[2 * a + 1])
+        return false;
+      continue;
+    }
+    double ta = (b[2 * a] - o) / d, tb = (b[2 * a + 1] - o) / d;
+    if (ta > tb)
+      std::swap(ta, tb);
+    tMin = std::max(tMin, ta);
+    tMax = std::min(tMax, tb);
+  }
+  return tMin < tMax;
+}
+
+void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMin, double tMax,
+  const Transfer& tf, const Options& opt, double* rgba)
 {
   std::vector<std::vector<Hit>> hits;
   for (const Block& block : blocks)
@@ -707,7 +728,10 @@ void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMax,
   {
     // Coverage is constant between consecutive hits: test the midpoint of the
     // whole segment even when the depth limit cuts it.
-    const double t0 = ts[k], tMid = 0.5 * (ts[k] + ts[k + 1]), t1 = std::min(ts[k + 1], tMax);
+    if (ts[k + 1] <= tMin)
+      continue;
+    const double t0 = std::max(ts[k], tMin), t1 = std::min(ts[k + 1], tMax);
+    const double tMid = 0.5 * (ts[k] + ts[k + 1]);
     const Vec3 mid = ray.At(tMid);
     covers.clear();
     for (size_t b = 0; b < blocks.size(); ++b)
@@ -762,10 +786,12 @@ std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCam
         {
           const size_t pixel = size_t(j) * width + i;
           const Ray ray = rays.Through(i, static_cast<int>(j));
-          double tMax = HUGE_VAL;
+          double tMin = -HUGE_VAL, tMax = HUGE_VAL;
           if (useLimits && std::isfinite((*limits)[pixel]))
             tMax = (*limits)[pixel] / ray.depthPerT;
-          IntegrateRay(blocks, ray, tMax, tf, opt, &image[4 * pixel]);
+          if (opt.clipBox && !ClipToBox(ray, opt.clipBox, tMin, tMax))
+            continue;
+          IntegrateRay(blocks, ray, tMin, tMax, tf, opt, &image[4 * pixel]);
         }
     });
   return image;

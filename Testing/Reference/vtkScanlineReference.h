@@ -59,6 +59,9 @@ struct Options
   // Optional width*height view depths (distance from the eye along the view
   // direction) where each ray ends, row 0 at the bottom; non-finite = no limit.
   const std::vector<double>* viewDepthLimit = nullptr;
+  // Optional restrict box (xmin, xmax, ymin, ymax, zmin, zmax): only the parts
+  // of rays inside it are integrated. nullptr = none.
+  const double* clipBox = nullptr;
 };
 
 // Returns width*height*4 premultiplied RGBA doubles, row 0 at the bottom; pixel

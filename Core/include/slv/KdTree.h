@@ -17,6 +17,7 @@ struct KdNode
 {
   Box region;   ///< the node's region; the root's is the bounds of all boxes
   Box bounds;   ///< union of the element boxes of the subtree (empty: none)
+  Box reach;    ///< union of the elements' reach boxes (see build); contains bounds
   Box occupied; ///< region clipped to the volume boxes overlapping it (the preview's box)
   std::uint32_t begin = 0;  ///< ids()[begin, ownEnd): the node's own elements,
   std::uint32_t ownEnd = 0; ///< ids()[begin, end): its whole subtree (prefix order)
@@ -46,8 +47,11 @@ public:
   /// elements[i] is the box of ID i; empty boxes (IDs naming no triangle,
   /// non-finite coordinates) are left out of the tree. volumes: boxes of the
   /// cells, used only for each node's `occupied` box (may be empty).
-  void build(
-    const std::vector<Box>& elements, const std::vector<Box>& volumes, const BuildOptions& options);
+  /// reach(i), if given, is a box around element i that the restrict-box
+  /// test must respect (a triangle's two cells); it does not affect where
+  /// the element is placed. Without it, reach = bounds.
+  void build(const std::vector<Box>& elements, const std::vector<Box>& volumes,
+    const BuildOptions& options, const std::function<Box(std::uint32_t)>& reach = {});
 
   enum class Overlap
   {
@@ -64,7 +68,7 @@ public:
   /// their own segment (a superset: each element may still be tested);
   /// Inside nodes give their whole subtree; Outside subtrees are skipped.
   void select(const std::function<Overlap(const KdNode&)>& test, std::vector<Range>& out) const;
-  /// The restrict-box test on a node's element bounds.
+  /// The restrict-box test on a node's reach.
   static Overlap boxTest(const KdNode& node, const Box& box);
 
   /// Adopts nodes and IDs from storage (e.g. arrays attached to a dataset),
