@@ -64,6 +64,7 @@ if(SCANLINE_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Applications/scanline-render)
+add_subdirectory(Testing/Benchmarks)
 
 if(SCANLINE_WITH_PARAVIEW)
   paraview_plugin_scan(

@@ -1,5 +1,7 @@
 set(classes
-  vtkScanlineOverlapSource)
+  vtkScanlineKdTreeFilter
+  vtkScanlineOverlapSource
+  vtkScanlineShuttleSource)
 
 vtk_module_add_module(ScanlineVolume::Filters
   CLASSES ${classes})

@@ -19,11 +19,11 @@ const char* const kGrids = "ScanlineKdTree.GridSignatures";
 const char* const kInfo = "ScanlineKdTree.Info";
 const std::string kPointField = "ScanlineKdTree.PointField.";
 const std::string kCellField = "ScanlineKdTree.CellField.";
-constexpr int kVersion = 2;
-// Node layout: region, bounds, reach, occupied (6 each, VTK bounds order),
-// then begin, ownEnd, end, left, right, depth.
-constexpr int kNodeComponents = 30;
-constexpr int kIndex = 24;
+constexpr int kVersion = 3;
+// Node layout: region, bounds, reach, occupied, margin (6 each, VTK bounds
+// order), then begin, ownEnd, end, left, right, depth.
+constexpr int kNodeComponents = 36;
+constexpr int kIndex = 30;
 
 void putBox(const slv::Box& b, double* out)
 {
@@ -76,6 +76,7 @@ void Write(const Contents& c, vtkFieldData* fd)
     putBox(nodes[i].bounds, t + 6);
     putBox(nodes[i].reach, t + 12);
     putBox(nodes[i].occupied, t + 18);
+    putBox(nodes[i].margin, t + 24);
     t[kIndex] = nodes[i].begin;
     t[kIndex + 1] = nodes[i].ownEnd;
     t[kIndex + 2] = nodes[i].end;
@@ -168,6 +169,7 @@ bool Read(vtkFieldData* fd, Contents& c, std::string& why)
     d.bounds = getBox(t + 6);
     d.reach = getBox(t + 12);
     d.occupied = getBox(t + 18);
+    d.margin = getBox(t + 24);
     const double* x = t + kIndex;
     if (x[0] < 0 || x[1] < 0 || x[2] < 0 || x[5] < 0 || x[3] > nn || x[4] > nn)
     {

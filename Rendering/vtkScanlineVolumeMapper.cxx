@@ -6,6 +6,7 @@
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -68,6 +69,7 @@ struct vtkScanlineVolumeMapper::Internals
   int TableSamples = 0;
 
   slv::Image Image;
+  std::vector<double> BandTimes;
 };
 
 namespace
@@ -365,6 +367,8 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     this->LastPreviewBoxCount = 0;
     this->LastPreviewError = 0;
   }
+  this->LastBucketSerialTime = stats.bucketSerialSeconds;
+  d.BandTimes = stats.bandSeconds;
   this->LastCulledTriangleCount = stats.culledTriangles;
   this->LastCullTime = stats.cullSeconds;
   this->LastTriangleCount = stats.triangles;
@@ -449,6 +453,16 @@ bool vtkScanlineVolumeMapper::RenderToImage(
     return false;
   }
   return this->GetLastImage(out);
+}
+
+void vtkScanlineVolumeMapper::GetLastBandTimes(vtkDoubleArray* out) const
+{
+  if (!out)
+    return;
+  const std::vector<double>& t = this->Impl->BandTimes;
+  out->SetNumberOfComponents(1);
+  out->SetNumberOfTuples(static_cast<vtkIdType>(t.size()));
+  std::copy(t.begin(), t.end(), out->GetPointer(0));
 }
 
 bool vtkScanlineVolumeMapper::GetLastImage(vtkImageData* out) const

@@ -55,6 +55,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkDoubleArray;
 class vtkImageData;
 class vtkRenderer;
 class vtkVolume;
@@ -209,6 +210,16 @@ public:
 
   ///@{
   /**
+   * For benchmarks of the parallel design (thesis 3.2): the seconds of the
+   * last Y-bucket build that no thread shares, and each scan-line band's
+   * seconds (one value per band of 8 lines, filled into `out`).
+   */
+  vtkGetMacro(LastBucketSerialTime, double);
+  void GetLastBandTimes(vtkDoubleArray* out) const;
+  ///@}
+
+  ///@{
+  /**
    * k-d tree statistics of the last render: triangles the traversal skipped,
    * the traversal's seconds, boxes drawn by a preview (0 for an exact
    * render), the preview's error (the largest error term of its boxes: how
@@ -262,6 +273,7 @@ protected:
   double LastTransformTime = 0;
   double LastBucketTime = 0;
   double LastScanTime = 0;
+  double LastBucketSerialTime = 0;
   vtkTypeUInt64 LastCulledTriangleCount = 0;
   double LastCullTime = 0;
   vtkTypeUInt64 LastPreviewBoxCount = 0;

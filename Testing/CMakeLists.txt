@@ -29,6 +29,12 @@ scanline_add_gtest(TestvtkScanlineVolumeMapper
 scanline_add_gtest(TestvtkScanlineOverlapSource
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineOverlapSource.cxx
   LIBS ${scanline_test_libs})
+scanline_add_gtest(TestvtkScanlineKdTreeFilter
+  SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineKdTreeFilter.cxx
+  LIBS ${scanline_test_libs})
+scanline_add_gtest(TestvtkScanlineShuttleSource
+  SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineShuttleSource.cxx
+  LIBS ${scanline_test_libs})
 scanline_add_gtest(TestRenderingAccuracy
   SOURCES Cxx/TestAnalytic.cxx Cxx/TestOverlap.cxx Cxx/TestAgainstReference.cxx
   LIBS ${scanline_test_libs})
@@ -60,8 +66,23 @@ add_test(NAME scanline-render.LegacyVtkTetrahedra
     --size 64x64 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/post.png)
 set_tests_properties(scanline-render.LegacyVtkTetrahedra PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+# The thesis-size shuttle scene, small (--demo-scale), with its default view.
+add_test(NAME scanline-render.ShuttleDemo
+  COMMAND $<TARGET_FILE:scanline-render> --demo shuttle --demo-scale 0.25 --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/shuttle.png)
+set_tests_properties(scanline-render.ShuttleDemo PROPERTIES
+  PASS_REGULAR_EXPRESSION
+    "\"fragments\":[1-9].*\"stateErrors\":0,.*\"grids\":9,.*\"input\":\"demo shuttle\",\"array\":\"Density\""
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 # Bad usage: a clear message and exit status 2, never a crash.
 foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median")
+  string(MAKE_C_IDENTIFIER "${bad}" bad_name)
+  add_test(NAME scanline-render.Rejects${bad_name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExitCode2.cmake)
+endforeach()
+# --demo-scale: out of range, or without --demo shuttle.
+foreach(bad IN ITEMS "--demo;shuttle;--demo-scale;9" "--demo-scale;0.5")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

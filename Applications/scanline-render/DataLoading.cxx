@@ -2,6 +2,7 @@
 
 #include "Diagnostics.h"
 #include "vtkScanlineOverlapSource.h"
+#include "vtkScanlineShuttleSource.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>
@@ -151,6 +152,14 @@ void ForEachDataSet(vtkDataObject* data, const std::function<void(vtkDataSet*)>&
 
 vtkSmartPointer<vtkDataObject> ReadDemo(const Options& options)
 {
+  if (options.demo == "shuttle")
+  {
+    // Nine overset grids; "Density" is the active (default) point array.
+    vtkNew<vtkScanlineShuttleSource> shuttle;
+    shuttle->SetScale(options.demoScale);
+    RunReader(shuttle, "the demo scene");
+    return shuttle->GetOutputDataObject(0);
+  }
   vtkNew<vtkScanlineOverlapSource> source;
   source->SetMode(options.demo == "single" ? vtkScanlineOverlapSource::SINGLE
                                            : vtkScanlineOverlapSource::OVERLAP);

@@ -191,9 +191,15 @@ void PrintUsage(std::ostream& os, const char* program)
      << "                          legacy .vtk, Exodus .ex2 .exo .e (all element blocks and\n"
      << "                          all point/cell variables enabled)\n"
      << "  --xyz FILE --q FILE     PLOT3D grid and solution (vtkMultiBlockPLOT3DReader)\n"
-     << "  --demo overlap|single   built-in scene: 3 intersecting curvilinear grids, or one\n"
-     << "                          grid over the same box [-1,1]^3 (default: overlap)\n"
-     << "  --demo-resolution N     points per grid edge of the demo, 2..257 (default 17)\n"
+     << "  --demo overlap|single|shuttle\n"
+     << "                          built-in scene: 3 intersecting curvilinear grids, one\n"
+     << "                          grid over the same box [-1,1]^3, or the thesis-size\n"
+     << "                          benchmark of 9 overset grids (941,159 points) around a\n"
+     << "                          space shuttle, array Density (default: overlap)\n"
+     << "  --demo-resolution N     points per grid edge of overlap|single, 2..257\n"
+     << "                          (default 17)\n"
+     << "  --demo-scale S          factor on the shuttle's grid dimensions, 0.1..4\n"
+     << "                          (default 1: the thesis's Table 4.1)\n"
      << "PLOT3D reader settings (default: the reader's own defaults, i.e. binary, single\n"
      << "grid, no byte count, no IBLANK, big endian, single precision, density):\n"
      << "  --plot3d-binary 0|1  --multigrid 0|1  --byte-count 0|1  --iblanking 0|1\n"
@@ -231,6 +237,9 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --view-angle DEG        perspective view angle in (0,180) (default 30)\n"
      << "  --parallel-projection   orthographic projection\n"
      << "  --parallel-scale S      parallel scale (implies --parallel-projection)\n"
+     << "--demo shuttle given none of these (--zoom and --parallel-* aside) views the\n"
+     << "shuttle with --view-up 0,0,1 --camera-position 0,-4.75,0.05 --azimuth -35\n"
+     << "--elevation 25, and --zoom 1.15 unless --zoom is given.\n"
      << "\n"
      << "Transfer function (default: 'Cool to Warm' colours and a linear opacity ramp\n"
      << "from 0 to 0.2 over the scalar range):\n"
@@ -260,6 +269,7 @@ Options ParseOptions(int argc, char* argv[])
   Options opt;
   bool outputGiven = false;
   bool demoGiven = false;
+  bool demoScaleGiven = false;
   std::vector<std::string> plot3dSettings; // given without --xyz is an error
   std::string presetNameOption;
 
@@ -313,8 +323,13 @@ Options ParseOptions(int argc, char* argv[])
     }
     else if (arg == "--demo")
     {
-      opt.demo = Choice(arg, value(), { "overlap", "single" });
+      opt.demo = Choice(arg, value(), { "overlap", "single", "shuttle" });
       demoGiven = true;
+    }
+    else if (arg == "--demo-scale")
+    {
+      opt.demoScale = ParseDoubleIn(arg, value(), 0.1, 4.0);
+      demoScaleGiven = true;
     }
     else if (arg == "--demo-resolution")
     {
@@ -562,6 +577,24 @@ Options ParseOptions(int argc, char* argv[])
   if (sources == 0)
   {
     opt.demo = "overlap";
+  }
+  if (demoScaleGiven && opt.demo != "shuttle")
+  {
+    throw UsageError("--demo-scale applies to --demo shuttle only");
+  }
+  if (opt.demo == "shuttle" && !opt.azimuth && !opt.elevation && !opt.cameraPosition &&
+      !opt.focalPoint && !opt.viewUp && !opt.viewAngle)
+  {
+    // The shuttle's default view: from the side, turned towards the nose
+    // and raised, z up (the reset camera looks down on the wings).
+    opt.viewUp = Vec3{ 0.0, 0.0, 1.0 };
+    opt.cameraPosition = Vec3{ 0.0, -4.75, 0.05 };
+    opt.azimuth = -35.0;
+    opt.elevation = 25.0;
+    if (!opt.zoom)
+    {
+      opt.zoom = 1.15;
+    }
   }
   if (!presetNameOption.empty() && opt.presetFile.empty())
   {

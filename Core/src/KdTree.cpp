@@ -35,13 +35,22 @@ struct Builder
       for (std::uint32_t v : vols)
         n.occupied.add(volumes[v].intersection(region));
     }
-    Box own, ownReach;
+    Box own, ownReach, margin;
+    for (int a = 0; a < 3; ++a)
+      margin.lo[a] = margin.hi[a] = 0;
     const auto addOwn = [&](std::uint32_t from, std::uint32_t to)
     {
       for (std::uint32_t k = from; k < to; ++k)
       {
-        own.add(elements[ids[k]]);
-        ownReach.add(reach ? reach(ids[k]) : elements[ids[k]]);
+        const Box& e = elements[ids[k]];
+        const Box r = reach ? reach(ids[k]) : e;
+        own.add(e);
+        ownReach.add(r);
+        for (int a = 0; a < 3; ++a)
+        {
+          margin.lo[a] = std::max(margin.lo[a], e.lo[a] - r.lo[a]);
+          margin.hi[a] = std::max(margin.hi[a], r.hi[a] - e.hi[a]);
+        }
       }
     };
     if (e - b < options.leafThreshold || depth >= options.maxDepth)
@@ -51,6 +60,7 @@ struct Builder
       nodes[self].bounds = own;
       nodes[self].reach = ownReach;
       nodes[self].reach.add(own);
+      nodes[self].margin = margin;
       return self;
     }
     // 3.4.1: an element wholly on the lesser side goes left, wholly on the
@@ -96,6 +106,7 @@ struct Builder
     n.bounds.add(nodes[r].bounds);
     n.reach = ownReach;
     n.reach.add(own);
+    n.margin = margin;
     n.reach.add(nodes[l].reach);
     n.reach.add(nodes[r].reach);
     return self;
@@ -113,11 +124,11 @@ void visit(const std::vector<KdNode>& nodes, std::int32_t i,
     return;
   if (o == KdTree::Overlap::Inside)
   {
-    out.push_back({ n.begin, n.end, true });
+    out.push_back({ n.begin, n.end, true, i });
     return;
   }
   if (n.ownEnd > n.begin)
-    out.push_back({ n.begin, n.ownEnd, false });
+    out.push_back({ n.begin, n.ownEnd, false, i });
   if (!n.leaf())
   {
     visit(nodes, n.left, test, out);

@@ -159,10 +159,34 @@ KdTree::Overlap viewTest(const KdNode& n, const ScreenTransform& xf)
   return KdTree::Overlap::Partial;
 }
 
+/// Could triangle `id` (global) reach into `box`? Its vertices' bounds,
+/// grown by its node's margin, contain its reach (its two cells).
+bool mayReach(const FrameData& frame, std::uint32_t id, const Box& margin, const Box& box)
+{
+  const auto& off = frame.triangleOffset;
+  const std::size_t g = std::upper_bound(off.begin(), off.end(), std::size_t(id)) - off.begin() - 1;
+  Face f;
+  if (g >= frame.grids.size() || !frame.grids[g]->faces->face(id - off[g], f))
+    return false;
+  Box b;
+  for (std::uint32_t v : f.v)
+    b.add(frame.grids[g]->points[v]);
+  for (int a = 0; a < 3; ++a)
+  {
+    b.lo[a] -= margin.lo[a];
+    b.hi[a] += margin.hi[a];
+  }
+  return box.overlaps(b);
+}
+
 /// Thesis 3.4.2: mark the triangles of the subtrees the restrict box and
 /// the view keep. Leaves frame.selected empty when everything is kept.
-std::uint64_t cull(
-  const KdTree& tree, const ScreenTransform& xf, const RenderSettings& settings, FrameData& frame)
+/// Beyond the thesis, the own triangles of a node the restrict box cuts are
+/// tested one by one: Greene's placement leaves the triangles that straddle
+/// the top splitting planes in the top nodes, a slab across the whole
+/// scene that a small box would otherwise always keep.
+std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSettings& settings,
+  FrameData& frame, [[maybe_unused]] int threads)
 {
   const auto test = [&](const KdNode& n)
   {
@@ -179,11 +203,24 @@ std::uint64_t cull(
     return 0;
   frame.selected.assign(total, 0);
   std::uint64_t kept = 0;
-  for (const KdTree::Range& r : ranges)
+  const std::int64_t nr = static_cast<std::int64_t>(ranges.size());
+  // Every ID is in one range only: the threads write disjoint entries.
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8) reduction(+ : kept)
+#endif
+  for (std::int64_t i = 0; i < nr; ++i)
   {
-    kept += r.end - r.begin;
+    const KdTree::Range& r = ranges[i];
+    const bool each = settings.crop && !r.whole;
+    const Box& margin = tree.nodes()[r.node].margin;
     for (std::uint32_t k = r.begin; k < r.end; ++k)
-      frame.selected[tree.ids()[k]] = 1;
+    {
+      const std::uint32_t id = tree.ids()[k];
+      if (each && !mayReach(frame, id, margin, settings.cropBox))
+        continue;
+      frame.selected[id] = 1;
+      ++kept;
+    }
   }
   return total - kept;
 }
@@ -218,7 +255,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   if (settings.tree && settings.tree->elementCount() != stats.triangles)
     stats.treeMismatch = true;
   else if (settings.tree)
-    stats.culledTriangles = cull(*settings.tree, xf, settings, frame);
+    stats.culledTriangles = cull(*settings.tree, xf, settings, frame, threads);
   const auto tc = Clock::now();
 
   YBuckets buckets;
@@ -237,6 +274,8 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   // list (a triangle taller than a band is listed once per band it enters).
   // Measured (Testing/Benchmarks/Threads.md): 1.95x scan speed-up on 2 cores.
   const int bands = buckets.bands();
+  stats.bucketSerialSeconds = buckets.serialSeconds;
+  stats.bandSeconds.assign(bands, 0.0);
   std::uint64_t fragments = 0, stateErrors = 0;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
@@ -248,6 +287,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
 #endif
     for (int band = 0; band < bands; ++band)
     {
+      const auto bandStart = Clock::now();
       st.activeY.clear();
       st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],
         buckets.carryIds.data() + buckets.carryOffsets[band + 1]);
@@ -262,6 +302,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
         if (!st.activeY.empty())
           scanLine(frame, xf, line, depthLimit, settings, st, out);
       }
+      stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
     }
     fragments += st.fragmentCount;
     stateErrors += st.stateErrors;

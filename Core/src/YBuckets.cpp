@@ -1,6 +1,7 @@
 #include "YBuckets.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace slv
@@ -93,6 +94,7 @@ void YBuckets::build(const FrameData& frame, int width, int height, int threads)
     classify(frame, width, height, lo(p), lo(p + 1), bucketOf.data(), lastOf.data(),
       lineStart[p].data(), bandStart[p].data(), clipped[p]);
 
+  const auto serialStart = std::chrono::steady_clock::now();
   startOffsets(lineStart, height, offsets);
   startOffsets(bandStart, bandCount, carryOffsets);
   ids.resize(offsets[height]);
@@ -100,6 +102,8 @@ void YBuckets::build(const FrameData& frame, int width, int height, int threads)
   nearClipped = 0;
   for (std::uint64_t c : clipped)
     nearClipped += c;
+  serialSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - serialStart).count();
 
 #ifdef _OPENMP
 #pragma omp parallel for num_threads(nt) schedule(static, 1)

@@ -17,6 +17,7 @@ struct YBuckets
   std::vector<std::uint32_t> ids;   ///< global triangle IDs, bucket after bucket
   std::vector<std::size_t> offsets; ///< height + 1 entries
   std::uint64_t nearClipped = 0;
+  double serialSeconds = 0; ///< of build(): the single-threaded middle step
 
   /// Scan-lines are processed in bands of this many lines, each band on its
   /// own from an initial active list: the unit of the shared scan-line queue

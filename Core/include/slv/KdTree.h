@@ -15,9 +15,13 @@ namespace slv
 /// (x, y, z, x, ...: the thesis' fixed dimensional order).
 struct KdNode
 {
-  Box region;   ///< the node's region; the root's is the bounds of all boxes
-  Box bounds;   ///< union of the element boxes of the subtree (empty: none)
-  Box reach;    ///< union of the elements' reach boxes (see build); contains bounds
+  Box region; ///< the node's region; the root's is the bounds of all boxes
+  Box bounds; ///< union of the element boxes of the subtree (empty: none)
+  Box reach;  ///< union of the elements' reach boxes (see build); contains bounds
+  /// How far an own element's reach may exceed its own box: lo[a] and hi[a]
+  /// are the largest such margins below and above on axis a (>= 0). Lets a
+  /// partial node test its own elements one by one from their boxes alone.
+  Box margin;
   Box occupied; ///< region clipped to the volume boxes overlapping it (the preview's box)
   std::uint32_t begin = 0;  ///< ids()[begin, ownEnd): the node's own elements,
   std::uint32_t ownEnd = 0; ///< ids()[begin, end): its whole subtree (prefix order)
@@ -63,6 +67,7 @@ public:
   {
     std::uint32_t begin, end; ///< into ids()
     bool whole;               ///< a whole subtree classified Inside
+    std::int32_t node;        ///< the node it comes from
   };
   /// Thesis 3.4.2: ranges of IDs a traversal keeps. Partial nodes give
   /// their own segment (a superset: each element may still be tested);

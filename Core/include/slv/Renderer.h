@@ -41,6 +41,11 @@ struct RenderStats
   bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
   bool treeMismatch = false;         ///< the tree's ID space is not these grids': not used
   double transformSeconds = 0, cullSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
+  /// The part of bucketSeconds no thread shares (combining the per-thread
+  /// counts, Figure 3.7), and each scan-line band's own seconds: what a
+  /// model of more cores needs (Testing/Benchmarks).
+  double bucketSerialSeconds = 0;
+  std::vector<double> bandSeconds;
 };
 
 /// Premultiplied RGBA, float, row 0 at the bottom (as VTK's framebuffer).
