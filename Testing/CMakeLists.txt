@@ -74,6 +74,20 @@ set_tests_properties(scanline-render.ShuttleDemo PROPERTIES
   PASS_REGULAR_EXPRESSION
     "\"fragments\":[1-9].*\"stateErrors\":0,.*\"grids\":9,.*\"input\":\"demo shuttle\",\"array\":\"Density\""
   FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+# The k-d tree from the tool: culling with a restrict box, and a preview.
+add_test(NAME scanline-render.KdTreeCrop
+  COMMAND $<TARGET_FILE:scanline-render> --kdtree --leaf-threshold 64
+    --crop -0.5,0.4,-0.6,0.3,-0.2,0.5 --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/crop.png)
+set_tests_properties(scanline-render.KdTreeCrop PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"kdTreeInUse\":true.*\"culledTriangles\":[1-9]"
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+add_test(NAME scanline-render.PreviewDepth
+  COMMAND $<TARGET_FILE:scanline-render> --preview-depth 4 --preview-tolerance 0.01 --size 64x48
+    --stats -o ${CMAKE_CURRENT_BINARY_DIR}/preview.png)
+set_tests_properties(scanline-render.PreviewDepth PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"kdTreeInUse\":true.*\"previewBoxes\":[1-9]"
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+
 # Bad usage: a clear message and exit status 2, never a crash.
 foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
@@ -81,8 +95,11 @@ foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--ove
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExitCode2.cmake)
 endforeach()
-# --demo-scale: out of range, or without --demo shuttle.
-foreach(bad IN ITEMS "--demo;shuttle;--demo-scale;9" "--demo-scale;0.5")
+# --demo-scale: out of range, or without --demo shuttle; k-d tree options
+# out of range, malformed, or without what they apply to.
+foreach(bad IN ITEMS "--demo;shuttle;--demo-scale;9" "--demo-scale;0.5"
+    "--crop;1,0,0,1,0,1" "--crop;0,1,0,1" "--crop;0,1,0,1,0,nan" "--leaf-threshold;8"
+    "--preview-depth;65" "--preview-tolerance;0.1" "--kdtree;--leaf-threshold;0")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

@@ -229,6 +229,17 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --image-sample-distance X        in [1,32] (default 1)\n"
      << "  --threads N                      scan-line threads, 0 = all (default 0)\n"
      << "\n"
+     << "k-d tree (thesis 3.4; vtkScanlineKdTreeFilter, built once on the loaded data):\n"
+     << "  --kdtree                         attach the tree: culls subtrees outside the\n"
+     << "                                   view and the restrict box (same image)\n"
+     << "  --leaf-threshold N               tree leaf threshold, 1..10000000 (default 256)\n"
+     << "  --crop x0,x1,y0,y1,z0,z1         restrict box: composite only inside it (works\n"
+     << "                                   with or without --kdtree)\n"
+     << "  --preview-depth D                draw the tree's approximation down to depth D,\n"
+     << "                                   0..64, instead of the cells (implies --kdtree)\n"
+     << "  --preview-tolerance T            with --preview-depth: stop refining nodes whose\n"
+     << "                                   error is at most T (>= 0, default 0)\n"
+     << "\n"
      << "Camera (relative to renderer->ResetCamera() on the data bounds, applied in\n"
      << "this order: Azimuth, Elevation, OrthogonalizeViewUp, Zoom):\n"
      << "  --azimuth DEG  --elevation DEG  --zoom FACTOR\n"
@@ -451,6 +462,45 @@ Options ParseOptions(int argc, char* argv[])
     {
       opt.threads = ParseInt(arg, value(), 0, 1024);
     }
+    else if (arg == "--kdtree")
+    {
+      opt.kdTree = true;
+    }
+    else if (arg == "--leaf-threshold")
+    {
+      opt.leafThreshold = ParseInt(arg, value(), 1, 10000000);
+    }
+    else if (arg == "--crop")
+    {
+      const std::string text = value();
+      const auto parts = Split(text, ',');
+      if (parts.size() != 6)
+      {
+        throw UsageError(arg + ": expected x0,x1,y0,y1,z0,z1, got '" + text + "'");
+      }
+      std::array<double, 6> box;
+      for (int k = 0; k < 6; ++k)
+      {
+        box[k] = ParseDouble(arg, parts[k]);
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        if (!(box[2 * a] <= box[2 * a + 1]))
+        {
+          throw UsageError(arg + ": each minimum must not exceed its maximum, got '" + text + "'");
+        }
+      }
+      opt.crop = box;
+    }
+    else if (arg == "--preview-depth")
+    {
+      opt.previewDepth = ParseInt(arg, value(), 0, 64);
+      opt.kdTree = true;
+    }
+    else if (arg == "--preview-tolerance")
+    {
+      opt.previewTolerance = ParseDoubleIn(arg, value(), 0.0, 1e30);
+    }
     else if (arg == "--azimuth")
     {
       opt.azimuth = ParseDouble(arg, value());
@@ -577,6 +627,14 @@ Options ParseOptions(int argc, char* argv[])
   if (sources == 0)
   {
     opt.demo = "overlap";
+  }
+  if (opt.leafThreshold && !opt.kdTree)
+  {
+    throw UsageError("--leaf-threshold applies with --kdtree or --preview-depth only");
+  }
+  if (opt.previewTolerance && !opt.previewDepth)
+  {
+    throw UsageError("--preview-tolerance applies with --preview-depth only");
   }
   if (demoScaleGiven && opt.demo != "shuttle")
   {

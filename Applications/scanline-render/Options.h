@@ -66,6 +66,13 @@ struct Options
   std::optional<double> imageSampleDistance;
   std::optional<int> threads;
 
+  // k-d tree (vtkScanlineKdTreeFilter) and what the mapper does with it.
+  bool kdTree = false;                       ///< --kdtree, or implied by --preview-depth
+  std::optional<int> leafThreshold;          ///< filter's LeafThreshold
+  std::optional<std::array<double, 6>> crop; ///< restrict box xmin,xmax,ymin,ymax,zmin,zmax
+  std::optional<int> previewDepth;           ///< mapper's PreviewDepth
+  std::optional<double> previewTolerance;
+
   // Camera.
   std::optional<double> azimuth;
   std::optional<double> elevation;

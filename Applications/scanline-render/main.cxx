@@ -12,6 +12,7 @@
 #include "Options.h"
 #include "TransferFunction.h"
 
+#include "vtkScanlineKdTreeFilter.h"
 #include "vtkScanlineVolumeMapper.h"
 
 #include <vtkCamera.h>
@@ -246,6 +247,20 @@ void SetupVolume(
   {
     mapper->SetImageSampleDistance(*options.imageSampleDistance);
   }
+  if (options.crop)
+  {
+    mapper->CroppingOn();
+    mapper->SetCroppingRegionFlagsToSubVolume();
+    mapper->SetCroppingRegionPlanes(options.crop->data());
+  }
+  if (options.previewDepth)
+  {
+    mapper->SetPreviewDepth(*options.previewDepth);
+  }
+  if (options.previewTolerance)
+  {
+    mapper->SetPreviewTolerance(*options.previewTolerance);
+  }
 
   scene.tf = BuildTransferFunction(options, ChooseRange(options, sel), scene.color, scene.opacity);
 
@@ -373,7 +388,7 @@ void WriteFloatImage(vtkScanlineVolumeMapper* mapper, const std::string& file)
 }
 
 void PrintStats(const Scene& scene, const Options& options, const LoadedData& loaded,
-  const ScalarSelection& sel, double renderSeconds)
+  const ScalarSelection& sel, double renderSeconds, vtkScanlineKdTreeFilter* kdTree)
 {
   vtkScanlineVolumeMapper* mapper = scene.mapper;
   vtkCamera* camera = scene.renderer->GetActiveCamera();
@@ -399,6 +414,14 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"height\":" << size[1]
      << ",\"imageSampleDistance\":" << Number(mapper->GetImageSampleDistance())
      << ",\"threads\":" << mapper->GetNumberOfThreads()
+     << ",\"kdTree\":" << (options.kdTree ? "true" : "false")
+     << ",\"kdTreeInUse\":" << (mapper->GetKdTreeInUse() ? "true" : "false")
+     << ",\"kdTreeNodes\":" << (options.kdTree ? kdTree->GetNumberOfNodes() : 0)
+     << ",\"kdTreeBuildSeconds\":" << Number(options.kdTree ? kdTree->GetBuildTime() : 0.0)
+     << ",\"culledTriangles\":" << mapper->GetLastCulledTriangleCount()
+     << ",\"cullSeconds\":" << Number(mapper->GetLastCullTime())
+     << ",\"previewBoxes\":" << mapper->GetLastPreviewBoxCount()
+     << ",\"previewError\":" << Number(mapper->GetLastPreviewError())
      << ",\"input\":" << String(loaded.description) << ",\"array\":" << String(sel.name)
      << ",\"association\":" << String(sel.cell ? "cell" : "point") << ",\"scalarRange\":["
      << Number(scene.tf.range[0]) << "," << Number(scene.tf.range[1]) << "]"
@@ -427,7 +450,20 @@ int Run(int argc, char* argv[])
   CheckWritable(options.output, "PNG");
   CheckWritable(options.outputFloat, "float image");
 
-  const LoadedData loaded = LoadData(options);
+  LoadedData loaded = LoadData(options);
+  vtkNew<vtkScanlineKdTreeFilter> kdTree;
+  if (options.kdTree)
+  {
+    // Built once on the loaded data, as in a pipeline: the tree travels in
+    // the output's field data to the mapper.
+    kdTree->SetInputData(loaded.data);
+    if (options.leafThreshold)
+    {
+      kdTree->SetLeafThreshold(*options.leafThreshold);
+    }
+    kdTree->Update();
+    loaded.data = kdTree->GetOutputDataObject(0);
+  }
   const ScalarSelection sel = SelectScalars(loaded.data, options);
 
   std::unique_ptr<DisplayConnection> display;
@@ -462,7 +498,7 @@ int Run(int argc, char* argv[])
   }
   if (options.stats)
   {
-    PrintStats(scene, options, loaded, sel, timer->GetElapsedTime());
+    PrintStats(scene, options, loaded, sel, timer->GetElapsedTime(), kdTree);
   }
   if (!renderErrors.empty())
   {
