@@ -1,7 +1,7 @@
 # The ParaView plugin: the VTK modules of the project, the "Scan-line Volume"
 # representation (module ScanlineVolume::Representation, built here) and the
 # server-manager XML (the representation, its extensions of ParaView's
-# composite representations, and the demo source).
+# composite representations, the demo source and the k-d tree filter).
 paraview_add_plugin(ScanlineVolume
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
@@ -18,6 +18,7 @@ paraview_add_plugin(ScanlineVolume
   SERVER_MANAGER_XML
     ScanlineVolumeRepresentation.xml
     ScanlineVolumeSources.xml
+    ScanlineVolumeFilters.xml
   XML_DOCUMENTATION OFF)
 
 if(BUILD_TESTING)

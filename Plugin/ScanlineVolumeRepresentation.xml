@@ -21,6 +21,11 @@
         vtkRectilinearGrid. Colour with a point or cell array and ParaView's
         colour map and opacity editors (component 0 of multi-component
         arrays). Position, Orientation and Scale of the actor are not applied.
+        UseRestrictBox renders only an axis-aligned box of the data;
+        PreviewDepth and InteractivePreviewDepth draw the fast k-d tree
+        preview. The preview, and the culling of cells outside the restrict
+        box or the view, need the Scan-line K-d Tree filter directly
+        upstream.
       </Documentation>
       <InputProperty command="SetInputConnection"
                      name="Input">
@@ -183,14 +188,130 @@
           and renders where ParaView uses LOD (its LOD threshold), use the
           larger of this and ImageSampleDistance; the next still render goes
           back to ImageSampleDistance. Default 4, range 1..32 (values outside
-          are clamped); 1 keeps full resolution. Advanced.
+          are clamped); 1 keeps full resolution. Not applied while
+          InteractivePreviewDepth draws the k-d tree preview. Advanced.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty command="SetUseRestrictBox"
+                         default_values="0"
+                         name="UseRestrictBox"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Render only the axis-aligned restrict box [RestrictBoxPosition,
+          RestrictBoxPosition + RestrictBoxScale] (thesis 3.1.5): rays are
+          composited inside it only, partial cells at its faces included.
+          Default 0 (off). With the Scan-line K-d Tree filter upstream, the
+          cells outside the box are culled before scan conversion.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetRestrictBoxPosition"
+                            default_values="0 0 0"
+                            name="RestrictBoxPosition"
+                            number_of_elements="3">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          One corner of the restrict box (data coordinates). Default 0 0 0;
+          components are clamped to -1e30..1e30, NaN is refused with an
+          error.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetRestrictBoxScale"
+                            default_values="1 1 1"
+                            name="RestrictBoxScale"
+                            number_of_elements="3">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          The restrict box's extent along x, y and z from RestrictBoxPosition:
+          the box is [Position, Position + Scale] per axis, from the smaller
+          to the larger end (a negative scale extends below the position).
+          Default 1 1 1; components are clamped to -1e30..1e30, NaN is
+          refused with an error.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetUseKdTree"
+                         default_values="1"
+                         name="UseKdTree"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Use the k-d tree that the Scan-line K-d Tree filter attached to the
+          input (if any) for culling and previews. Default 1; culling never
+          changes the image. Advanced.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetPreviewDepth"
+                         default_values="-1"
+                         name="PreviewDepth"
+                         number_of_elements="1">
+        <IntRangeDomain min="-1" max="64" name="range" />
+        <Documentation>
+          -1 (default): render the cells exactly. 0..64: draw the k-d tree's
+          approximation at this depth instead (thesis 3.4.3): the tree's
+          nodes at this depth (or leaves above it) inside the restrict box,
+          each a box with trilinear corner values; deeper is closer to the
+          exact image. Needs the Scan-line K-d Tree filter upstream (else the
+          exact image is drawn, with a warning). Values outside are clamped.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetPreviewTolerance"
+                            default_values="0"
+                            name="PreviewTolerance"
+                            number_of_elements="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain min="0" name="range" />
+        <Documentation>
+          With a preview (PreviewDepth or InteractivePreviewDepth >= 0), a
+          node whose error term (the largest deviation of the data from its
+          approximation, in units of the array) is at most this is drawn
+          whole rather than refined. Default 0 (the depth alone decides),
+          range 0..1e30 (clamped); NaN is refused with an error. Advanced.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetInteractivePreviewDepth"
+                         default_values="-1"
+                         name="InteractivePreviewDepth"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain min="-1" max="64" name="range" />
+        <Documentation>
+          The level of detail while the camera moves. -1 (default): the
+          coarser InteractiveImageSampleDistance. 0..64: interactive renders
+          draw the k-d tree preview at this depth, at ImageSampleDistance,
+          instead (InteractiveImageSampleDistance is then not applied); the
+          next still render goes back to PreviewDepth and
+          ImageSampleDistance. Needs the Scan-line K-d Tree filter upstream;
+          without a tree in use interactive renders keep the coarser sample
+          distance. Values outside are clamped. Advanced.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty command="GetImageSampleDistance"
                             information_only="1"
                             name="ImageSampleDistanceInfo">
         <SimpleDoubleInformationHelper />
         <Documentation>The ImageSampleDistance in effect (after
+        clamping).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetPreviewTolerance"
+                            information_only="1"
+                            name="PreviewToleranceInfo">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The PreviewTolerance in effect (after
+        clamping).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetRestrictBoxPosition"
+                            information_only="1"
+                            name="RestrictBoxPositionInfo">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The RestrictBoxPosition in effect (after
+        clamping).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetRestrictBoxScale"
+                            information_only="1"
+                            name="RestrictBoxScaleInfo">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The RestrictBoxScale in effect (after
         clamping).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty command="GetLastRenderImageSampleDistance"
@@ -214,6 +335,43 @@
         <Documentation>1 if this representation switched the view's depth
         peeling for volumes off during its last render (it is switched back
         after every render).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="GetLastRenderPreviewDepth"
+                         information_only="1"
+                         name="LastRenderPreviewDepth">
+        <SimpleIntInformationHelper />
+        <Documentation>The preview depth given to the mapper for the last
+        render (-1: exact; InteractivePreviewDepth during interactive renders
+        with a tree in use).</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderCulledTriangleCount"
+                            information_only="1"
+                            name="LastRenderCulledTriangleCount">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Triangles the k-d tree culled (outside the restrict
+        box or the view) in the last render; 0 without a tree.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderPreviewBoxCount"
+                            information_only="1"
+                            name="LastRenderPreviewBoxCount">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Boxes drawn by the k-d tree preview in the last render;
+        0 for an exact render.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderPreviewError"
+                            information_only="1"
+                            name="LastRenderPreviewError">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The largest error term of the boxes the last preview
+        drew (how far the data deviate from what is drawn); 0 for an exact
+        render.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="GetLastRenderKdTreeInUse"
+                         information_only="1"
+                         name="LastRenderKdTreeInUse">
+        <SimpleIntInformationHelper />
+        <Documentation>1 if the last render used a k-d tree attached by the
+        Scan-line K-d Tree filter, else 0.</Documentation>
       </IntVectorProperty>
       <!-- End of ScanlineVolumeRepresentation -->
     </RepresentationProxy>
@@ -242,6 +400,11 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="UseKdTree" panel_visibility="advanced" />
+            <Property name="PreviewDepth" />
+            <Property name="PreviewTolerance" panel_visibility="advanced" />
+            <Property name="InteractivePreviewDepth" panel_visibility="advanced" />
+            <Property name="UseRestrictBox" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -249,11 +412,41 @@
                                        value="Scan-line Volume" />
             </Hints>
           </PropertyGroup>
+          <!-- ParaView's box widget (pqBoxPropertyWidget). Without Input,
+               ReferenceBounds and Rotation in the group it edits the unit
+               box placed by Position and Scale: [Position, Position + Scale],
+               axis aligned, which is the restrict box. -->
+          <PropertyGroup label="Scan-line Restrict Box" panel_widget="InteractiveBox">
+            <Property function="Position" name="RestrictBoxPosition" />
+            <Property function="Scale" name="RestrictBoxScale" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="Representation"
+                                           value="Scan-line Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="UseRestrictBox"
+                                           value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
+            <Property name="PreviewToleranceInfo" />
+            <Property name="RestrictBoxPositionInfo" />
+            <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
             <Property name="LastRenderInteractive" />
             <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+            <Property name="LastRenderPreviewDepth" />
+            <Property name="LastRenderCulledTriangleCount" />
+            <Property name="LastRenderPreviewBoxCount" />
+            <Property name="LastRenderPreviewError" />
+            <Property name="LastRenderKdTreeInUse" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -282,6 +475,11 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="UseKdTree" panel_visibility="advanced" />
+            <Property name="PreviewDepth" />
+            <Property name="PreviewTolerance" panel_visibility="advanced" />
+            <Property name="InteractivePreviewDepth" panel_visibility="advanced" />
+            <Property name="UseRestrictBox" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -289,11 +487,41 @@
                                        value="Scan-line Volume" />
             </Hints>
           </PropertyGroup>
+          <!-- ParaView's box widget (pqBoxPropertyWidget). Without Input,
+               ReferenceBounds and Rotation in the group it edits the unit
+               box placed by Position and Scale: [Position, Position + Scale],
+               axis aligned, which is the restrict box. -->
+          <PropertyGroup label="Scan-line Restrict Box" panel_widget="InteractiveBox">
+            <Property function="Position" name="RestrictBoxPosition" />
+            <Property function="Scale" name="RestrictBoxScale" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="Representation"
+                                           value="Scan-line Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="UseRestrictBox"
+                                           value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
+            <Property name="PreviewToleranceInfo" />
+            <Property name="RestrictBoxPositionInfo" />
+            <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
             <Property name="LastRenderInteractive" />
             <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+            <Property name="LastRenderPreviewDepth" />
+            <Property name="LastRenderCulledTriangleCount" />
+            <Property name="LastRenderPreviewBoxCount" />
+            <Property name="LastRenderPreviewError" />
+            <Property name="LastRenderKdTreeInUse" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -322,6 +550,11 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="UseKdTree" panel_visibility="advanced" />
+            <Property name="PreviewDepth" />
+            <Property name="PreviewTolerance" panel_visibility="advanced" />
+            <Property name="InteractivePreviewDepth" panel_visibility="advanced" />
+            <Property name="UseRestrictBox" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -329,11 +562,41 @@
                                        value="Scan-line Volume" />
             </Hints>
           </PropertyGroup>
+          <!-- ParaView's box widget (pqBoxPropertyWidget). Without Input,
+               ReferenceBounds and Rotation in the group it edits the unit
+               box placed by Position and Scale: [Position, Position + Scale],
+               axis aligned, which is the restrict box. -->
+          <PropertyGroup label="Scan-line Restrict Box" panel_widget="InteractiveBox">
+            <Property function="Position" name="RestrictBoxPosition" />
+            <Property function="Scale" name="RestrictBoxScale" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="Representation"
+                                           value="Scan-line Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="UseRestrictBox"
+                                           value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
+            <Property name="PreviewToleranceInfo" />
+            <Property name="RestrictBoxPositionInfo" />
+            <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
             <Property name="LastRenderInteractive" />
             <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+            <Property name="LastRenderPreviewDepth" />
+            <Property name="LastRenderCulledTriangleCount" />
+            <Property name="LastRenderPreviewBoxCount" />
+            <Property name="LastRenderPreviewError" />
+            <Property name="LastRenderKdTreeInUse" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -362,6 +625,11 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="UseKdTree" panel_visibility="advanced" />
+            <Property name="PreviewDepth" />
+            <Property name="PreviewTolerance" panel_visibility="advanced" />
+            <Property name="InteractivePreviewDepth" panel_visibility="advanced" />
+            <Property name="UseRestrictBox" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -369,11 +637,41 @@
                                        value="Scan-line Volume" />
             </Hints>
           </PropertyGroup>
+          <!-- ParaView's box widget (pqBoxPropertyWidget). Without Input,
+               ReferenceBounds and Rotation in the group it edits the unit
+               box placed by Position and Scale: [Position, Position + Scale],
+               axis aligned, which is the restrict box. -->
+          <PropertyGroup label="Scan-line Restrict Box" panel_widget="InteractiveBox">
+            <Property function="Position" name="RestrictBoxPosition" />
+            <Property function="Scale" name="RestrictBoxScale" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="Representation"
+                                           value="Scan-line Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="UseRestrictBox"
+                                           value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
+            <Property name="PreviewToleranceInfo" />
+            <Property name="RestrictBoxPositionInfo" />
+            <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
             <Property name="LastRenderInteractive" />
             <Property name="LastRenderSuspendedDepthPeelingForVolumes" />
+            <Property name="LastRenderPreviewDepth" />
+            <Property name="LastRenderCulledTriangleCount" />
+            <Property name="LastRenderPreviewBoxCount" />
+            <Property name="LastRenderPreviewError" />
+            <Property name="LastRenderKdTreeInUse" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

@@ -276,6 +276,23 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   const int bands = buckets.bands();
   stats.bucketSerialSeconds = buckets.serialSeconds;
   stats.bandSeconds.assign(bands, 0.0);
+  // Heaviest bands first (longest-processing-time order), estimated by the
+  // triangles each band starts with or receives: the last band a thread
+  // takes is then a light one, which shortens the tail where the other
+  // threads idle. Bands are independent, so the order cannot change the
+  // image.
+  std::vector<std::pair<std::size_t, int>> order(bands);
+  for (int band = 0; band < bands; ++band)
+  {
+    const int first = band * YBuckets::kBandLines;
+    const int last = std::min(out.height, first + YBuckets::kBandLines);
+    const std::size_t load = (buckets.carryOffsets[band + 1] - buckets.carryOffsets[band]) +
+      (buckets.end(last - 1) - buckets.begin(first));
+    order[band] = { load, band };
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b)
+    { return a.first > b.first; });
   std::uint64_t fragments = 0, stateErrors = 0;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
@@ -285,8 +302,9 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
 #ifdef _OPENMP
 #pragma omp for schedule(dynamic, 1)
 #endif
-    for (int band = 0; band < bands; ++band)
+    for (int next = 0; next < bands; ++next)
     {
+      const int band = order[next].second;
       const auto bandStart = Clock::now();
       st.activeY.clear();
       st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],

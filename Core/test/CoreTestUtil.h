@@ -5,6 +5,8 @@
 #include "slv/StructuredGridBuilder.h"
 #include "slv/UnstructuredGridBuilder.h"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace slvtest
@@ -63,6 +65,29 @@ inline slv::Image renderGrids(const std::vector<const slv::Grid*>& grids, const 
   if (statsOut)
     *statsOut = stats;
   return img;
+}
+
+/// Largest difference of any channel of two images of one size.
+inline double maxAbsDiff(const slv::Image& a, const slv::Image& b)
+{
+  double m = 0;
+  for (std::size_t k = 0; k < a.rgba.size(); ++k)
+    m = std::max(m, double(std::abs(a.rgba[k] - b.rgba[k])));
+  return m;
+}
+
+/// Root mean square difference over all channels.
+inline double rms(const slv::Image& a, const slv::Image& b)
+{
+  double s = 0;
+  for (std::size_t k = 0; k < a.rgba.size(); ++k)
+    s += double(a.rgba[k] - b.rgba[k]) * (a.rgba[k] - b.rgba[k]);
+  return std::sqrt(s / std::max<std::size_t>(1, a.rgba.size()));
+}
+
+inline float alphaAt(const slv::Image& im, int i, int j)
+{
+  return im.rgba[4 * (static_cast<std::size_t>(j) * im.width + i) + 3];
 }
 
 } // namespace slvtest

@@ -7,21 +7,13 @@
 #include <cmath>
 
 using namespace slv;
+using slvtest::alphaAt;
 using slvtest::boxGrid;
+using slvtest::maxAbsDiff;
+using slvtest::rms;
 
 namespace
 {
-double maxAbsDiff(const Image& a, const Image& b)
-{
-  double m = 0;
-  for (std::size_t k = 0; k < a.rgba.size(); ++k)
-    m = std::max(m, double(std::abs(a.rgba[k] - b.rgba[k])));
-  return m;
-}
-float alphaAt(const Image& im, int i, int j)
-{
-  return im.rgba[4 * (static_cast<std::size_t>(j) * im.width + i) + 3];
-}
 Box box(Vec3 lo, Vec3 hi)
 {
   Box b;

@@ -9,24 +9,13 @@
 #include <cmath>
 
 using namespace slv;
+using slvtest::alphaAt;
 using slvtest::boxGrid;
+using slvtest::maxAbsDiff;
+using slvtest::rms;
 
 namespace
 {
-double rms(const Image& a, const Image& b)
-{
-  double s = 0;
-  for (std::size_t k = 0; k < a.rgba.size(); ++k)
-    s += double(a.rgba[k] - b.rgba[k]) * (a.rgba[k] - b.rgba[k]);
-  return std::sqrt(s / a.rgba.size());
-}
-double maxAbsDiff(const Image& a, const Image& b)
-{
-  double m = 0;
-  for (std::size_t k = 0; k < a.rgba.size(); ++k)
-    m = std::max(m, double(std::abs(a.rgba[k] - b.rgba[k])));
-  return m;
-}
 TransferTable rampTable()
 {
   const float rgb[6] = { 1, 0, 0, 0, 0, 1 };

@@ -6,22 +6,10 @@
 #include <cmath>
 
 using namespace slv;
+using slvtest::alphaAt;
 using slvtest::boxGrid;
-
-namespace
-{
-double maxAbsDiff(const Image& a, const Image& b)
-{
-  double m = 0;
-  for (std::size_t k = 0; k < a.rgba.size(); ++k)
-    m = std::max(m, double(std::abs(a.rgba[k] - b.rgba[k])));
-  return m;
-}
-float alphaAt(const Image& im, int i, int j)
-{
-  return im.rgba[4 * (static_cast<std::size_t>(j) * im.width + i) + 3];
-}
-} // namespace
+using slvtest::maxAbsDiff;
+using slvtest::rms;
 
 TEST(Renderer, OrthographicSlabMatchesBeerLambert)
 {

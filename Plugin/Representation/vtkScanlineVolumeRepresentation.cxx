@@ -287,11 +287,37 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetImageSampleDistance(distance);
   this->LastRenderImageSampleDistance = distance;
   this->LastRenderInteractive = interactive ? 1 : 0;
+  // The interactive preview (InteractivePreviewDepth) is decided below, once
+  // the array is selected and the mapper can tell whether a tree is in use.
+  this->Mapper->SetPreviewDepth(this->PreviewDepth);
+  this->LastRenderPreviewDepth = this->Mapper->GetPreviewDepth();
 
   this->Mapper->SetOverlapPolicy(this->OverlapPolicy);
   this->Mapper->SetPriorityRule(this->PriorityRule);
   this->Mapper->SetEarlyTerminationOpacity(this->EarlyTerminationOpacity);
   this->Mapper->SetNumberOfThreads(this->NumberOfThreads);
+  this->Mapper->SetUseKdTree(this->UseKdTree);
+  this->Mapper->SetPreviewTolerance(this->PreviewTolerance);
+
+  // The restrict box: the mapper's cropping with one sub-volume.
+  if (this->UseRestrictBox)
+  {
+    double planes[6];
+    for (int i = 0; i < 3; ++i)
+    {
+      const double a = this->RestrictBoxPosition[i];
+      const double b = a + this->RestrictBoxScale[i];
+      planes[2 * i] = std::min(a, b);
+      planes[2 * i + 1] = std::max(a, b);
+    }
+    this->Mapper->SetCroppingRegionPlanes(planes);
+    this->Mapper->SetCroppingRegionFlagsToSubVolume();
+    this->Mapper->CroppingOn();
+  }
+  else
+  {
+    this->Mapper->CroppingOff();
+  }
 
   // The colour array (ColorArrayName -> SetInputArrayToProcess).
   std::string name;
@@ -391,6 +417,22 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   else
   {
     this->Mapper->SetScalarModeToUsePointFieldData();
+  }
+
+  // Interactive preview: the k-d tree's approximation instead of the coarser
+  // sample distance, when a tree is in use. GetBounds() brings the mapper's
+  // scene (and tree) up to date for this data and array: built once, reused
+  // by the render that follows.
+  if (interactive && this->InteractivePreviewDepth >= 0)
+  {
+    this->Mapper->GetBounds();
+    if (this->Mapper->GetKdTreeInUse())
+    {
+      this->Mapper->SetPreviewDepth(this->InteractivePreviewDepth);
+      this->Mapper->SetImageSampleDistance(this->ImageSampleDistance);
+      this->LastRenderImageSampleDistance = this->ImageSampleDistance;
+      this->LastRenderPreviewDepth = this->Mapper->GetPreviewDepth();
+    }
   }
   return true;
 }
@@ -558,6 +600,78 @@ void vtkScanlineVolumeRepresentation::SetClamped(
 }
 
 //----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetClamped3(
+  double member[3], const double val[3], double lo, double hi, const char* name)
+{
+  if (std::isnan(val[0]) || std::isnan(val[1]) || std::isnan(val[2]))
+  {
+    vtkErrorMacro("Scan-line Volume: " << name << " cannot be NaN; kept (" << member[0] << ", "
+                                       << member[1] << ", " << member[2] << ").");
+    return;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    this->SetClamped(member[i], val[i], lo, hi, name);
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetRestrictBoxPosition(double x, double y, double z)
+{
+  const double val[3] = { x, y, z };
+  this->SetClamped3(this->RestrictBoxPosition, val, -1e30, 1e30, "RestrictBoxPosition");
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetRestrictBoxPosition(const double val[3])
+{
+  this->SetRestrictBoxPosition(val[0], val[1], val[2]);
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetRestrictBoxScale(double x, double y, double z)
+{
+  const double val[3] = { x, y, z };
+  this->SetClamped3(this->RestrictBoxScale, val, -1e30, 1e30, "RestrictBoxScale");
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetRestrictBoxScale(const double val[3])
+{
+  this->SetRestrictBoxScale(val[0], val[1], val[2]);
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetPreviewTolerance(double val)
+{
+  this->SetClamped(this->PreviewTolerance, val, 0.0, 1e30, "PreviewTolerance");
+}
+
+//----------------------------------------------------------------------------
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderCulledTriangleCount()
+{
+  return static_cast<vtkIdType>(this->Mapper->GetLastCulledTriangleCount());
+}
+
+//----------------------------------------------------------------------------
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderPreviewBoxCount()
+{
+  return static_cast<vtkIdType>(this->Mapper->GetLastPreviewBoxCount());
+}
+
+//----------------------------------------------------------------------------
+double vtkScanlineVolumeRepresentation::GetLastRenderPreviewError()
+{
+  return this->Mapper->GetLastPreviewError();
+}
+
+//----------------------------------------------------------------------------
+int vtkScanlineVolumeRepresentation::GetLastRenderKdTreeInUse()
+{
+  return this->Mapper->GetKdTreeInUse() ? 1 : 0;
+}
+
+//----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
 {
   this->SetClamped(this->EarlyTerminationOpacity, val, 0.0, 1.0, "EarlyTerminationOpacity");
@@ -586,8 +700,18 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "InteractiveImageSampleDistance: " << this->InteractiveImageSampleDistance
      << "\n";
+  os << indent << "UseRestrictBox: " << this->UseRestrictBox << "\n";
+  os << indent << "RestrictBoxPosition: (" << this->RestrictBoxPosition[0] << ", "
+     << this->RestrictBoxPosition[1] << ", " << this->RestrictBoxPosition[2] << ")\n";
+  os << indent << "RestrictBoxScale: (" << this->RestrictBoxScale[0] << ", "
+     << this->RestrictBoxScale[1] << ", " << this->RestrictBoxScale[2] << ")\n";
+  os << indent << "UseKdTree: " << this->UseKdTree << "\n";
+  os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
+  os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";
+  os << indent << "InteractivePreviewDepth: " << this->InteractivePreviewDepth << "\n";
   os << indent << "LastRenderImageSampleDistance: " << this->LastRenderImageSampleDistance << "\n";
   os << indent << "LastRenderInteractive: " << this->LastRenderInteractive << "\n";
+  os << indent << "LastRenderPreviewDepth: " << this->LastRenderPreviewDepth << "\n";
   os << indent << "LastRenderSuspendedDepthPeelingForVolumes: "
      << this->LastRenderSuspendedDepthPeelingForVolumes << "\n";
   os << indent << "DataSize (KiB): " << this->DataSize << "\n";

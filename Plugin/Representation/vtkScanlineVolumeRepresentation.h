@@ -32,7 +32,23 @@
  * REQUEST_RENDER, the LOD threshold being met) or whose render window asks for
  * an interactive update rate (vtkPVRenderView::InteractiveRender() sets 5 Hz,
  * StillRender() 0.002 Hz). The larger of the two distances is used while
- * interacting, so 1 disables the coarser interactive images.
+ * interacting, so 1 disables the coarser interactive images. With
+ * InteractivePreviewDepth >= 0 and a k-d tree in use, interactive renders
+ * draw the tree's preview at ImageSampleDistance instead.
+ *
+ * k-d tree and restrict box (thesis 3.4, 3.1.5): with UseRestrictBox on,
+ * only the parts of rays inside the axis-aligned box [RestrictBoxPosition,
+ * RestrictBoxPosition + RestrictBoxScale] (per axis the smaller to the
+ * larger end, so negative scales work) are composited (the mapper's
+ * cropping, VTK_CROP_SUBVOLUME). PreviewDepth >= 0 draws the k-d tree's
+ * approximation (the fast preview of 3.4.3) instead of the cells, and
+ * InteractivePreviewDepth >= 0 draws it at that depth during interactive
+ * renders instead of the coarser InteractiveImageSampleDistance. Culling
+ * (subtrees outside the restrict box or the view are skipped) and the
+ * preview need the tree that vtkScanlineKdTreeFilter ("Scan-line K-d Tree")
+ * attaches, directly upstream; without one the exact image is drawn
+ * (PreviewDepth with a warning from the mapper) and interactive renders use
+ * InteractiveImageSampleDistance. UseKdTree 0 ignores an attached tree.
  *
  * Depth peeling: with DepthPeelingForVolumes on (ParaView's default),
  * VTK renders volumes inside the dual depth peeling passes, calling the
@@ -122,12 +138,71 @@ public:
 
   ///@{
   /**
+   * Restrict box (thesis 3.1.5): with UseRestrictBox on (default off), only
+   * the box [RestrictBoxPosition, RestrictBoxPosition + RestrictBoxScale]
+   * (data coordinates; per axis from the smaller to the larger end, so a
+   * negative scale extends below the position) is rendered.
+   * RestrictBoxPosition defaults to (0, 0, 0), RestrictBoxScale to (1, 1, 1):
+   * ParaView's box widget places the unit box by position and scale.
+   * Components are clamped to -1e30..1e30; a NaN component is refused with
+   * an error (all three kept).
+   */
+  vtkSetClampMacro(UseRestrictBox, int, 0, 1);
+  vtkGetMacro(UseRestrictBox, int);
+  vtkBooleanMacro(UseRestrictBox, int);
+  void SetRestrictBoxPosition(double x, double y, double z);
+  void SetRestrictBoxPosition(const double val[3]);
+  vtkGetVector3Macro(RestrictBoxPosition, double);
+  void SetRestrictBoxScale(double x, double y, double z);
+  void SetRestrictBoxScale(const double val[3]);
+  vtkGetVector3Macro(RestrictBoxScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * k-d tree settings (see vtkScanlineVolumeMapper; the tree comes from
+   * vtkScanlineKdTreeFilter upstream). UseKdTree 0..1 (default 1): use an
+   * attached tree for culling and previews. PreviewDepth -1..64 (default
+   * -1, exact): draw the tree's approximation at this depth in still renders.
+   * PreviewTolerance (default 0, range 0..1e30; NaN refused with an error): a
+   * node whose error term is at most this is drawn whole. InteractivePreviewDepth
+   * -1..64 (default -1): when >= 0 and a tree is in use, interactive renders
+   * draw the preview at this depth at ImageSampleDistance instead of using
+   * InteractiveImageSampleDistance. Integers outside their range are clamped.
+   */
+  vtkSetClampMacro(UseKdTree, int, 0, 1);
+  vtkGetMacro(UseKdTree, int);
+  vtkBooleanMacro(UseKdTree, int);
+  vtkSetClampMacro(PreviewDepth, int, -1, 64);
+  vtkGetMacro(PreviewDepth, int);
+  void SetPreviewTolerance(double val);
+  vtkGetMacro(PreviewTolerance, double);
+  vtkSetClampMacro(InteractivePreviewDepth, int, -1, 64);
+  vtkGetMacro(InteractivePreviewDepth, int);
+  ///@}
+
+  ///@{
+  /**
    * What the last REQUEST_RENDER on this process chose: the image sample
-   * distance given to the mapper, and whether it was an interactive render.
-   * 0 before the first render.
+   * distance given to the mapper, whether it was an interactive render, and
+   * the preview depth given to the mapper (-1: exact). 0 (-1 for the depth)
+   * before the first render.
    */
   vtkGetMacro(LastRenderImageSampleDistance, double);
   vtkGetMacro(LastRenderInteractive, int);
+  vtkGetMacro(LastRenderPreviewDepth, int);
+  ///@}
+
+  ///@{
+  /**
+   * k-d tree statistics of the mapper's last render on this process:
+   * triangles culled by the tree, boxes drawn by a preview (0 for an exact
+   * render), the preview's error term, and 1 if a k-d tree was in use.
+   */
+  vtkIdType GetLastRenderCulledTriangleCount();
+  vtkIdType GetLastRenderPreviewBoxCount();
+  double GetLastRenderPreviewError();
+  int GetLastRenderKdTreeInUse();
   ///@}
 
   /**
@@ -165,8 +240,16 @@ protected:
   int NumberOfThreads = 0;
   double ImageSampleDistance = 1.0;
   double InteractiveImageSampleDistance = 4.0;
+  int UseRestrictBox = 0;
+  double RestrictBoxPosition[3] = { 0.0, 0.0, 0.0 };
+  double RestrictBoxScale[3] = { 1.0, 1.0, 1.0 };
+  int UseKdTree = 1;
+  int PreviewDepth = -1;
+  double PreviewTolerance = 0.0;
+  int InteractivePreviewDepth = -1;
   double LastRenderImageSampleDistance = 0.0;
   int LastRenderInteractive = 0;
+  int LastRenderPreviewDepth = -1;
   int LastRenderSuspendedDepthPeelingForVolumes = 0;
 
   vtkNew<vtkScanlineVolumeMapper> Mapper;
@@ -183,6 +266,8 @@ private:
 
   /// Clamp `val` to [lo, hi] into `member`; NaN is refused with an error.
   void SetClamped(double& member, double val, double lo, double hi, const char* name);
+  /// SetClamped for three components; a NaN among them refuses all three.
+  void SetClamped3(double member[3], const double val[3], double lo, double hi, const char* name);
 
   // Depth peeling for volumes, switched off around each render of the
   // renderer this representation is visible in.

@@ -8,6 +8,7 @@
 #   ScanlineVolumePlugin.Switch          (b) Surface / Scan-line Volume / Volume back and forth
 #   ScanlineVolumePlugin.BadProperties   (c) clamped and refused values, unknown arrays
 #   ScanlineVolumePlugin.Interaction     interactive LOD sample distance, depth peeling, occlusion
+#   ScanlineVolumePlugin.KdTree          Scan-line K-d Tree filter, restrict box, previews, preview as LOD
 #   ScanlineVolumePlugin.ClientServer    pvserver + client
 #   ScanlineVolumePlugin.PluginPath      auto-load from PV_PLUGIN_PATH (build tree)
 #   ScanlineVolumePlugin.GUI             (d) paraview --dr --script=... under the caller's X server
@@ -66,6 +67,7 @@ scanline_plugin_test(Render TestScanlineVolumeRender.py)
 scanline_plugin_test(Switch TestScanlineVolumeSwitch.py)
 scanline_plugin_test(BadProperties TestScanlineVolumeBadProperties.py)
 scanline_plugin_test(Interaction TestScanlineVolumeInteraction.py)
+scanline_plugin_test(KdTree TestScanlineVolumeKdTree.py)
 if(scanline_pvserver)
   scanline_plugin_test(ClientServer TestScanlineVolumeClientServer.py
     ENV "SCANLINE_PVSERVER=${scanline_pvserver}")

@@ -1,7 +1,9 @@
 """(d) GUI smoke test, run as `paraview --dr --script=CheckScanlineVolumeGUI.py`
 under Xvfb: load the plugin in the GUI's session, show the demo source as
-'Scan-line Volume' in the GUI's render view, render, check the screenshot and
-quit with the result as exit status (os._exit: the GUI would keep running).
+'Scan-line Volume' in the GUI's render view, render, check the screenshot;
+then the Scan-line K-d Tree filter with a restrict box, and the box widget the
+properties panel made for it; quit with the result as exit status (os._exit:
+the GUI would keep running).
 """
 import os
 import sys
@@ -48,6 +50,35 @@ try:
     check(u.info(rep, "LastRenderImageSampleDistance") == 4.0, "GUI interactive render at distance 4")
     view.StillRender()
     check(u.info(rep, "LastRenderImageSampleDistance") == 1.0, "GUI still render at distance 1")
+
+    # The Scan-line K-d Tree filter and the restrict box's box widget: the
+    # properties panel of the active representation creates ParaView's box
+    # widget (pqBoxPropertyWidget) for the "Scan-line Restrict Box" group and
+    # adds its widget proxy to the view's HiddenRepresentations.
+    kd = ScanlineKdTree(Input=src)
+    Hide(src, view)
+    krep = Show(kd, view)
+    krep.SetRepresentationType("Scan-line Volume")
+    u.colour_volume(krep)
+    SetActiveSource(kd)
+    krep.UseRestrictBox = 1
+    krep.RestrictBoxPosition = [-1.0, -1.0, -1.0]
+    krep.RestrictBoxScale = [1.0, 2.0, 1.5]
+    Render(view)
+    check(u.info(krep, "LastRenderKdTreeInUse") == 1, "GUI: the k-d tree is in use")
+    check(u.info(krep, "LastRenderCulledTriangleCount") > 0, "GUI: the restrict box culls triangles")
+    path = u.output_path("gui_restrict_box.png")
+    SaveScreenshot(path, view, ImageResolution=[400, 400], TransparentBackground=0)
+    u.check_volume_image(path, "GUI restrict box", min_fraction=0.05)
+    widgets = [w for w in view.GetProperty("HiddenRepresentations")
+               if w.GetXMLName() == "BoxWidgetRepresentation" and
+               list(w.Position) == [-1.0, -1.0, -1.0] and list(w.Scale) == [1.0, 2.0, 1.5]]
+    check(len(widgets) == 1, "GUI: a box widget follows RestrictBoxPosition and RestrictBoxScale")
+    if widgets:
+        bounds = list(widgets[0].GetClientSideObject().GetRepresentation().GetBounds())
+        want = [-1.0, 0.0, -1.0, 1.0, -1.0, 0.5]
+        check(max(abs(a - b) for a, b in zip(bounds, want)) < 1e-9,
+              "GUI: the widget's box %s is [Position, Position + Scale] %s" % (bounds, want))
     code = u.finish("CheckScanlineVolumeGUI")
 except BaseException as e:  # SystemExit too: the GUI must not keep running
     traceback.print_exc()

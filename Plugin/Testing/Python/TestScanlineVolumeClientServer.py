@@ -1,7 +1,8 @@
 """Client-server mode: start pvserver (SCANLINE_PVSERVER), connect, load the
 plugin on both sides, show the demo source as 'Scan-line Volume' and check
 the screenshot (rendered on the server: the client holds only a placeholder),
-Reset Camera (bounds from the server) and the LOD switch on the server.
+Reset Camera (bounds from the server) and the LOD switch on the server; then
+the Scan-line K-d Tree filter with a restrict box and the interactive preview.
 """
 import os
 import socket
@@ -82,8 +83,42 @@ try:
         rep.SetRepresentationType(kind)
         Render(view)
     u.check_volume_image(u.screenshot(view, "cs_render_again.png"), "after switching types")
+
+    # The k-d tree filter on the server. The representation's information
+    # properties are pulled from the client (ParaView pulls from the client
+    # first when a proxy lives there too), whose mapper has no data: the k-d
+    # tree statistics are 0 there, so the images show what the server did.
+    kd = ScanlineKdTree(Input=moved)
+    kd.UpdatePipeline()
+    kd.SMProxy.UpdatePropertyInformation()
+    check(kd.SMProxy.GetProperty("NumberOfNodes").GetElement(0) > 0,
+          "the k-d tree filter's NumberOfNodes comes from the server")
+    Hide(moved, view)
+    krep = Show(kd, view)
+    krep.SetRepresentationType("Scan-line Volume")
+    u.colour_volume(krep)
+    Render(view)
+    full = u.Image(u.screenshot(view, "cs_kd_exact.png"))
+    krep.UseRestrictBox = 1
+    krep.RestrictBoxPosition = [-1.0, 3.0, -2.0]  # half of the moved [-1, 1] x [3, 5] x [-2, 0]
+    krep.RestrictBoxScale = [1.0, 2.0, 2.0]
+    Render(view)
+    half = u.check_volume_image(u.screenshot(view, "cs_restrict_box.png"),
+                                "client-server restrict box", min_fraction=0.05)
+    check(half.mean_difference(full) > 1.0, "the server renders the restrict box only")
+    krep.UseRestrictBox = 0
+    krep.PreviewDepth = 3
+    Render(view)
+    preview = u.Image(u.screenshot(view, "cs_preview3.png"))
+    mean = preview.mean_difference(full)
+    check(preview.max_difference(full) > 10 and mean <= 6.0,
+          "the server draws the k-d tree preview (PreviewDepth 3: mean difference %.2f)" % mean)
+    krep.PreviewDepth = -1
+    Render(view)
+    check(u.Image(u.screenshot(view, "cs_kd_exact_again.png")).max_difference(full) <= 1,
+          "PreviewDepth -1: the exact image again")
     # Drop the proxies before disconnecting (their deletion talks to the server).
-    del rep, moved, src, view
+    del krep, kd, rep, moved, src, view
     Disconnect()
 finally:
     check(server.poll() is None, "pvserver is still running after the session (no crash)")

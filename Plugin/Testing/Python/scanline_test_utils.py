@@ -154,6 +154,25 @@ def screenshot(view, name):
     return path
 
 
+def grab_window(view, name):
+    """Writes what the view's render window shows now, without rendering again
+    (SaveScreenshot renders a still frame; this keeps an interactive one),
+    and returns it as an Image."""
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    path = output_path(name)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(grab.GetOutput())
+    writer.Write()
+    return Image(path)
+
+
 class Image:
     """An RGB(A) PNG read with vtkPNGReader, with a few statistics."""
 
