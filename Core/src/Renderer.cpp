@@ -57,25 +57,26 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
     frame.triangleOffset[g + 1] = frame.triangleOffset[g] + grids[g]->faces->size();
   }
   const std::size_t nv = frame.vertexOffset.back();
-  frame.screen.resize(nv);
-  frame.q.assign(nv, 0.0);
-  frame.projected.resize(nv);
-  for (std::size_t g = 0; g < grids.size(); ++g)
-  {
-    const Grid& grid = *grids[g];
-    const std::size_t base = frame.vertexOffset[g];
-    const std::int64_t count = static_cast<std::int64_t>(grid.points.size());
+  frame.screen.reset(new ScreenVertex[nv]);
+  frame.q.reset(new double[nv]);
+  frame.projected.reset(new unsigned char[nv]);
+  // One loop over all grids' vertices, so that many small grids still split
+  // evenly over the threads.
+  const std::int64_t count = static_cast<std::int64_t>(nv);
 #ifdef _OPENMP
 #pragma omp parallel for num_threads(threads) schedule(static)
 #endif
-    for (std::int64_t v = 0; v < count; ++v)
-    {
-      ScreenVertex& sv = frame.screen[base + v];
-      frame.projected[base + v] = xf.project(grid.points[v], sv) ? 1 : 0;
-      // s * omega(z) is affine on screen, so scalars stay perspective-correct.
-      if (!grid.cellScalars)
-        frame.q[base + v] = grid.scalars[v] * xf.omega(sv.z);
-    }
+  for (std::int64_t v = 0; v < count; ++v)
+  {
+    const std::size_t g = std::upper_bound(frame.vertexOffset.begin(), frame.vertexOffset.end(),
+                            static_cast<std::size_t>(v)) -
+                          frame.vertexOffset.begin() - 1;
+    const Grid& grid = *grids[g];
+    const std::size_t local = static_cast<std::size_t>(v) - frame.vertexOffset[g];
+    ScreenVertex& sv = frame.screen[v];
+    frame.projected[v] = xf.project(grid.points[local], sv) ? 1 : 0;
+    // s * omega(z) is affine on screen, so scalars stay perspective-correct.
+    frame.q[v] = grid.cellScalars ? 0.0 : grid.scalars[local] * xf.omega(sv.z);
   }
 }
 
@@ -287,7 +288,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
     const int first = band * YBuckets::kBandLines;
     const int last = std::min(out.height, first + YBuckets::kBandLines);
     const std::size_t load = (buckets.carryOffsets[band + 1] - buckets.carryOffsets[band]) +
-      (buckets.end(last - 1) - buckets.begin(first));
+                             (buckets.end(last - 1) - buckets.begin(first));
     order[band] = { load, band };
   }
   std::stable_sort(order.begin(), order.end(),

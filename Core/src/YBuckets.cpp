@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace slv
 {
@@ -20,6 +21,10 @@ void classify(const FrameData& frame, int width, int height, std::size_t lo, std
   Face f;
   for (std::size_t t = lo; t < hi; ++t)
   {
+    // Every entry of the range is written here, by this thread: no serial
+    // initialisation of the two arrays (5.4M entries each on the shuttle).
+    bucketOf[t] = -1;
+    lastOf[t] = -1;
     while (frame.triangleOffset[g + 1] <= t)
       ++g;
     if (!frame.selected.empty() && !frame.selected[t])
@@ -78,8 +83,9 @@ void YBuckets::build(const FrameData& frame, int width, int height, int threads)
   const std::size_t total = frame.triangleOffset.back();
   const int bandCount = (height + kBandLines - 1) / kBandLines;
   const int nt = std::max(1, threads);
-  std::vector<std::int32_t> bucketOf(total, -1); // the thesis' bucket_clip_info
-  std::vector<std::int32_t> lastOf(total, -1);
+  // The thesis' bucket_clip_info; filled by classify().
+  std::unique_ptr<std::int32_t[]> bucketOf(new std::int32_t[total]);
+  std::unique_ptr<std::int32_t[]> lastOf(new std::int32_t[total]);
   std::vector<std::vector<std::size_t>> lineStart(nt, std::vector<std::size_t>(height, 0));
   std::vector<std::vector<std::size_t>> bandStart(nt, std::vector<std::size_t>(bandCount, 0));
   std::vector<std::uint64_t> clipped(nt, 0);
@@ -91,7 +97,7 @@ void YBuckets::build(const FrameData& frame, int width, int height, int threads)
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
 #endif
   for (int p = 0; p < nt; ++p)
-    classify(frame, width, height, lo(p), lo(p + 1), bucketOf.data(), lastOf.data(),
+    classify(frame, width, height, lo(p), lo(p + 1), bucketOf.get(), lastOf.get(),
       lineStart[p].data(), bandStart[p].data(), clipped[p]);
 
   const auto serialStart = std::chrono::steady_clock::now();

@@ -19,11 +19,15 @@ namespace
 FrameData frameOf(const std::vector<ScreenVertex>& v)
 {
   FrameData f;
-  f.screen = v;
-  f.q.resize(v.size());
+  f.screen.reset(new ScreenVertex[v.size()]);
+  f.q.reset(new double[v.size()]);
+  f.projected.reset(new unsigned char[v.size()]);
   for (std::size_t k = 0; k < v.size(); ++k)
+  {
+    f.screen[k] = v[k];
     f.q[k] = 0.1 * double(k) + v[k].x;
-  f.projected.assign(v.size(), 1);
+    f.projected[k] = 1;
+  }
   return f;
 }
 } // namespace

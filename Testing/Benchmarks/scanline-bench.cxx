@@ -169,8 +169,6 @@ vtkSmartPointer<vtkDataObject> shuttle(
 
 vtkIdType pointsOf(vtkDataObject* d)
 {
-  vtkNew<vtkScanlineShuttleSource> probe;
-  (void)probe;
   return d->GetNumberOfElements(vtkDataObject::POINT);
 }
 
@@ -228,11 +226,14 @@ void phases(const Args& a)
 
   // A model of 16 cores from what was measured with one thread: the serial
   // step of the Y-buckets stays, the rest of each phase divides, and the
-  // scan-lines are the measured bands handed out in order to whichever of
-  // the 16 threads is free first (OpenMP's dynamic schedule).
+  // scan-lines are the measured bands handed out heaviest first (the
+  // renderer's order) to whichever of the 16 threads is free first
+  // (OpenMP's dynamic schedule). It leaves out memory bandwidth, which 16
+  // cores share.
   const double s1 = median(serial[1]);
   const double tr1 = median(tr[1]), bu1 = median(bu[1]), sc1 = median(sc[1]);
   std::vector<double> free(16, 0.0);
+  std::sort(bands1.begin(), bands1.end(), std::greater<double>());
   for (double t : bands1)
     *std::min_element(free.begin(), free.end()) += t;
   const double makespan = *std::max_element(free.begin(), free.end());
