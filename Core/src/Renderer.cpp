@@ -199,8 +199,16 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
   std::vector<KdTree::Range> ranges;
   tree.select(test, ranges);
   const std::size_t total = frame.triangleOffset.back();
-  if (ranges.size() == 1 && ranges[0].whole && ranges[0].begin == 0 &&
-      ranges[0].end == tree.ids().size() && tree.ids().size() == total)
+  // Marking costs about as much per kept triangle as the Y-buckets' own
+  // screen test saves per culled one, so a view-only traversal that keeps
+  // most of the scene is not worth marking: then every triangle goes on,
+  // as without a tree (measured with callgrind, Testing/Benchmarks). With
+  // a restrict box the triangles of partial nodes are still to be tested
+  // one by one, which is where most of the culling happens.
+  std::uint64_t candidates = 0;
+  for (const KdTree::Range& r : ranges)
+    candidates += r.end - r.begin;
+  if (candidates == total || (!settings.crop && 4 * candidates >= 3 * std::uint64_t(total)))
     return 0;
   frame.selected.assign(total, 0);
   std::uint64_t kept = 0;

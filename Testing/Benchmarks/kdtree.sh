@@ -27,3 +27,32 @@ run Phases.md phases --runs "$runs" --size 500 --zoom 3.58
 run Memory.md memory --size 500
 run Culling.md culling --runs "$runs" --size 500
 run Preview.md preview --runs "$runs" --size 500
+
+# Instruction counts (callgrind) inside slv::Renderer::render: they repeat
+# from run to run, so they show the tree's overhead at zoom 1 without noise.
+# One thread, a smaller shuttle (scale 0.3) and 200x200 pixels keep it short.
+cli=build/benchmark/bin/scanline-render
+cmake --build --preset benchmark --target scanline-render
+count() { # args... -> instructions collected
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" valgrind --tool=callgrind \
+    --callgrind-out-file=/dev/null "--toggle-collect=slv::Renderer::render*" \
+    "$cli" --demo shuttle --demo-scale 0.3 --size 200x200 --threads 1 -o /tmp/scanline-cg.png "$@" \
+    2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+{
+  echo "# Instructions per frame with and without the k-d tree (callgrind)"
+  echo
+  echo "Made by \`Testing/Benchmarks/kdtree.sh $runs\` on $(date -u '+%Y-%m-%d %H:%M UTC'): instructions"
+  echo "collected inside \`slv::Renderer::render\` (transform, traversal, Y-buckets, scan-lines) by"
+  echo "\`valgrind --tool=callgrind --toggle-collect='slv::Renderer::render*'\` running"
+  echo "\`scanline-render --demo shuttle --demo-scale 0.3 --size 200x200 --threads 1\`."
+  echo
+  echo "| view | without tree | with tree (\`--kdtree\`) | ratio |"
+  echo "|---|---|---|---|"
+  for view in "--zoom 1" "--zoom 256" "--zoom 16 --crop -0.1,0.1,-0.1,0.1,-0.1,0.1"; do
+    # shellcheck disable=SC2086
+    a=$(count $view) b=$(count $view --kdtree)
+    echo "| \`$view\` | $a | $b | $(awk -v a="$a" -v b="$b" 'BEGIN {printf "%.4f", a / b}') |"
+  done
+} >"$out/Callgrind.md"
+cat "$out/Callgrind.md"

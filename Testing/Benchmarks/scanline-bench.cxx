@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -174,8 +175,10 @@ vtkIdType pointsOf(vtkDataObject* d)
 
 void header(const Args& a, const std::string& title)
 {
-  std::cout << "# " << title << "\n\nMade by `" << a.command << "` on "
-            << vtkTimerLog::GetUniversalTime() << " (seconds since 1970, UTC).\n\n";
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::cout << "# " << title << "\n\nMade by `" << a.command << "` on " << date << ".\n\n";
 }
 
 // ---------------------------------------------------------------- phases
