@@ -25,7 +25,7 @@ run() { # file mode args...
 }
 run Phases.md phases --runs "$runs" --size 500 --zoom 3.58
 run Memory.md memory --size 500
-run Culling.md culling --runs "$runs" --size 500
+run Culling.md culling --runs "$((runs + 4))" --size 500
 run Preview.md preview --runs "$runs" --size 500
 
 # Instruction counts (callgrind) inside slv::Renderer::render: they repeat

@@ -1,6 +1,6 @@
 // scanline-bench: the measurements behind Testing/Benchmarks/*.md. Not a
 // test: nothing here passes or fails on time. Every timing is the median
-// of interleaved runs (A, B, A, B, ...) so that machine noise hits the
+// of interleaved runs (A B, B A, A B, ...) so that machine noise hits the
 // compared cases alike, and results are reported as ratios.
 //
 //   scanline-bench phases  [--runs N] [--size N] [--scale S] [--zoom Z]
@@ -191,7 +191,7 @@ void phases(const Args& a)
   std::vector<double> bands1;
   b.render(); // warm-up: builds the scene once
   for (int r = 0; r < a.runs; ++r)
-    for (int t : { 1, 2 })
+    for (int t : (r % 2 == 0 ? std::vector<int>{ 1, 2 } : std::vector<int>{ 2, 1 }))
     {
       b.mapper->SetNumberOfThreads(t);
       b.render();
@@ -336,8 +336,17 @@ void cullingTable(const Args& a, vtkDataObject* plain, vtkDataObject* treed, boo
     std::vector<double> t0, t1;
     for (int r = 0; r < a.runs; ++r)
     {
-      t0.push_back(without.render());
-      t1.push_back(with.render());
+      // A B, then B A: neither case always runs second.
+      if (r % 2 == 0)
+      {
+        t0.push_back(without.render());
+        t1.push_back(with.render());
+      }
+      else
+      {
+        t1.push_back(with.render());
+        t0.push_back(without.render());
+      }
     }
     const double m0 = median(t0), m1 = median(t1);
     std::printf("| %g | %.4f | %.4f | %.2f | %.1f%% | %.1f / %.1f | %.2f |\n", zoom, m0, m1,
