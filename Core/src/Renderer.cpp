@@ -281,7 +281,10 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   // The only synchronised steps are taking the next band and adding the
   // counters at the end. The price is re-deriving each band's first active
   // list (a triangle taller than a band is listed once per band it enters).
-  // Measured (Testing/Benchmarks/Threads.md): 1.95x scan speed-up on 2 cores.
+  // Measured on 2 cores: 1.95x scan speed-up on the blunt fin (Threads.md),
+  // 1.99x on the 941,159-point shuttle at zoom 3.58 (Phases.md, where a
+  // model of 16 cores from the measured band times gives 15.6x for this
+  // phase: the longest band is 3 % of the total).
   const int bands = buckets.bands();
   stats.bucketSerialSeconds = buckets.serialSeconds;
   stats.bandSeconds.assign(bands, 0.0);
