@@ -12,7 +12,8 @@ set(core_sources
   src/KdTree.cpp
   src/KdApproximation.cpp
   src/SceneIndex.cpp
-  src/PreviewGrid.cpp)
+  src/PreviewGrid.cpp
+  src/PreIntegration.cpp)
 
 # Layering check: the core must never include VTK.
 file(GLOB_RECURSE core_files "${CMAKE_CURRENT_SOURCE_DIR}/*.h" "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")

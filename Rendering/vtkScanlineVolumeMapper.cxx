@@ -20,6 +20,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -67,6 +68,9 @@ struct vtkScanlineVolumeMapper::Internals
   vtkVolumeProperty* TableProperty = nullptr;
   vtkMTimeType TableTime = 0;
   int TableSamples = 0;
+  // Follows Table: rebuilt with it, or when its size changes.
+  std::unique_ptr<slv::PreIntegrationTable> Pre;
+  bool PreStale = true;
 
   slv::Image Image;
   std::vector<double> BandTimes;
@@ -232,6 +236,11 @@ void vtkScanlineVolumeMapper::UpdateTree(vtkDataObject* input)
   d.TreeUsable = true;
 }
 
+double vtkScanlineVolumeMapper::GetPreIntegrationTableError() const
+{
+  return this->Impl->Pre ? this->Impl->Pre->statedError() : 0.0;
+}
+
 bool vtkScanlineVolumeMapper::GetKdTreeInUse() const
 {
   return this->Impl->TreeUsable;
@@ -273,6 +282,18 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     d.TableProperty = prop;
     d.TableTime = prop->GetMTime();
     d.TableSamples = this->TransferFunctionSamples;
+    d.PreStale = true;
+  }
+  if (this->IntegrationMethod == PRE_INTEGRATED &&
+      (d.PreStale || !d.Pre || d.Pre->size() != this->PreIntegrationTableSize))
+  {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    d.Pre = std::make_unique<slv::PreIntegrationTable>(d.Table, this->PreIntegrationTableSize);
+    timer->StopTimer();
+    this->LastPreIntegrationBuildTime = timer->GetElapsedTime();
+    ++this->PreIntegrationBuildCount;
+    d.PreStale = false;
   }
 
   const double* b = d.Scene->GetBounds();
@@ -291,6 +312,9 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.priorityRule = static_cast<slv::PriorityRule>(this->PriorityRule);
   rs.earlyTerminationOpacity = this->EarlyTerminationOpacity;
   rs.threads = this->NumberOfThreads;
+  rs.integration = static_cast<slv::IntegrationMethod>(this->IntegrationMethod);
+  rs.subdivisions = this->Subdivisions;
+  rs.preIntegration = this->IntegrationMethod == PRE_INTEGRATED ? d.Pre.get() : nullptr;
   if (this->Cropping)
   {
     if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
@@ -496,6 +520,11 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "TransferFunctionSamples: " << this->TransferFunctionSamples << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  static const char* methods[] = { "Homogeneous", "PreIntegrated", "Subdivided" };
+  os << indent << "IntegrationMethod: " << methods[this->IntegrationMethod] << "\n";
+  os << indent << "Subdivisions: " << this->Subdivisions << "\n";
+  os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
+  os << indent << "PreIntegrationBuildCount: " << this->PreIntegrationBuildCount << "\n";
   os << indent << "UseKdTree: " << this->UseKdTree << "\n";
   os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
   os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";

@@ -79,6 +79,12 @@ public:
     FINEST_CELL = 0,
     BLOCK_ORDER = 1
   };
+  enum IntegrationMethods
+  {
+    HOMOGENEOUS = 0,
+    PRE_INTEGRATED = 1,
+    SUBDIVIDED = 2
+  };
 
   ///@{
   /**
@@ -138,6 +144,51 @@ public:
    */
   vtkSetClampMacro(TransferFunctionSamples, int, 2, 65536);
   vtkGetMacro(TransferFunctionSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * How each depth interval between two crossings is integrated.
+   * HOMOGENEOUS (0, default): the thesis's 3.1.6, the mean of the two end
+   * values through the transfer function, integrated exponentially.
+   * PRE_INTEGRATED (1): exact for the scalar varying linearly along the
+   * interval and the sampled transfer function (piecewise linear), up to
+   * the error of a PreIntegrationTableSize^2 table; under OverlapPolicy SUM
+   * it falls back to SUBDIVIDED. SUBDIVIDED (2): Subdivisions homogeneous
+   * sub-steps, for convergence studies. Range 0..2.
+   */
+  vtkSetClampMacro(IntegrationMethod, int, HOMOGENEOUS, SUBDIVIDED);
+  vtkGetMacro(IntegrationMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * Sub-steps per interval under SUBDIVIDED. Default 8, range 1..1024.
+   */
+  vtkSetClampMacro(Subdivisions, int, 1, 1024);
+  vtkGetMacro(Subdivisions, int);
+  ///@}
+
+  ///@{
+  /**
+   * Side of the pre-integration table (entries per axis). Default 256
+   * (256 KiB, shared by all mappers using that size; largest lookup error
+   * 4.7e-4 of the segment's emission), range 16..4096. The table itself does
+   * not depend on the transfer function; the transfer function's
+   * breakpoints are found again when it or the scalar range changes.
+   */
+  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 4096);
+  vtkGetMacro(PreIntegrationTableSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * How many times the pre-integration table was (re)built, the seconds the
+   * last build took, and its stated error (for tests and reports).
+   */
+  vtkGetMacro(PreIntegrationBuildCount, int);
+  vtkGetMacro(LastPreIntegrationBuildTime, double);
+  double GetPreIntegrationTableError() const;
   ///@}
 
   ///@{
@@ -262,6 +313,11 @@ protected:
   int TransferFunctionSamples = 4096;
   int NumberOfThreads = 0;
   int UseKdTree = 1;
+  int IntegrationMethod = HOMOGENEOUS;
+  int Subdivisions = 8;
+  int PreIntegrationTableSize = 256;
+  int PreIntegrationBuildCount = 0;
+  double LastPreIntegrationBuildTime = 0;
   int PreviewDepth = -1;
   double PreviewTolerance = 0.0;
 

@@ -88,6 +88,17 @@ set_tests_properties(scanline-render.PreviewDepth PROPERTIES
   PASS_REGULAR_EXPRESSION "\"kdTreeInUse\":true.*\"previewBoxes\":[1-9]"
   FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 
+# Integration methods from the tool.
+foreach(method IN ITEMS preintegrated subdivided:4)
+  string(MAKE_C_IDENTIFIER "${method}" method_name)
+  add_test(NAME scanline-render.Integration_${method_name}
+    COMMAND $<TARGET_FILE:scanline-render> --integration ${method} --size 64x48 --stats
+      -o ${CMAKE_CURRENT_BINARY_DIR}/integration_${method_name}.png)
+  set_tests_properties(scanline-render.Integration_${method_name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"integration\":\"(preintegrated|subdivided)\""
+    FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+endforeach()
+
 # Bad usage: a clear message and exit status 2, never a crash.
 foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
@@ -99,7 +110,8 @@ endforeach()
 # out of range, malformed, or without what they apply to.
 foreach(bad IN ITEMS "--demo;shuttle;--demo-scale;9" "--demo-scale;0.5"
     "--crop;1,0,0,1,0,1" "--crop;0,1,0,1" "--crop;0,1,0,1,0,nan" "--leaf-threshold;8"
-    "--preview-depth;65" "--preview-tolerance;0.1" "--kdtree;--leaf-threshold;0")
+    "--preview-depth;65" "--preview-tolerance;0.1" "--kdtree;--leaf-threshold;0"
+    "--integration;exact" "--integration;subdivided:0" "--preintegration-table;8")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

@@ -228,6 +228,10 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --early-termination X            opacity in [0,1] (default 0.99)\n"
      << "  --image-sample-distance X        in [1,32] (default 1)\n"
      << "  --threads N                      scan-line threads, 0 = all (default 0)\n"
+     << "  --integration homogeneous|preintegrated|subdivided:N\n"
+     << "                                   per-interval integration (default homogeneous;\n"
+     << "                                   N sub-steps, 1..1024)\n"
+     << "  --preintegration-table N         pre-integration table side, 16..4096 (default 256)\n"
      << "\n"
      << "k-d tree (thesis 3.4; vtkScanlineKdTreeFilter, built once on the loaded data):\n"
      << "  --kdtree                         attach the tree: culls subtrees outside the\n"
@@ -461,6 +465,24 @@ Options ParseOptions(int argc, char* argv[])
     else if (arg == "--threads")
     {
       opt.threads = ParseInt(arg, value(), 0, 1024);
+    }
+    else if (arg == "--integration")
+    {
+      const std::string text = value();
+      if (text.rfind("subdivided:", 0) == 0)
+      {
+        opt.integration = 2;
+        opt.subdivisions = ParseInt(arg, text.substr(11), 1, 1024);
+      }
+      else
+      {
+        opt.integration =
+          Choice(arg, text, { "homogeneous", "preintegrated" }) == "homogeneous" ? 0 : 1;
+      }
+    }
+    else if (arg == "--preintegration-table")
+    {
+      opt.preIntegrationTableSize = ParseInt(arg, value(), 16, 4096);
     }
     else if (arg == "--kdtree")
     {

@@ -65,6 +65,9 @@ struct Options
   std::optional<double> earlyTermination;
   std::optional<double> imageSampleDistance;
   std::optional<int> threads;
+  int integration = 0;  ///< vtkScanlineVolumeMapper::IntegrationMethods
+  int subdivisions = 8; ///< with --integration subdivided:N
+  std::optional<int> preIntegrationTableSize;
 
   // k-d tree (vtkScanlineKdTreeFilter) and what the mapper does with it.
   bool kdTree = false;                       ///< --kdtree, or implied by --preview-depth

@@ -247,6 +247,12 @@ void SetupVolume(
   {
     mapper->SetImageSampleDistance(*options.imageSampleDistance);
   }
+  mapper->SetIntegrationMethod(options.integration);
+  mapper->SetSubdivisions(options.subdivisions);
+  if (options.preIntegrationTableSize)
+  {
+    mapper->SetPreIntegrationTableSize(*options.preIntegrationTableSize);
+  }
   if (options.crop)
   {
     mapper->CroppingOn();
@@ -413,7 +419,12 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"sceneBuilds\":" << mapper->GetSceneBuildCount() << ",\"width\":" << size[0]
      << ",\"height\":" << size[1]
      << ",\"imageSampleDistance\":" << Number(mapper->GetImageSampleDistance())
-     << ",\"threads\":" << mapper->GetNumberOfThreads()
+     << ",\"threads\":" << mapper->GetNumberOfThreads() << ",\"integration\":"
+     << String(options.integration == 0
+                 ? "homogeneous"
+                 : (options.integration == 1 ? "preintegrated" : "subdivided"))
+     << ",\"subdivisions\":" << mapper->GetSubdivisions()
+     << ",\"preIntegrationSeconds\":" << Number(mapper->GetLastPreIntegrationBuildTime())
      << ",\"kdTree\":" << (options.kdTree ? "true" : "false")
      << ",\"kdTreeInUse\":" << (mapper->GetKdTreeInUse() ? "true" : "false")
      << ",\"kdTreeNodes\":" << (options.kdTree ? kdTree->GetNumberOfNodes() : 0)

@@ -14,6 +14,7 @@ Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransf
   , Tf(tf)
   , Settings(settings)
   , State(grids.size())
+  , Pre(settings.preIntegration)
 {
 }
 
@@ -37,6 +38,150 @@ double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, doub
   const double ta = (ua - u0) / (u1 - u0);
   const double tb = (ub - u0) / (u1 - u0);
   return s0 + (s1 - s0) * 0.5 * (ta + tb);
+}
+
+void Compositor::gridEnds(
+  std::uint32_t g, const Fragment* f, double ua, double ub, double& va, double& vb) const
+{
+  const std::int32_t p = State[g].prev;
+  const Grid& grid = *Grids[g];
+  if (grid.cellScalars)
+  {
+    va = vb = grid.scalars[State[g].cell];
+    return;
+  }
+  const std::int32_t nx = State[g].ahead ? -1 : Next[p];
+  if (nx < 0)
+  {
+    va = vb = f[p].s;
+    return;
+  }
+  const double u0 = U[p], u1 = U[nx];
+  const double s0 = f[p].s, s1 = f[nx].s;
+  if (!(u1 > u0))
+  {
+    va = vb = 0.5 * (s0 + s1);
+    return;
+  }
+  va = s0 + (s1 - s0) * (ua - u0) / (u1 - u0);
+  vb = s0 + (s1 - s0) * (ub - u0) / (u1 - u0);
+}
+
+TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, double t) const
+{
+  double r = 0, gg = 0, b = 0, sigma = 0;
+  for (std::uint32_t g : Covering)
+  {
+    double va, vb;
+    gridEnds(g, f, ua, ub, va, vb);
+    const TransferTable::Entry e = Tf.lookup(va + (vb - va) * t);
+    r += double(e.sigma) * e.r;
+    gg += double(e.sigma) * e.g;
+    b += double(e.sigma) * e.b;
+    sigma += e.sigma;
+  }
+  if (!(sigma > 0))
+    return { 0, 0, 0, 0 };
+  return { float(r / sigma), float(gg / sigma), float(b / sigma), float(sigma) };
+}
+
+bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const
+{
+  const double L = ub - ua;
+  const auto homogeneous = [&](const TransferTable::Entry& smp, double length)
+  {
+    // Exponential homogeneous integration: alpha = 1 - exp(-sigma L), and
+    // the emitted colour E/sigma (1 - exp(-sigma L)) premultiplied (3.1.6).
+    const double a = -std::expm1(-double(smp.sigma) * length);
+    const double w = (1 - A) * a;
+    C[0] += w * smp.r;
+    C[1] += w * smp.g;
+    C[2] += w * smp.b;
+    A += w;
+  };
+  const IntegrationMethod method =
+    Settings.integration == IntegrationMethod::PreIntegrated &&
+        Settings.overlap == OverlapPolicy::Sum
+      ? IntegrationMethod::Subdivided // Sum of media is not linear in one scalar
+      : Settings.integration;
+  if (method == IntegrationMethod::Homogeneous ||
+      (!Pre && method == IntegrationMethod::PreIntegrated))
+  {
+    homogeneous(segmentSample(f, ua, ub), L);
+    return A >= Settings.earlyTerminationOpacity;
+  }
+
+  // The covering field at both ends (Average: the mean, Priority: the winner).
+  double s0 = 0, s1 = 0;
+  if (Settings.overlap == OverlapPolicy::Average)
+  {
+    for (std::uint32_t g : Covering)
+    {
+      double va, vb;
+      gridEnds(g, f, ua, ub, va, vb);
+      s0 += va;
+      s1 += vb;
+    }
+    s0 /= Covering.size();
+    s1 /= Covering.size();
+  }
+  else if (Settings.overlap == OverlapPolicy::Priority)
+  {
+    std::uint32_t best = Covering[0];
+    for (std::uint32_t g : Covering)
+      if (outranks(g, best))
+        best = g;
+    gridEnds(best, f, ua, ub, s0, s1);
+  }
+
+  if (method == IntegrationMethod::Subdivided)
+  {
+    const int n = std::max(1, Settings.subdivisions);
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = (k + 0.5) / n;
+      homogeneous(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
+                                                         : Tf.lookup(s0 + (s1 - s0) * t),
+        L / n);
+    }
+    return A >= Settings.earlyTerminationOpacity;
+  }
+
+  // Pre-integrated: split where the transfer table's slope changes; on each
+  // piece extinction and colour are linear along the ray, and
+  // C = c_f (1 - psi) + c_b (psi - zeta) with zeta = exp(-(tau_f + tau_b)/2).
+  const auto& br = Pre->breakpoints();
+  const double lo = std::min(s0, s1), hi = std::max(s0, s1);
+  auto first = std::upper_bound(br.begin(), br.end(), lo,
+    [](double s, const PreIntegrationTable::Breakpoint& b) { return s < b.s; });
+  auto last = std::lower_bound(br.begin(), br.end(), hi,
+    [](const PreIntegrationTable::Breakpoint& b, double s) { return b.s < s; });
+  Cuts.clear();
+  Cuts.push_back(s0);
+  if (s1 >= s0)
+    for (auto it = first; it < last; ++it)
+      Cuts.push_back(it->s);
+  else
+    for (auto it = last; it-- > first;)
+      Cuts.push_back(it->s);
+  Cuts.push_back(s1);
+  const double span = s1 - s0;
+  for (std::size_t k = 0; k + 1 < Cuts.size(); ++k)
+  {
+    const double D = Cuts.size() == 2 ? L : L * (Cuts[k + 1] - Cuts[k]) / span;
+    if (!(D > 0))
+      continue;
+    const TransferTable::Entry ef = Tf.lookup(Cuts[k]), eb = Tf.lookup(Cuts[k + 1]);
+    const double tf = double(ef.sigma) * D, tb = double(eb.sigma) * D;
+    const double zeta = std::exp(-0.5 * (tf + tb));
+    const double psi = Pre->psi(tf, tb);
+    const double w = 1 - A;
+    C[0] += w * (ef.r * (1 - psi) + eb.r * (psi - zeta));
+    C[1] += w * (ef.g * (1 - psi) + eb.g * (psi - zeta));
+    C[2] += w * (ef.b * (1 - psi) + eb.b * (psi - zeta));
+    A += w * (1 - zeta);
+  }
+  return A >= Settings.earlyTerminationOpacity;
 }
 
 bool Compositor::outranks(std::uint32_t g, std::uint32_t h) const
@@ -135,23 +280,13 @@ unsigned Compositor::shade(
   unsigned errors = 0;
   Covering.clear();
   double C[3] = { 0, 0, 0 }, A = 0;
-  const double stopAt = Settings.earlyTerminationOpacity;
-  // Exponential homogeneous integration of [ua, ub]: alpha = 1 - exp(-sigma
-  // L), emitted colour E/sigma (1 - exp(-sigma L)) premultiplied (3.1.6).
-  // Returns true once the ray is opaque enough to stop.
+  // Composites [ua, ub] of the grids in Covering (3.1.6); true once the ray
+  // is opaque enough to stop.
   const auto composite = [&](double ua, double ub)
   {
-    const double L = ub - ua;
-    if (Covering.empty() || !(L > 0))
+    if (Covering.empty() || !(ub - ua > 0))
       return false;
-    const TransferTable::Entry smp = segmentSample(f, ua, ub);
-    const double a = -std::expm1(-double(smp.sigma) * L);
-    const double w = (1 - A) * a;
-    C[0] += w * smp.r;
-    C[1] += w * smp.g;
-    C[2] += w * smp.b;
-    A += w;
-    return A >= stopAt;
+    return integrate(f, ua, ub, C, A);
   };
   const auto enter = [&](std::uint32_t g)
   {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "slv/Grid.h"
+#include "slv/PreIntegration.h"
 #include "slv/Renderer.h"
 #include "slv/ScreenTransform.h"
 #include "slv/TransferTable.h"
@@ -54,6 +55,15 @@ private:
   };
   /// Colour and extinction of the covered depth interval [ua, ub] (3.1.6).
   TransferTable::Entry segmentSample(const Fragment* f, double ua, double ub) const;
+  /// Composites [ua, ub] into (C, A) by Settings.integration; true once the
+  /// ray is opaque enough to stop.
+  bool integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const;
+  /// Grid g's own field at ua and at ub (linear between its crossings).
+  void gridEnds(
+    std::uint32_t g, const Fragment* f, double ua, double ub, double& va, double& vb) const;
+  /// Under Sum: extinction-weighted colour and summed extinction of the
+  /// covering grids at fraction t of [ua, ub].
+  TransferTable::Entry sumAt(const Fragment* f, double ua, double ub, double t) const;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?
   bool outranks(std::uint32_t g, std::uint32_t h) const;
   double gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const;
@@ -66,8 +76,10 @@ private:
   std::uint32_t Stamp = 0;
   std::vector<GridState> State;
   std::vector<std::uint32_t> Covering;
-  std::vector<std::int32_t> Next; ///< next crossing of the same grid, -1 = none
-  std::vector<double> U;          ///< world distance of each crossing from the first
+  std::vector<std::int32_t> Next;   ///< next crossing of the same grid, -1 = none
+  std::vector<double> U;            ///< world distance of each crossing from the first
+  const PreIntegrationTable* Pre;   ///< for IntegrationMethod::PreIntegrated
+  mutable std::vector<double> Cuts; ///< scratch: a segment's pieces
 };
 
 } // namespace slv

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -236,10 +237,18 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
 } // namespace
 
 void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
+  const TransferTable& tf, const RenderSettings& requested, const double* depthLimit, Image& out,
   RenderStats& stats) const
 {
   stats = RenderStats{};
+  RenderSettings settings = requested;
+  std::unique_ptr<PreIntegrationTable> ownTable; // only when the caller has none
+  if (settings.integration == IntegrationMethod::PreIntegrated && !settings.preIntegration &&
+      !tf.entries.empty())
+  {
+    ownTable = std::make_unique<PreIntegrationTable>(tf, 256);
+    settings.preIntegration = ownTable.get();
+  }
   out.width = xf.width();
   out.height = xf.height();
   out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);

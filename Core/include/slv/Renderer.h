@@ -4,6 +4,7 @@
 #include "slv/Box.h"
 #include "slv/Grid.h"
 #include "slv/KdTree.h"
+#include "slv/PreIntegration.h"
 #include "slv/ScreenTransform.h"
 #include "slv/TransferTable.h"
 
@@ -17,6 +18,11 @@ struct RenderSettings
 {
   OverlapPolicy overlap = OverlapPolicy::Average;
   PriorityRule priorityRule = PriorityRule::FinestCell;
+  IntegrationMethod integration = IntegrationMethod::Homogeneous;
+  int subdivisions = 8; ///< sub-steps per interval under Subdivided (1..1024)
+  /// The table for PreIntegrated, built from the same TransferTable; when
+  /// null, render() builds one of size 256 for the frame.
+  const PreIntegrationTable* preIntegration = nullptr;
   double earlyTerminationOpacity = 0.99; ///< stop compositing a ray at this opacity
   int threads = 0; ///< scan-line threads; 0 = all OpenMP offers (1 without OpenMP)
   /// The restrict box (3.1.5; vtkVolumeMapper's cropping planes): only the

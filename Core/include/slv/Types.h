@@ -51,6 +51,15 @@ enum class PriorityRule : int
   BlockOrder = 1  ///< the grid that comes first in the input
 };
 
+/// How a covered depth interval (between two consecutive crossings) is
+/// integrated (3.1.6 and beyond).
+enum class IntegrationMethod : int
+{
+  Homogeneous = 0,   ///< the thesis: the mean of the end values, integrated exponentially
+  PreIntegrated = 1, ///< exact for a scalar linear along the interval (PreIntegrationTable)
+  Subdivided = 2     ///< N homogeneous sub-steps (RenderSettings::subdivisions)
+};
+
 /// One triangle of a cell face, as the data module hands it to the renderer.
 /// The normal n = (v1 - v0) x (v2 - v0) decides the sides: cellPos lies on the
 /// side n points to, cellNeg on the other. -1 means "outside the grid", so a

@@ -93,6 +93,50 @@ TEST(vtkScanlineVolumeMapper, CameraChangesNeverRebuildTheTriangles)
   EXPECT_EQ(r.mapper->GetSceneBuildCount(), 3);
 }
 
+TEST(vtkScanlineVolumeMapper, PreIntegrationTableFollowsTheTransferFunctionNotTheCamera)
+{
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  auto im =
+    box(lo, hi, 5, [](double x, double y, double z) { return 0.5 + 0.4 * x * y + 0.3 * z; });
+  auto prop = rampProperty(0, 1, 0.8, 0.5);
+  Render r;
+  EXPECT_EQ(r.mapper->GetIntegrationMethod(), vtkScanlineVolumeMapper::HOMOGENEOUS);
+  EXPECT_EQ(r.mapper->GetSubdivisions(), 8);
+  EXPECT_EQ(r.mapper->GetPreIntegrationTableSize(), 256);
+  r.mapper->SetIntegrationMethod(99);
+  EXPECT_EQ(r.mapper->GetIntegrationMethod(), vtkScanlineVolumeMapper::SUBDIVIDED);
+  r.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::PRE_INTEGRATED);
+  r.renderer->GetActiveCamera()->SetPosition(1.5, 1, 2.5);
+  const std::vector<float> first = r.run(im, prop, 24, 24);
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(r.mapper->GetPreIntegrationBuildCount(), 1);
+  EXPECT_GT(r.mapper->GetPreIntegrationTableError(), 0.0);
+  EXPECT_LT(r.mapper->GetPreIntegrationTableError(), 1e-3);
+  // Camera changes: no rebuild.
+  r.renderer->GetActiveCamera()->Azimuth(40);
+  r.run(im, prop, 24, 24);
+  r.renderer->GetActiveCamera()->Elevation(-25);
+  r.run(im, prop, 32, 16);
+  EXPECT_EQ(r.mapper->GetPreIntegrationBuildCount(), 1);
+  // A transfer-function edit, and a new table size: rebuilt.
+  prop->GetScalarOpacity()->AddPoint(0.5, 0.1);
+  r.run(im, prop, 24, 24);
+  EXPECT_EQ(r.mapper->GetPreIntegrationBuildCount(), 2);
+  r.mapper->SetPreIntegrationTableSize(64);
+  r.run(im, prop, 24, 24);
+  EXPECT_EQ(r.mapper->GetPreIntegrationBuildCount(), 3);
+  // Subdivided converges to it.
+  r.mapper->SetPreIntegrationTableSize(1024);
+  const std::vector<float> pre = r.run(im, prop, 24, 24);
+  r.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::SUBDIVIDED);
+  r.mapper->SetSubdivisions(1);
+  const double d1 = maxDiff(r.run(im, prop, 24, 24), pre);
+  r.mapper->SetSubdivisions(64);
+  const double d64 = maxDiff(r.run(im, prop, 24, 24), pre);
+  EXPECT_LT(d64, 0.1 * d1);
+  EXPECT_LT(d64, 2e-4);
+}
+
 TEST(vtkScanlineVolumeMapper, OpaqueSphereOccludesExactlyWhatLiesBehindIt)
 {
   // Box [-1,1]^3 of constant medium, an opaque sphere of radius 0.4 at the

@@ -1,0 +1,161 @@
+// Integration methods: homogeneous (3.1.6), pre-integrated, subdivided.
+#include "CoreTestUtil.h"
+#include "slv/PreIntegration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace slv;
+using slvtest::alphaAt;
+using slvtest::boxGrid;
+using slvtest::maxAbsDiff;
+
+namespace
+{
+/// Colour from red to blue; opacity per unit length from a0 at s = 0 over
+/// a1 at s = 0.5 to a2 at s = 1 (a kink at 0.5), sampled n times.
+TransferTable kinkTable(float a0, float a1, float a2, int n = 4097)
+{
+  std::vector<float> rgb(3 * n), alpha(n);
+  for (int k = 0; k < n; ++k)
+  {
+    const double s = double(k) / (n - 1);
+    rgb[3 * k] = float(1 - s);
+    rgb[3 * k + 1] = float(0.5 * s);
+    rgb[3 * k + 2] = float(s);
+    alpha[k] = float(s < 0.5 ? a0 + (a1 - a0) * s / 0.5 : a1 + (a2 - a1) * (s - 0.5) / 0.5);
+  }
+  return TransferTable::fromSamples(0.0, 1.0, rgb.data(), alpha.data(), n, 1.0);
+}
+/// Extinction s0 at s = 0, s1 at 0.5, s2 at 1, linear in between (three
+/// entries), colour from red to blue.
+TransferTable sigmaKinkTable(float s0, float s1, float s2)
+{
+  TransferTable t;
+  t.lo = 0;
+  t.hi = 1;
+  t.entries = { { 1, 0, 0, s0 }, { 0.5f, 0.25f, 0.5f, s1 }, { 0, 0.5f, 1, s2 } };
+  return t;
+}
+Camera tilted()
+{
+  Camera c = slvtest::orthoCamera();
+  c.position = { 2.5, 1.5, 6 };
+  c.parallelScale = 0.9;
+  return c;
+}
+} // namespace
+
+TEST(PreIntegration, PsiMatchesClosedFormsAndTheTableItsStatedError)
+{
+  EXPECT_NEAR(PreIntegrationTable::psiExact(0, 0), 1.0, 1e-12);
+  for (double tau : { 1e-3, 0.1, 1.0, 10.0, 100.0, 1e4 })
+  {
+    const double exact = -std::expm1(-tau) / tau;
+    printf("tau %g psi %.15g exact %.15g rel %g\n", tau, PreIntegrationTable::psiExact(tau, tau),
+      exact, PreIntegrationTable::psiExact(tau, tau) / exact - 1);
+    EXPECT_NEAR(PreIntegrationTable::psiExact(tau, tau), exact, 1e-9 * exact) << tau;
+  }
+  // Linear extinction from 0 to tau: closed form with erf.
+  for (double tau : { 0.5, 2.0, 8.0 })
+  {
+    const double exact = std::sqrt(M_PI / (2 * tau)) * std::erf(std::sqrt(tau / 2));
+    EXPECT_NEAR(PreIntegrationTable::psiExact(0, tau), exact, 1e-9) << tau;
+  }
+  const PreIntegrationTable t(kinkTable(0.2f, 0.5f, 0.9f), 256);
+  EXPECT_GT(t.statedError(), 0);
+  EXPECT_LT(t.statedError(), 1e-3);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> g(0.0, 0.999);
+  for (int k = 0; k < 2000; ++k)
+  {
+    const double gf = g(rng), gb = g(rng);
+    const double tf = 1 / ((1 - gf) * (1 - gf)) - 1, tb = 1 / ((1 - gb) * (1 - gb)) - 1;
+    EXPECT_LE(std::abs(t.psi(tf, tb) - PreIntegrationTable::psiExact(tf, tb)),
+      1.01 * t.statedError() + 1e-7)
+      << tf << " " << tb;
+  }
+  // A bigger table is more accurate.
+  EXPECT_LT(
+    PreIntegrationTable(kinkTable(0.2f, 0.5f, 0.9f), 1024).statedError(), 0.25 * t.statedError());
+}
+
+TEST(PreIntegration, BreakpointsAreWhereTheSlopeChanges)
+{
+  const PreIntegrationTable t(sigmaKinkTable(0.2f, 0.5f, 0.9f), 16);
+  ASSERT_EQ(t.breakpoints().size(), 3u);
+  EXPECT_DOUBLE_EQ(t.breakpoints()[0].s, 0.0);
+  EXPECT_DOUBLE_EQ(t.breakpoints()[1].s, 0.5);
+  EXPECT_DOUBLE_EQ(t.breakpoints()[2].s, 1.0);
+}
+
+TEST(PreIntegration, OpacityThroughAKinkedTransferFunctionIsExact)
+{
+  // The scalar is z + 0.5 through the slab z in [-0.5, 0.5] (linear along
+  // each ray straight down): extinction is piecewise linear in depth with a
+  // kink at z = 0, so the optical depth is two trapezoids.
+  Grid g =
+    boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 2, [](const Vec3& p) { return p.z + 0.5; });
+  const float s0 = 0.2f, s1 = 0.7f, s2 = 2.3f;
+  const TransferTable tf = sigmaKinkTable(s0, s1, s2);
+  const double tau = 0.5 * 0.5 * (s0 + s1) + 0.5 * 0.5 * (s1 + s2);
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  rs.integration = IntegrationMethod::PreIntegrated;
+  const Image pre = slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 20, 20, tf, rs);
+  rs.integration = IntegrationMethod::Homogeneous;
+  const Image hom = slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 20, 20, tf, rs);
+  const double exact = 1 - std::exp(-tau);
+  EXPECT_NEAR(alphaAt(pre, 10, 10), exact, 1e-6);
+  // Homogeneous takes sigma at the mean scalar 0.5 for the whole slab.
+  EXPECT_NEAR(alphaAt(hom, 10, 10), 1 - std::exp(-s1), 1e-6);
+  EXPECT_GT(std::abs(alphaAt(hom, 10, 10) - exact), 1e-3) << "the kink matters";
+}
+
+TEST(PreIntegration, SubdividedConvergesToPreIntegrated)
+{
+  const auto wavy = [](const Vec3& p)
+  { return 0.5 + 0.45 * std::sin(3 * p.x + 2 * p.y) * std::cos(2.5 * p.z); };
+  Grid g = boxGrid({ -0.6, -0.6, -0.6 }, { 0.6, 0.6, 0.6 }, 5, wavy);
+  const TransferTable tf = kinkTable(0.05f, 0.9f, 0.1f); // sharp: a peak at 0.5
+  const PreIntegrationTable table(tf, 1024);
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  rs.integration = IntegrationMethod::PreIntegrated;
+  rs.preIntegration = &table;
+  const Image pre = slvtest::renderGrids({ &g }, tilted(), 48, 48, tf, rs);
+  rs.integration = IntegrationMethod::Subdivided;
+  double last = 1e30;
+  for (int n = 1; n <= 512; n *= 2)
+  {
+    rs.subdivisions = n;
+    const double d = maxAbsDiff(slvtest::renderGrids({ &g }, tilted(), 48, 48, tf, rs), pre);
+    // Each doubling lowers the difference until it reaches the level of the
+    // table's error (and float rounding of the sub-steps).
+    if (last > 1e-4)
+      EXPECT_LT(d, last) << n << " sub-steps";
+    last = d;
+  }
+  printf("last %g table %g 256: %g\n", last, table.statedError(),
+    PreIntegrationTable(tf, 256).statedError());
+  EXPECT_LT(last, 1e-4) << "stated table error " << table.statedError();
+}
+
+TEST(PreIntegration, SumOfMediaFallsBackToSubdivided)
+{
+  Grid a = boxGrid(
+    { -0.8, -0.5, -0.4 }, { 0.3, 0.5, 0.4 }, 4, [](const Vec3& p) { return 0.5 + 0.4 * p.x; });
+  Grid b = boxGrid(
+    { -0.2, -0.5, -0.3 }, { 0.8, 0.5, 0.3 }, 5, [](const Vec3& p) { return 0.5 - 0.4 * p.z; });
+  const TransferTable tf = kinkTable(0.1f, 0.6f, 0.2f);
+  RenderSettings rs;
+  rs.overlap = OverlapPolicy::Sum;
+  rs.integration = IntegrationMethod::PreIntegrated;
+  rs.subdivisions = 16;
+  const Image pre = slvtest::renderGrids({ &a, &b }, tilted(), 32, 32, tf, rs);
+  rs.integration = IntegrationMethod::Subdivided;
+  const Image sub = slvtest::renderGrids({ &a, &b }, tilted(), 32, 32, tf, rs);
+  EXPECT_EQ(pre.rgba, sub.rgba);
+}
