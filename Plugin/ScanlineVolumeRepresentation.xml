@@ -166,6 +166,54 @@
           identical for any value.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetIntegrationMethod"
+                         default_values="0"
+                         name="IntegrationMethod"
+                         number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Homogeneous" value="0" />
+          <Entry text="Pre-integrated" value="1" />
+          <Entry text="Subdivided" value="2" />
+        </EnumerationDomain>
+        <Documentation>
+          How each depth interval between two face crossings is integrated.
+          Homogeneous (0, default): the mean of its end values through the
+          transfer function, integrated exponentially (Tarantino 3.1.6), the
+          cheapest. Pre-integrated (1): exact for the scalar varying linearly
+          along the interval, up to the error of the pre-integration table;
+          under OverlapPolicy Sum it falls back to Subdivided. Subdivided (2):
+          Subdivisions homogeneous sub-steps.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetSubdivisions"
+                         default_values="8"
+                         name="Subdivisions"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain min="1" max="1024" name="range" />
+        <Documentation>
+          Sub-steps per interval with IntegrationMethod Subdivided. Default 8,
+          range 1..1024 (clamped). Advanced.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetPreIntegrationTableSize"
+                         default_values="256"
+                         name="PreIntegrationTableSize"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain min="16" max="1024" name="range" />
+        <Documentation>
+          Side of the pre-integration table. Default 256 (256 KiB, largest
+          lookup error 4.7e-4), range 16..1024 (clamped); the table is built
+          once per size and process. Advanced.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="GetIntegrationMethod"
+                         information_only="1"
+                         name="IntegrationMethodInfo">
+        <SimpleIntInformationHelper />
+        <Documentation>The IntegrationMethod in effect (after clamping).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty command="SetImageSampleDistance"
                             default_values="1"
                             name="ImageSampleDistance"
@@ -400,6 +448,9 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="IntegrationMethod" />
+            <Property name="Subdivisions" panel_visibility="advanced" />
+            <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -437,6 +488,7 @@
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
+            <Property name="IntegrationMethodInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
@@ -475,6 +527,9 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="IntegrationMethod" />
+            <Property name="Subdivisions" panel_visibility="advanced" />
+            <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -512,6 +567,7 @@
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
+            <Property name="IntegrationMethodInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
@@ -550,6 +606,9 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="IntegrationMethod" />
+            <Property name="Subdivisions" panel_visibility="advanced" />
+            <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -587,6 +646,7 @@
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
+            <Property name="IntegrationMethodInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
@@ -625,6 +685,9 @@
             <Property name="ImageSampleDistance" />
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
+            <Property name="IntegrationMethod" />
+            <Property name="Subdivisions" panel_visibility="advanced" />
+            <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -662,6 +725,7 @@
           <PropertyGroup label="Scan-line Volume Information" panel_visibility="never">
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
+            <Property name="IntegrationMethodInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />

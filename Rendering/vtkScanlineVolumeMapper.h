@@ -173,11 +173,11 @@ public:
   /**
    * Side of the pre-integration table (entries per axis). Default 256
    * (256 KiB, shared by all mappers using that size; largest lookup error
-   * 4.7e-4 of the segment's emission), range 16..4096. The table itself does
-   * not depend on the transfer function; the transfer function's
-   * breakpoints are found again when it or the scalar range changes.
+   * 4.7e-4 of the segment's emission), range 16..1024 (1024: 4 MiB, 5.9 s to build, measured here).
+   * The table itself does not depend on the transfer function; the transfer function's breakpoints
+   * are found again when it or the scalar range changes.
    */
-  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 4096);
+  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
   vtkGetMacro(PreIntegrationTableSize, int);
   ///@}
 

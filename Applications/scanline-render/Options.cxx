@@ -231,7 +231,7 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --integration homogeneous|preintegrated|subdivided:N\n"
      << "                                   per-interval integration (default homogeneous;\n"
      << "                                   N sub-steps, 1..1024)\n"
-     << "  --preintegration-table N         pre-integration table side, 16..4096 (default 256)\n"
+     << "  --preintegration-table N         pre-integration table side, 16..1024 (default 256)\n"
      << "\n"
      << "k-d tree (thesis 3.4; vtkScanlineKdTreeFilter, built once on the loaded data):\n"
      << "  --kdtree                         attach the tree: culls subtrees outside the\n"
@@ -482,7 +482,7 @@ Options ParseOptions(int argc, char* argv[])
     }
     else if (arg == "--preintegration-table")
     {
-      opt.preIntegrationTableSize = ParseInt(arg, value(), 16, 4096);
+      opt.preIntegrationTableSize = ParseInt(arg, value(), 16, 1024);
     }
     else if (arg == "--kdtree")
     {

@@ -66,7 +66,7 @@ double PreIntegrationTable::psiExact(double tf, double tb)
 }
 
 PreIntegrationTable::PreIntegrationTable(const TransferTable& tf, int size)
-  : Size(std::min(4096, std::max(2, size)))
+  : Size(std::min(1024, std::max(2, size)))
 {
   // Breakpoints: the table's entries where its slope changes.
   const int n = static_cast<int>(tf.entries.size());

@@ -79,7 +79,7 @@ TEST(PreIntegration, PsiMatchesClosedFormsAndTheTableItsStatedError)
   }
   // A bigger table is more accurate.
   EXPECT_LT(
-    PreIntegrationTable(kinkTable(0.2f, 0.5f, 0.9f), 1024).statedError(), 0.25 * t.statedError());
+    PreIntegrationTable(kinkTable(0.2f, 0.5f, 0.9f), 512).statedError(), 0.6 * t.statedError());
 }
 
 TEST(PreIntegration, BreakpointsAreWhereTheSlopeChanges)
@@ -120,7 +120,7 @@ TEST(PreIntegration, SubdividedConvergesToPreIntegrated)
   { return 0.5 + 0.45 * std::sin(3 * p.x + 2 * p.y) * std::cos(2.5 * p.z); };
   Grid g = boxGrid({ -0.6, -0.6, -0.6 }, { 0.6, 0.6, 0.6 }, 5, wavy);
   const TransferTable tf = kinkTable(0.05f, 0.9f, 0.1f); // sharp: a peak at 0.5
-  const PreIntegrationTable table(tf, 1024);
+  const PreIntegrationTable table(tf, 512);
   RenderSettings rs;
   rs.earlyTerminationOpacity = 1.0;
   rs.integration = IntegrationMethod::PreIntegrated;

@@ -296,6 +296,9 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetPriorityRule(this->PriorityRule);
   this->Mapper->SetEarlyTerminationOpacity(this->EarlyTerminationOpacity);
   this->Mapper->SetNumberOfThreads(this->NumberOfThreads);
+  this->Mapper->SetIntegrationMethod(this->IntegrationMethod);
+  this->Mapper->SetSubdivisions(this->Subdivisions);
+  this->Mapper->SetPreIntegrationTableSize(this->PreIntegrationTableSize);
   this->Mapper->SetUseKdTree(this->UseKdTree);
   this->Mapper->SetPreviewTolerance(this->PreviewTolerance);
 
@@ -697,6 +700,10 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OverlapPolicy: " << this->OverlapPolicy << "\n";
   os << indent << "PriorityRule: " << this->PriorityRule << "\n";
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "IntegrationMethod: " << this->IntegrationMethod << "\n";
+  os << indent << "Subdivisions: " << this->Subdivisions << "\n";
+  os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "InteractiveImageSampleDistance: " << this->InteractiveImageSampleDistance
      << "\n";

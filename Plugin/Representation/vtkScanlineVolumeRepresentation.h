@@ -125,6 +125,21 @@ public:
 
   ///@{
   /**
+   * Integration (see vtkScanlineVolumeMapper): IntegrationMethod 0..2
+   * (Homogeneous, Pre-integrated, Subdivided; default 0), Subdivisions
+   * 1..1024 (default 8), PreIntegrationTableSize 16..1024 (default 256).
+   * Out-of-range values are clamped.
+   */
+  vtkSetClampMacro(IntegrationMethod, int, 0, 2);
+  vtkGetMacro(IntegrationMethod, int);
+  vtkSetClampMacro(Subdivisions, int, 1, 1024);
+  vtkGetMacro(Subdivisions, int);
+  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
+  vtkGetMacro(PreIntegrationTableSize, int);
+  ///@}
+
+  ///@{
+  /**
    * Image sample distance of still renders (default 1) and interactive
    * renders (default 4), each clamped to 1..32; NaN is refused with an error.
    * Interactive renders use max(ImageSampleDistance,
@@ -238,6 +253,9 @@ protected:
   int PriorityRule = 0;
   double EarlyTerminationOpacity = 0.99;
   int NumberOfThreads = 0;
+  int IntegrationMethod = 0;
+  int Subdivisions = 8;
+  int PreIntegrationTableSize = 256;
   double ImageSampleDistance = 1.0;
   double InteractiveImageSampleDistance = 4.0;
   int UseRestrictBox = 0;

@@ -28,7 +28,7 @@ namespace slv
 class PreIntegrationTable
 {
 public:
-  /// Built from `tf` with a size x size psi table (size clamped to 2..4096).
+  /// Built from `tf` with a size x size psi table (size clamped to 2..1024).
   PreIntegrationTable(const TransferTable& tf, int size);
 
   struct Breakpoint

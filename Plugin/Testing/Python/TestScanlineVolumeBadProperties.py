@@ -106,6 +106,27 @@ u.colour_volume(rep)
 Render(view)
 fixed = u.check_volume_image(u.screenshot(view, "bad_fixed.png"), "after fixing the values")
 
+u.log("IntegrationMethod: clamped, and each method renders")
+rep.IntegrationMethod = 7
+Render(view)
+check(info(rep, "IntegrationMethodInfo") == 2, "IntegrationMethod 7 clamped to 2 (Subdivided)")
+rep.Subdivisions = 0  # clamped to 1: Subdivided then equals Homogeneous
+rep.PreIntegrationTableSize = 3  # clamped to 16
+for method in (1, 2, 0):
+    rep.IntegrationMethod = method
+    Render(view)
+    check(info(rep, "IntegrationMethodInfo") == method, "IntegrationMethod %d in effect" % method)
+    img = u.check_volume_image(u.screenshot(view, "integration_%d.png" % method),
+                               "IntegrationMethod %d" % method)
+    # The same field and transfer function. Measured against Homogeneous:
+    # Pre-integrated differs by up to 45 levels at 256^2 (the segments are
+    # long, the transfer function is not linear), one Subdivided step by 0.
+    limit = 0 if method != 1 else 64
+    check(img.max_difference(fixed) <= limit, "method %d: at most %d levels from Homogeneous (%d)"
+          % (method, limit, img.max_difference(fixed)))
+rep.Subdivisions = 8
+rep.PreIntegrationTableSize = 256
+
 u.log("a block without the array")
 other = ScanlineOverlapDemo()
 other.Mode = "Single"

@@ -126,7 +126,7 @@ TEST(vtkScanlineVolumeMapper, PreIntegrationTableFollowsTheTransferFunctionNotTh
   r.run(im, prop, 24, 24);
   EXPECT_EQ(r.mapper->GetPreIntegrationBuildCount(), 3);
   // Subdivided converges to it.
-  r.mapper->SetPreIntegrationTableSize(1024);
+  r.mapper->SetPreIntegrationTableSize(512);
   const std::vector<float> pre = r.run(im, prop, 24, 24);
   r.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::SUBDIVIDED);
   r.mapper->SetSubdivisions(1);
