@@ -230,6 +230,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
     in.cellScalars = cellScalars;
     in.pointVisible = std::move(pointVis);
     in.cellVisible = std::move(cellVis);
+    in.quadSplit = sel.quadSplit;
     grid = slv::buildStructuredGrid(std::move(in), report);
   }
   else
@@ -253,6 +254,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
     in.cellScalars = cellScalars;
     in.pointVisible = std::move(pointVis);
     in.cellVisible = std::move(cellVis);
+    in.quadSplit = sel.quadSplit;
     grid = slv::buildUnstructuredGrid(std::move(in), report);
   }
 

@@ -38,10 +38,12 @@ public:
     /// No scalars at all (zeros): the geometry and triangles the k-d tree
     /// indexes, the same as with any array free of NaN/Inf.
     bool geometryOnly = false;
+    int quadSplit = 2; ///< triangles per quadrilateral face: 2 or 4
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
-             arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly;
+             arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly &&
+             quadSplit == o.quadSplit;
     }
   };
 

@@ -171,6 +171,7 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.arrayAccessMode = this->ArrayAccessMode;
   sel.arrayId = this->ArrayId;
   sel.arrayName = this->ArrayName ? this->ArrayName : "";
+  sel.quadSplit = this->QuadSplit;
   const vtkMTimeType t = input ? deepMTime(input) : 0;
   if (d.Built && d.BuiltFrom == input && d.BuiltTime == t && d.BuiltSelection == sel &&
       d.BuiltUseTree == this->UseKdTree)
@@ -234,6 +235,16 @@ void vtkScanlineVolumeMapper::UpdateTree(vtkDataObject* input)
       return;
     }
   d.TreeUsable = true;
+}
+
+void vtkScanlineVolumeMapper::SetQuadSplit(int n)
+{
+  const int v = n < 3 ? 2 : 4;
+  if (v != this->QuadSplit)
+  {
+    this->QuadSplit = v;
+    this->Modified();
+  }
 }
 
 double vtkScanlineVolumeMapper::GetPreIntegrationTableError() const
@@ -523,6 +534,7 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   static const char* methods[] = { "Homogeneous", "PreIntegrated", "Subdivided" };
   os << indent << "IntegrationMethod: " << methods[this->IntegrationMethod] << "\n";
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
+  os << indent << "QuadSplit: " << this->QuadSplit << "\n";
   os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
   os << indent << "PreIntegrationBuildCount: " << this->PreIntegrationBuildCount << "\n";
   os << indent << "UseKdTree: " << this->UseKdTree << "\n";

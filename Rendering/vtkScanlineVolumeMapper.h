@@ -163,6 +163,19 @@ public:
 
   ///@{
   /**
+   * Triangles per quadrilateral cell face: 2 (default; split on the
+   * diagonal through its lowest-ID point, as the thesis) or 4 (around a
+   * centre point carrying the mean of the corners, so the image no longer
+   * depends on the diagonal: thesis Figure 4.10). Other values: below 3
+   * means 2, above means 4. A k-d tree built with the other split is not
+   * used (its signatures differ).
+   */
+  void SetQuadSplit(int n);
+  vtkGetMacro(QuadSplit, int);
+  ///@}
+
+  ///@{
+  /**
    * Sub-steps per interval under SUBDIVIDED. Default 8, range 1..1024.
    */
   vtkSetClampMacro(Subdivisions, int, 1, 1024);
@@ -315,6 +328,7 @@ protected:
   int UseKdTree = 1;
   int IntegrationMethod = HOMOGENEOUS;
   int Subdivisions = 8;
+  int QuadSplit = 2;
   int PreIntegrationTableSize = 256;
   int PreIntegrationBuildCount = 0;
   double LastPreIntegrationBuildTime = 0;

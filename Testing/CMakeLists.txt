@@ -89,6 +89,12 @@ set_tests_properties(scanline-render.PreviewDepth PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 
 # Integration methods from the tool.
+add_test(NAME scanline-render.QuadSplit4
+  COMMAND $<TARGET_FILE:scanline-render> --quad-split 4 --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/quad_split_4.png)
+set_tests_properties(scanline-render.QuadSplit4 PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"stateErrors\":0.*\"quadSplit\":4"
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 foreach(method IN ITEMS preintegrated subdivided:4)
   string(MAKE_C_IDENTIFIER "${method}" method_name)
   add_test(NAME scanline-render.Integration_${method_name}
@@ -111,7 +117,8 @@ endforeach()
 foreach(bad IN ITEMS "--demo;shuttle;--demo-scale;9" "--demo-scale;0.5"
     "--crop;1,0,0,1,0,1" "--crop;0,1,0,1" "--crop;0,1,0,1,0,nan" "--leaf-threshold;8"
     "--preview-depth;65" "--preview-tolerance;0.1" "--kdtree;--leaf-threshold;0"
-    "--integration;exact" "--integration;subdivided:0" "--preintegration-table;8")
+    "--integration;exact" "--integration;subdivided:0" "--preintegration-table;8"
+    "--quad-split;3")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

@@ -232,6 +232,8 @@ void PrintUsage(std::ostream& os, const char* program)
      << "                                   per-interval integration (default homogeneous;\n"
      << "                                   N sub-steps, 1..1024)\n"
      << "  --preintegration-table N         pre-integration table side, 16..1024 (default 256)\n"
+     << "  --quad-split 2|4                 triangles per quadrilateral face (default 2; 4 adds\n"
+     << "                                   a centre point, independent of the diagonal)\n"
      << "\n"
      << "k-d tree (thesis 3.4; vtkScanlineKdTreeFilter, built once on the loaded data):\n"
      << "  --kdtree                         attach the tree: culls subtrees outside the\n"
@@ -479,6 +481,10 @@ Options ParseOptions(int argc, char* argv[])
         opt.integration =
           Choice(arg, text, { "homogeneous", "preintegrated" }) == "homogeneous" ? 0 : 1;
       }
+    }
+    else if (arg == "--quad-split")
+    {
+      opt.quadSplit = Choice(arg, value(), { "2", "4" }) == "2" ? 2 : 4;
     }
     else if (arg == "--preintegration-table")
     {

@@ -68,6 +68,7 @@ struct Options
   int integration = 0;  ///< vtkScanlineVolumeMapper::IntegrationMethods
   int subdivisions = 8; ///< with --integration subdivided:N
   std::optional<int> preIntegrationTableSize;
+  int quadSplit = 2; ///< triangles per quadrilateral face
 
   // k-d tree (vtkScanlineKdTreeFilter) and what the mapper does with it.
   bool kdTree = false;                       ///< --kdtree, or implied by --preview-depth

@@ -249,6 +249,7 @@ void SetupVolume(
   }
   mapper->SetIntegrationMethod(options.integration);
   mapper->SetSubdivisions(options.subdivisions);
+  mapper->SetQuadSplit(options.quadSplit);
   if (options.preIntegrationTableSize)
   {
     mapper->SetPreIntegrationTableSize(*options.preIntegrationTableSize);
@@ -424,6 +425,7 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
                  ? "homogeneous"
                  : (options.integration == 1 ? "preintegrated" : "subdivided"))
      << ",\"subdivisions\":" << mapper->GetSubdivisions()
+     << ",\"quadSplit\":" << mapper->GetQuadSplit()
      << ",\"preIntegrationSeconds\":" << Number(mapper->GetLastPreIntegrationBuildTime())
      << ",\"kdTree\":" << (options.kdTree ? "true" : "false")
      << ",\"kdTreeInUse\":" << (mapper->GetKdTreeInUse() ? "true" : "false")

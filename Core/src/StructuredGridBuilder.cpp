@@ -73,16 +73,45 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
         g.cellSize[c] = static_cast<float>(diag);
       }
 
+  const int split = in.quadSplit == 4 ? 4 : 2;
+  auto faces = std::make_unique<StructuredFaceSet>(
+    in.dims, std::move(cellValid), std::move(handed), split, np);
+  if (split == 4)
+  {
+    // Quad q's centre becomes point np + q: the mean of its corners.
+    const std::size_t nq = faces->quads();
+    if (np + nq >= UINT32_MAX)
+    {
+      report.error = "too many points after splitting quadrilaterals in four";
+      g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
+      return g;
+    }
+    in.points.resize(np + nq);
+    if (!in.cellScalars)
+      in.scalars.resize(np + nq);
+    std::uint32_t c[4];
+    for (std::size_t q = 0; q < nq; ++q)
+    {
+      faces->quadCorners(q, c);
+      in.points[np + q] =
+        0.25 * (in.points[c[0]] + in.points[c[1]] + in.points[c[2]] + in.points[c[3]]);
+      if (!in.cellScalars)
+        in.scalars[np + q] =
+          0.25f * (in.scalars[c[0]] + in.scalars[c[1]] + in.scalars[c[2]] + in.scalars[c[3]]);
+    }
+  }
   g.points = std::move(in.points);
   g.scalars = std::move(in.scalars);
   g.cellScalars = in.cellScalars;
-  g.faces = std::make_unique<StructuredFaceSet>(in.dims, std::move(cellValid), std::move(handed));
+  g.faces = std::move(faces);
   return g;
 }
 
-StructuredFaceSet::StructuredFaceSet(
-  std::array<int, 3> dims, std::vector<unsigned char> cellValid, std::vector<signed char> handed)
+StructuredFaceSet::StructuredFaceSet(std::array<int, 3> dims, std::vector<unsigned char> cellValid,
+  std::vector<signed char> handed, int quadSplit, std::size_t centreBase)
   : Dims(dims)
+  , PerQuad(quadSplit == 4 ? 4 : 2)
+  , CentreBase(centreBase)
   , CellValid(std::move(cellValid))
   , Handed(std::move(handed))
 {
@@ -98,23 +127,43 @@ StructuredFaceSet::StructuredFaceSet(
       n *= static_cast<std::size_t>(e == d ? dims[e] : dims[e] - 1);
     first += n;
   }
-  Count = 2 * first;
+  Count = PerQuad * first;
 }
 
-bool StructuredFaceSet::face(std::size_t id, Face& f) const
+void StructuredFaceSet::quadCorners(std::size_t quad, std::uint32_t c[4]) const
 {
-  const std::size_t quad = id / 2;
-  const int d = quad >= FirstOfDir[2] ? 2 : (quad >= FirstOfDir[1] ? 1 : 0);
-  // Extent of the quad lattice of direction d: n_d planes of (n-1) x (n-1) quads.
+  int d, base[3];
+  locate(quad, d, base);
+  const int u = (d + 1) % 3, v = (d + 2) % 3;
+  const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
+  for (int k = 0; k < 4; ++k)
+  {
+    int p[3] = { base[0], base[1], base[2] };
+    p[u] += du[k];
+    p[v] += dv[k];
+    c[k] = static_cast<std::uint32_t>(
+      p[0] + static_cast<std::size_t>(Dims[0]) * (p[1] + static_cast<std::size_t>(Dims[1]) * p[2]));
+  }
+}
+
+void StructuredFaceSet::locate(std::size_t quad, int& d, int base[3]) const
+{
+  d = quad >= FirstOfDir[2] ? 2 : (quad >= FirstOfDir[1] ? 1 : 0);
   int m[3];
   for (int e = 0; e < 3; ++e)
     m[e] = e == d ? Dims[e] : Dims[e] - 1;
   std::size_t local = quad - FirstOfDir[d];
-  int base[3];
   base[0] = static_cast<int>(local % m[0]);
   local /= m[0];
   base[1] = static_cast<int>(local % m[1]);
   base[2] = static_cast<int>(local / m[1]);
+}
+
+bool StructuredFaceSet::face(std::size_t id, Face& f) const
+{
+  const std::size_t quad = id / PerQuad;
+  int d, base[3];
+  locate(quad, d, base);
 
   auto cellId = [&](int i, int j, int k)
   {
@@ -139,23 +188,19 @@ bool StructuredFaceSet::face(std::size_t id, Face& f) const
   if (below < 0 && above < 0)
     return false;
 
-  // In-plane axes (u, v) cyclic after d, so du x dv points along +d in a
-  // right-handed cell.
-  const int u = (d + 1) % 3, v = (d + 2) % 3;
-  auto pid = [&](int du, int dv)
-  {
-    int c[3] = { base[0], base[1], base[2] };
-    c[u] += du;
-    c[v] += dv;
-    return static_cast<std::uint32_t>(
-      c[0] + static_cast<std::size_t>(Dims[0]) * (c[1] + static_cast<std::size_t>(Dims[1]) * c[2]));
-  };
-  // The lowest-ID corner is (0,0); the split diagonal runs through it.
-  const std::uint32_t c00 = pid(0, 0), c10 = pid(1, 0), c11 = pid(1, 1), c01 = pid(0, 1);
-  if (id % 2 == 0)
-    f.v[0] = c00, f.v[1] = c10, f.v[2] = c11;
+  // Corners in cyclic order from the lowest-ID one, (0,0), (1,0), (1,1),
+  // (0,1) in the in-plane axes cyclic after d, so the winding points along
+  // +d in a right-handed cell.
+  std::uint32_t c[4];
+  quadCorners(quad, c);
+  const std::size_t part = id % PerQuad;
+  if (PerQuad == 4) // around the centre
+    f.v[0] = c[part], f.v[1] = c[(part + 1) % 4],
+    f.v[2] = static_cast<std::uint32_t>(CentreBase + quad);
+  else if (part == 0) // the split diagonal runs through the lowest-ID corner
+    f.v[0] = c[0], f.v[1] = c[1], f.v[2] = c[2];
   else
-    f.v[0] = c00, f.v[1] = c11, f.v[2] = c01;
+    f.v[0] = c[0], f.v[1] = c[2], f.v[2] = c[3];
   const int h = Handed[below >= 0 ? below : above];
   f.cellPos = h > 0 ? above : below;
   f.cellNeg = h > 0 ? below : above;

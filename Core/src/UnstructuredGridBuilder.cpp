@@ -142,6 +142,8 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   std::sort(records.begin(), records.end());
   std::vector<Face> faces;
   faces.reserve(records.size() * 2);
+  std::vector<Vec3> centres; // quadSplit 4: new points after the input's
+  std::vector<float> centreValues;
   for (std::size_t a = 0; a < records.size();)
   {
     std::size_t b = a + 1;
@@ -183,6 +185,17 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
       if (dot(nrm, fc - centroid[own.cell]) < 0)
         std::reverse(cyc + 1, cyc + nv);
       const std::int32_t neg = static_cast<std::int32_t>(own.cell);
+      if (nv == 4 && in.quadSplit == 4)
+      {
+        const std::uint32_t centre = static_cast<std::uint32_t>(centres.size() + np);
+        centres.push_back(0.25 * (P[cyc[0]] + P[cyc[1]] + P[cyc[2]] + P[cyc[3]]));
+        if (!in.cellScalars)
+          centreValues.push_back(0.25f * (in.scalars[cyc[0]] + in.scalars[cyc[1]] +
+                                           in.scalars[cyc[2]] + in.scalars[cyc[3]]));
+        for (int k = 0; k < 4; ++k)
+          faces.push_back({ { cyc[k], cyc[(k + 1) % 4], centre }, other, neg });
+        continue;
+      }
       faces.push_back({ { cyc[0], cyc[1], cyc[2] }, other, neg });
       if (nv == 4)
         faces.push_back({ { cyc[0], cyc[2], cyc[3] }, other, neg });
@@ -190,8 +203,16 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
     a = b;
   }
 
+  if (np + centres.size() >= UINT32_MAX)
+  {
+    report.error = "too many points after splitting quadrilaterals in four";
+    g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
+    return g;
+  }
   g.points = std::move(in.points);
+  g.points.insert(g.points.end(), centres.begin(), centres.end());
   g.scalars = std::move(in.scalars);
+  g.scalars.insert(g.scalars.end(), centreValues.begin(), centreValues.end());
   g.cellScalars = in.cellScalars;
   g.faces = std::make_unique<ExplicitFaceSet>(std::move(faces));
   return g;

@@ -159,3 +159,90 @@ TEST(PreIntegration, SumOfMediaFallsBackToSubdivided)
   const Image sub = slvtest::renderGrids({ &a, &b }, tilted(), 32, 32, tf, rs);
   EXPECT_EQ(pre.rgba, sub.rgba);
 }
+
+namespace
+{
+/// The box [-0.6, 0.6]^3 as an n^3 structured grid whose i index runs along
+/// +x, or along -x when `flipped` (same cells, the other quad diagonals).
+Grid orderedBox(int n, bool flipped, int quadSplit, const std::function<double(const Vec3&)>& f)
+{
+  StructuredInput in;
+  in.dims = { n, n, n };
+  in.quadSplit = quadSplit;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const int ii = flipped ? n - 1 - i : i;
+        const Vec3 p{ -0.6 + 1.2 * ii / (n - 1), -0.6 + 1.2 * j / (n - 1),
+          -0.6 + 1.2 * k / (n - 1) };
+        in.points.push_back(p);
+        in.scalars.push_back(static_cast<float>(f(p)));
+      }
+  BuildReport report;
+  return buildStructuredGrid(std::move(in), report);
+}
+} // namespace
+
+TEST(QuadSplit, FourTrianglesPerQuadDoNotDependOnTheDiagonal)
+{
+  // A saddle on every face (x * y): two triangles interpolate it along one
+  // diagonal or the other (thesis Figure 4.10), four around the centre do
+  // not depend on the index order.
+  const auto saddle = [](const Vec3& p) { return 0.5 + 0.8 * p.x * p.y + 0.2 * p.z; };
+  const TransferTable tf = kinkTable(0.05f, 0.9f, 0.1f);
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  RenderStats s2, s4;
+  Grid a2 = orderedBox(3, false, 2, saddle), b2 = orderedBox(3, true, 2, saddle);
+  Grid a4 = orderedBox(3, false, 4, saddle), b4 = orderedBox(3, true, 4, saddle);
+  EXPECT_EQ(a4.faces->size(), 2 * a2.faces->size());
+  EXPECT_EQ(a4.points.size(), 27u + 3u * 3 * 2 * 2) << "one centre per quad";
+  const Camera cam = tilted();
+  const Image i2a = slvtest::renderGrids({ &a2 }, cam, 40, 40, tf, rs, &s2);
+  const Image i2b = slvtest::renderGrids({ &b2 }, cam, 40, 40, tf, rs);
+  const Image i4a = slvtest::renderGrids({ &a4 }, cam, 40, 40, tf, rs, &s4);
+  const Image i4b = slvtest::renderGrids({ &b4 }, cam, 40, 40, tf, rs);
+  EXPECT_GT(maxAbsDiff(i2a, i2b), 1e-2) << "the diagonal changes the two-triangle image";
+  EXPECT_LT(maxAbsDiff(i4a, i4b), 1e-5) << "but not the four-triangle one";
+  EXPECT_EQ(s2.stateErrors, 0u);
+  EXPECT_EQ(s4.stateErrors, 0u);
+  // A linear field is exact either way.
+  const auto linear = [](const Vec3& p) { return 0.5 + 0.3 * p.x - 0.2 * p.y + 0.25 * p.z; };
+  Grid l2 = orderedBox(4, false, 2, linear), l4 = orderedBox(4, true, 4, linear);
+  EXPECT_LT(maxAbsDiff(slvtest::renderGrids({ &l2 }, cam, 40, 40, tf, rs),
+              slvtest::renderGrids({ &l4 }, cam, 40, 40, tf, rs)),
+    1e-5);
+}
+
+TEST(QuadSplit, UnstructuredHexahedraSplitTheSameWay)
+{
+  // One hexahedron, as an unstructured grid, 2- and 4-split, against the
+  // structured 4-split of the same cell.
+  const auto saddle = [](const Vec3& p) { return 0.5 + 0.8 * p.x * p.y + 0.2 * p.z; };
+  Grid s4 = orderedBox(2, false, 4, saddle);
+  UnstructuredInput in;
+  const int order[8] = { 0, 1, 3, 2, 4, 5, 7, 6 }; // VTK hexahedron from the i-j-k corners
+  for (int k = 0; k < 8; ++k)
+  {
+    const Vec3 p{ (k & 1) ? 0.6 : -0.6, (k & 2) ? 0.6 : -0.6, (k & 4) ? 0.6 : -0.6 };
+    in.points.push_back(p);
+    in.scalars.push_back(static_cast<float>(saddle(p)));
+  }
+  in.shapes = { CellShape::Hexahedron };
+  in.offsets = { 0, 8 };
+  for (int k : order)
+    in.connectivity.push_back(k);
+  in.quadSplit = 4;
+  BuildReport report;
+  Grid u4 = buildUnstructuredGrid(in, report);
+  EXPECT_EQ(u4.faces->size(), 24u);
+  EXPECT_EQ(u4.points.size(), 14u);
+  const TransferTable tf = kinkTable(0.05f, 0.9f, 0.1f);
+  RenderSettings rs;
+  RenderStats st;
+  const Image a = slvtest::renderGrids({ &s4 }, tilted(), 32, 32, tf, rs);
+  const Image b = slvtest::renderGrids({ &u4 }, tilted(), 32, 32, tf, rs, &st);
+  EXPECT_LT(maxAbsDiff(a, b), 1e-5);
+  EXPECT_EQ(st.stateErrors, 0u);
+}

@@ -17,6 +17,10 @@ struct StructuredInput
   /// Optional, empty = all visible. 0 = blanked (IBLANK 0, vtkGhostType HIDDEN).
   std::vector<unsigned char> pointVisible;
   std::vector<unsigned char> cellVisible;
+  /// Triangles per quad: 2 (the diagonal through the lowest-ID corner) or 4
+  /// (around a centre point with the mean of the corners' values), see
+  /// UnstructuredInput::quadSplit.
+  int quadSplit = 2;
 };
 
 /// Cells touching a blanked or invalid (NaN/Inf) point, blanked cells and
@@ -27,19 +31,28 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report);
 /// The FaceSet of a structured grid. IDs enumerate i-faces, then j-faces, then
 /// k-faces, two triangles per quad; the quad is split on the diagonal through
 /// its lowest-ID corner, the same rule UnstructuredGridBuilder uses, so shared
-/// and abutting faces always match.
+/// and abutting faces always match. With four per quad, quad q's centre is
+/// point centreBase + q.
 class StructuredFaceSet final : public FaceSet
 {
 public:
   StructuredFaceSet(std::array<int, 3> dims, std::vector<unsigned char> cellValid,
-    std::vector<signed char> cellHandedness);
+    std::vector<signed char> cellHandedness, int quadSplit = 2, std::size_t centreBase = 0);
+  /// Number of quads (each gives 2 or 4 triangles).
+  std::size_t quads() const { return Count / PerQuad; }
+  /// Quad q's corners in cyclic order from its lowest-ID corner.
+  void quadCorners(std::size_t quad, std::uint32_t c[4]) const;
   std::size_t size() const override { return Count; }
   bool face(std::size_t id, Face& f) const override;
 
 private:
+  /// The direction d of quad q and its lowest corner's (i, j, k).
+  void locate(std::size_t quad, int& d, int base[3]) const;
   std::array<int, 3> Dims;
   std::array<std::size_t, 3> FirstOfDir; ///< first quad index of each direction
   std::size_t Count = 0;
+  int PerQuad = 2;
+  std::size_t CentreBase = 0;
   std::vector<unsigned char> CellValid;
   std::vector<signed char> Handed; ///< +1 if (di x dj).dk > 0 in that cell
 };

@@ -27,6 +27,11 @@ struct UnstructuredInput
   bool cellScalars = false;
   std::vector<unsigned char> pointVisible; ///< optional, 0 = hidden
   std::vector<unsigned char> cellVisible;  ///< optional, 0 = hidden
+  /// Triangles per quadrilateral face: 2 (split on the diagonal through its
+  /// lowest-ID vertex, as the thesis) or 4 (around a new vertex at the
+  /// quad's centre, with the mean of its corners' values: no diagonal to
+  /// choose, thesis Figure 4.10).
+  int quadSplit = 2;
 };
 
 /// Faces are matched by their sorted vertex IDs (a sort, not a hash, so the

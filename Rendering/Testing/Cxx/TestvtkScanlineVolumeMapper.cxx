@@ -137,6 +137,28 @@ TEST(vtkScanlineVolumeMapper, PreIntegrationTableFollowsTheTransferFunctionNotTh
   EXPECT_LT(d64, 2e-4);
 }
 
+TEST(vtkScanlineVolumeMapper, QuadSplitRebuildsTheSceneAndKeepsLinearFieldsExact)
+{
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  auto im =
+    box(lo, hi, 4, [](double x, double y, double z) { return 0.5 + 0.3 * x - 0.2 * y + 0.4 * z; });
+  auto prop = rampProperty(0, 1, 0.8, 0.5);
+  Render r;
+  r.renderer->GetActiveCamera()->SetPosition(1.5, 1, 2.5);
+  EXPECT_EQ(r.mapper->GetQuadSplit(), 2);
+  const std::vector<float> two = r.run(im, prop, 24, 24);
+  const vtkTypeUInt64 triangles = r.mapper->GetLastTriangleCount();
+  r.mapper->SetQuadSplit(3);
+  EXPECT_EQ(r.mapper->GetQuadSplit(), 4);
+  const std::vector<float> four = r.run(im, prop, 24, 24);
+  EXPECT_EQ(r.mapper->GetSceneBuildCount(), 2);
+  EXPECT_EQ(r.mapper->GetLastTriangleCount(), 2 * triangles);
+  EXPECT_EQ(r.mapper->GetLastStateErrors(), 0u);
+  EXPECT_LT(maxDiff(two, four), 1e-5) << "a linear field is exact with either split";
+  r.mapper->SetQuadSplit(-7);
+  EXPECT_EQ(r.mapper->GetQuadSplit(), 2);
+}
+
 TEST(vtkScanlineVolumeMapper, OpaqueSphereOccludesExactlyWhatLiesBehindIt)
 {
   // Box [-1,1]^3 of constant medium, an opaque sphere of radius 0.4 at the
