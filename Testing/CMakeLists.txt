@@ -4,6 +4,8 @@ include(GoogleTest)
 
 # Independent brute-force reference integrator (tests and reports only).
 add_subdirectory(Reference)
+# Ground-truth integrator of the datasets' own interpolants (tests and reports only).
+add_subdirectory(GroundTruth)
 
 # Tests that open a render window need an X server: .ci/run wraps ctest in xvfb-run.
 function(scanline_add_gtest name)
@@ -47,6 +49,9 @@ scanline_add_gtest(TestBadInput
 scanline_add_gtest(TestReferenceIntegrator
   SOURCES Reference/TestReferenceIntegrator.cxx
   LIBS ${scanline_test_libs})
+scanline_add_gtest(TestGroundTruth
+  SOURCES GroundTruth/TestGroundTruth.cxx
+  LIBS ${scanline_test_libs} ScanlineGroundTruth)
 
 # The command-line tool, end to end.
 add_test(NAME scanline-render.DefaultScene
