@@ -49,6 +49,9 @@ scanline_add_gtest(TestBadInput
 scanline_add_gtest(TestReferenceIntegrator
   SOURCES Reference/TestReferenceIntegrator.cxx
   LIBS ${scanline_test_libs})
+scanline_add_gtest(TestIntegrationAccuracy
+  SOURCES Cxx/TestIntegrationAccuracy.cxx
+  LIBS ${scanline_test_libs} ScanlineGroundTruth)
 scanline_add_gtest(TestGroundTruth
   SOURCES GroundTruth/TestGroundTruth.cxx
   LIBS ${scanline_test_libs} ScanlineGroundTruth)

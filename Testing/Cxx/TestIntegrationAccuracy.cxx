@@ -1,0 +1,120 @@
+// The integration methods against the ground truth (Testing/GroundTruth):
+// where the engine's model (a scalar linear along each interval) is the
+// dataset's own interpolant, pre-integration is exact up to its table.
+#include "ScanlineTestUtil.h"
+
+#include "vtkScanlineGroundTruth.h"
+
+#include <vtkDataSetTriangleFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStructuredGrid.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <gtest/gtest.h>
+
+using namespace slvt;
+
+namespace
+{
+/// A tetrahedralised warped grid with a smooth field in [0.1, 0.9].
+vtkSmartPointer<vtkUnstructuredGrid> tetMesh(int n)
+{
+  auto sg = vtkSmartPointer<vtkStructuredGrid>::New();
+  sg->SetDimensions(n, n, n);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        double p[3] = { -0.6 + 1.2 * i / (n - 1), -0.6 + 1.2 * j / (n - 1),
+          -0.6 + 1.2 * k / (n - 1) };
+        p[0] += 0.1 * std::sin(2 * p[1]) * std::cos(1.5 * p[2]);
+        pts->InsertNextPoint(p);
+        s->InsertNextValue(0.5 + 0.4 * std::sin(2.5 * p[0] + p[1]) * std::cos(2 * p[2]));
+      }
+  sg->SetPoints(pts);
+  sg->GetPointData()->SetScalars(s);
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(sg);
+  tets->Update();
+  return tets->GetOutput();
+}
+
+/// A sharp transfer function: a thin opaque band around s = 0.55 on a faint
+/// background, colour changing across it.
+vtkSmartPointer<vtkVolumeProperty> sharpProperty()
+{
+  auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> c;
+  c->AddRGBPoint(0.0, 0.1, 0.2, 1.0);
+  c->AddRGBPoint(0.5, 0.2, 1.0, 0.3);
+  c->AddRGBPoint(0.6, 1.0, 0.3, 0.1);
+  c->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(0.0, 0.02);
+  o->AddPoint(0.5, 0.02);
+  o->AddPoint(0.55, 0.9);
+  o->AddPoint(0.6, 0.02);
+  o->AddPoint(1.0, 0.02);
+  prop->SetColor(c);
+  prop->SetScalarOpacity(o);
+  prop->SetScalarOpacityUnitDistance(0.2);
+  return prop;
+}
+
+double rmsAgainst(const std::vector<float>& a, const std::vector<double>& b)
+{
+  double s = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    s += (a[k] - b[k]) * (a[k] - b[k]);
+  return std::sqrt(s / a.size());
+}
+} // namespace
+
+TEST(IntegrationAccuracy, PreIntegratedMatchesTheGroundTruthOnTetrahedra)
+{
+  auto mesh = tetMesh(7);
+  auto prop = sharpProperty();
+  vtkNew<vtkCamera> cam;
+  cam->SetPosition(1.6, 1.1, 2.4);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetViewAngle(35);
+  const int n = 24;
+  slvgt::Options gt;
+  gt.earlyTermination = 1.0;
+  gt.step = 1e-3;
+  const std::vector<double> truth = slvgt::Render(mesh, prop, cam, n, n, gt);
+  double covered = 0;
+  for (std::size_t k = 3; k < truth.size(); k += 4)
+    covered += truth[k] > 1e-2;
+  ASSERT_GT(covered, 100) << "the comparison must see the volume";
+
+  std::vector<double> rms, worst;
+  for (int method :
+    { vtkScanlineVolumeMapper::HOMOGENEOUS, vtkScanlineVolumeMapper::PRE_INTEGRATED })
+  {
+    Render r;
+    r.renderer->GetActiveCamera()->DeepCopy(cam);
+    r.mapper->SetIntegrationMethod(method);
+    r.mapper->SetPreIntegrationTableSize(512);
+    r.mapper->SetTransferFunctionSamples(8192);
+    const auto& img = r.run(mesh, prop, n, n);
+    ASSERT_FALSE(img.empty());
+    rms.push_back(rmsAgainst(img, truth));
+    worst.push_back(maxDiff(img, truth));
+    EXPECT_EQ(r.mapper->GetLastStateErrors(), 0u);
+  }
+  // Measured: homogeneous RMS and max, pre-integrated RMS and max (see the
+  // assertions). The linear model is exact in tetrahedra; what remains is
+  // the psi table (2.3e-4 at 512^2), the sampled transfer function and float
+  // arithmetic.
+  std::printf("homogeneous rms %.3g max %.3g; pre-integrated rms %.3g max %.3g\n", rms[0], worst[0],
+    rms[1], worst[1]);
+  EXPECT_LT(rms[1], 0.2 * rms[0]) << "pre-integration is at least 5x closer";
+  EXPECT_LT(worst[1], 5e-3);
+}
