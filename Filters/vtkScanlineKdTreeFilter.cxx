@@ -27,6 +27,7 @@ int vtkScanlineKdTreeFilter::RequestData(
   vtkNew<vtkScanlineKdTreeBuilder> builder;
   builder->SetLeafThreshold(this->LeafThreshold);
   builder->SetMaxDepth(this->MaxDepth);
+  builder->SetQuadSplit(this->QuadSplit);
   // Messages name this filter, not the helper.
   builder->SetDebug(this->GetDebug());
   const bool ok = builder->Attach(input, output);
@@ -43,9 +44,20 @@ int vtkScanlineKdTreeFilter::RequestData(
   return 1;
 }
 
+void vtkScanlineKdTreeFilter::SetQuadSplit(int n)
+{
+  const int v = n < 3 ? 2 : 4;
+  if (v != this->QuadSplit)
+  {
+    this->QuadSplit = v;
+    this->Modified();
+  }
+}
+
 void vtkScanlineKdTreeFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "QuadSplit: " << this->QuadSplit << "\n";
   os << indent << "LeafThreshold: " << this->LeafThreshold << "\n";
   os << indent << "MaxDepth: " << this->MaxDepth << "\n";
   os << indent << "NumberOfNodes: " << this->NumberOfNodes << "\n";

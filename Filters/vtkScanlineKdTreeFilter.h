@@ -49,6 +49,16 @@ public:
 
   ///@{
   /**
+   * Triangles per quadrilateral face: 2 (default) or 4; it must match the
+   * mapper's QuadSplit for the tree to be used. Values below 3 mean 2,
+   * above mean 4.
+   */
+  void SetQuadSplit(int n);
+  vtkGetMacro(QuadSplit, int);
+  ///@}
+
+  ///@{
+  /**
    * About the last execution: tree nodes, triangles indexed, deepest level,
    * approximated arrays and seconds taken.
    */
@@ -68,6 +78,7 @@ protected:
 
   int LeafThreshold = 256;
   int MaxDepth = 24;
+  int QuadSplit = 2;
   vtkIdType NumberOfNodes = 0;
   vtkIdType NumberOfTriangles = 0;
   int TreeDepth = 0;

@@ -60,6 +60,21 @@
           clamped. Advanced.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="QuadSplit"
+                         command="SetQuadSplit"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="2" text="2 triangles" />
+          <Entry value="4" text="4 triangles" />
+        </EnumerationDomain>
+        <Documentation>
+          Triangles per quadrilateral face: 2 (default) or 4. It must match the
+          Scan-line Volume representation's QuadSplit, or the tree is not used
+          (with a warning). Advanced.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="LeafThresholdInfo"
                          command="GetLeafThreshold"
                          information_only="1">

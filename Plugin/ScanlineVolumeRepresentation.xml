@@ -208,6 +208,29 @@
           once per size and process. Advanced.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetQuadSplit"
+                         default_values="2"
+                         name="QuadSplit"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry text="2 triangles" value="2" />
+          <Entry text="4 triangles" value="4" />
+        </EnumerationDomain>
+        <Documentation>
+          Triangles per quadrilateral cell face: 2 (default; split on the
+          diagonal through its lowest-ID point, as in Tarantino's thesis) or 4
+          (around a centre point carrying the mean of the corners, so the
+          image does not depend on the diagonal). A Scan-line K-d Tree
+          upstream must use the same value. Advanced.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="GetQuadSplit"
+                         information_only="1"
+                         name="QuadSplitInfo">
+        <SimpleIntInformationHelper />
+        <Documentation>The QuadSplit in effect.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty command="GetIntegrationMethod"
                          information_only="1"
                          name="IntegrationMethodInfo">
@@ -451,6 +474,7 @@
             <Property name="IntegrationMethod" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
+            <Property name="QuadSplit" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -489,6 +513,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
@@ -530,6 +555,7 @@
             <Property name="IntegrationMethod" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
+            <Property name="QuadSplit" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -568,6 +594,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
@@ -609,6 +636,7 @@
             <Property name="IntegrationMethod" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
+            <Property name="QuadSplit" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -647,6 +675,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />
@@ -688,6 +717,7 @@
             <Property name="IntegrationMethod" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
+            <Property name="QuadSplit" panel_visibility="advanced" />
             <Property name="UseKdTree" panel_visibility="advanced" />
             <Property name="PreviewDepth" />
             <Property name="PreviewTolerance" panel_visibility="advanced" />
@@ -726,6 +756,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
             <Property name="LastRenderImageSampleDistance" />

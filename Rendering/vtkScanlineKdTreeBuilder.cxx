@@ -132,6 +132,7 @@ bool vtkScanlineKdTreeBuilder::Attach(vtkDataObject* input, vtkDataObject* outpu
   vtkNew<vtkScanlineSceneBuilder> scene;
   vtkScanlineSceneBuilder::Selection geometry;
   geometry.geometryOnly = true;
+  geometry.quadSplit = this->QuadSplit;
   scene->Build(input, geometry, this);
   std::vector<const slv::Grid*> grids;
   std::size_t triangles = 0;
@@ -192,9 +193,20 @@ bool vtkScanlineKdTreeBuilder::Attach(vtkDataObject* input, vtkDataObject* outpu
   return true;
 }
 
+void vtkScanlineKdTreeBuilder::SetQuadSplit(int n)
+{
+  const int v = n < 3 ? 2 : 4;
+  if (v != this->QuadSplit)
+  {
+    this->QuadSplit = v;
+    this->Modified();
+  }
+}
+
 void vtkScanlineKdTreeBuilder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "QuadSplit: " << this->QuadSplit << "\n";
   os << indent << "LeafThreshold: " << this->LeafThreshold << "\n";
   os << indent << "MaxDepth: " << this->MaxDepth << "\n";
   os << indent << "NumberOfNodes: " << this->NumberOfNodes << "\n";

@@ -51,6 +51,16 @@ public:
   vtkGetMacro(MaxDepth, int);
   ///@}
 
+  ///@{
+  /**
+   * Triangles per quadrilateral face, as the mapper's QuadSplit: 2
+   * (default) or 4 (below 3 means 2, above means 4). The mapper uses the
+   * tree only with the same split.
+   */
+  void SetQuadSplit(int n);
+  vtkGetMacro(QuadSplit, int);
+  ///@}
+
   /**
    * Builds the tree for `input` and puts it into `output`'s field data
    * (the other field arrays of `input` are kept; the input is not
@@ -83,6 +93,7 @@ protected:
 
   int LeafThreshold = 256;
   int MaxDepth = 24;
+  int QuadSplit = 2;
   vtkIdType NumberOfNodes = 0;
   vtkIdType NumberOfTriangles = 0;
   int TreeDepth = 0;

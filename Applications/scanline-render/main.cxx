@@ -470,6 +470,7 @@ int Run(int argc, char* argv[])
     // Built once on the loaded data, as in a pipeline: the tree travels in
     // the output's field data to the mapper.
     kdTree->SetInputData(loaded.data);
+    kdTree->SetQuadSplit(options.quadSplit); // the mapper's, or the tree is not used
     if (options.leafThreshold)
     {
       kdTree->SetLeafThreshold(*options.leafThreshold);

@@ -299,6 +299,7 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetIntegrationMethod(this->IntegrationMethod);
   this->Mapper->SetSubdivisions(this->Subdivisions);
   this->Mapper->SetPreIntegrationTableSize(this->PreIntegrationTableSize);
+  this->Mapper->SetQuadSplit(this->QuadSplit);
   this->Mapper->SetUseKdTree(this->UseKdTree);
   this->Mapper->SetPreviewTolerance(this->PreviewTolerance);
 
@@ -704,6 +705,7 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntegrationMethod: " << this->IntegrationMethod << "\n";
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
   os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
+  os << indent << "QuadSplit: " << this->QuadSplit << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "InteractiveImageSampleDistance: " << this->InteractiveImageSampleDistance
      << "\n";

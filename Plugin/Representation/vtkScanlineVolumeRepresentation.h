@@ -140,6 +140,23 @@ public:
 
   ///@{
   /**
+   * Triangles per quadrilateral face (see vtkScanlineVolumeMapper): 2
+   * (default) or 4; below 3 means 2, above means 4.
+   */
+  void SetQuadSplit(int n)
+  {
+    const int v = n < 3 ? 2 : 4;
+    if (v != this->QuadSplit)
+    {
+      this->QuadSplit = v;
+      this->Modified();
+    }
+  }
+  vtkGetMacro(QuadSplit, int);
+  ///@}
+
+  ///@{
+  /**
    * Image sample distance of still renders (default 1) and interactive
    * renders (default 4), each clamped to 1..32; NaN is refused with an error.
    * Interactive renders use max(ImageSampleDistance,
@@ -256,6 +273,7 @@ protected:
   int IntegrationMethod = 0;
   int Subdivisions = 8;
   int PreIntegrationTableSize = 256;
+  int QuadSplit = 2;
   double ImageSampleDistance = 1.0;
   double InteractiveImageSampleDistance = 4.0;
   int UseRestrictBox = 0;

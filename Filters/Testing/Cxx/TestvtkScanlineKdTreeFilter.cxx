@@ -350,6 +350,29 @@ TEST(vtkScanlineKdTreeFilter, MismatchedOrCorruptTreesAreIgnoredWithAWarning)
   }
 }
 
+TEST(vtkScanlineKdTreeFilter, QuadSplitMustMatchTheMapper)
+{
+  vtkNew<vtkScanlineOverlapSource> src;
+  src->SetResolution(7);
+  vtkNew<vtkScanlineKdTreeFilter> kd;
+  kd->SetInputConnection(src->GetOutputPort());
+  kd->SetQuadSplit(4);
+  kd->Update();
+  EXPECT_EQ(kd->GetQuadSplit(), 4);
+  auto prop = rampProperty(0, 1.2, 0.8, 0.5);
+  for (int split : { 4, 2 })
+  {
+    Render r;
+    perspective(r.renderer->GetActiveCamera(), 2.2, 1.6, 3.0);
+    r.mapper->SetQuadSplit(split);
+    vtkNew<MessageCounter> msgs;
+    r.mapper->AddObserver(vtkCommand::WarningEvent, msgs);
+    EXPECT_FALSE(r.run(kd->GetOutputDataObject(0), prop, 16, 16).empty());
+    EXPECT_EQ(r.mapper->GetKdTreeInUse(), split == 4) << split;
+    EXPECT_EQ(msgs->warnings, split == 4 ? 0 : 1) << msgs->text;
+  }
+}
+
 TEST(vtkScanlineKdTreeFilter, UnsupportedCroppingIsAnErrorNotAWrongImage)
 {
   auto treed = demo(5, true);

@@ -127,6 +127,15 @@ for method in (1, 2, 0):
 rep.Subdivisions = 8
 rep.PreIntegrationTableSize = 256
 
+u.log("QuadSplit: 2 or 4")
+rep.QuadSplit = 4
+Render(view)
+check(info(rep, "QuadSplitInfo") == 4, "QuadSplit 4 in effect")
+u.check_volume_image(u.screenshot(view, "quad_split_4.png"), "QuadSplit 4")
+rep.QuadSplit = 2
+Render(view)
+check(info(rep, "QuadSplitInfo") == 2, "QuadSplit back to 2")
+
 u.log("a block without the array")
 other = ScanlineOverlapDemo()
 other.Mode = "Single"
