@@ -15,29 +15,25 @@ Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransf
   , Settings(settings)
   , State(grids.size())
   , Pre(settings.preIntegration)
+  , Method(resolvedMethod(settings))
 {
+}
+
+IntegrationMethod Compositor::resolvedMethod(const RenderSettings& s)
+{
+  if (s.integration != IntegrationMethod::PreIntegrated)
+    return s.integration;
+  if (s.overlap == OverlapPolicy::Sum)
+    return IntegrationMethod::Subdivided; // a sum of media is not linear in one scalar
+  return s.preIntegration ? IntegrationMethod::PreIntegrated : IntegrationMethod::Homogeneous;
 }
 
 double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const
 {
-  const std::int32_t p = State[g].prev;
-  const Grid& grid = *Grids[g];
-  if (grid.cellScalars)
-    return grid.scalars[State[g].cell]; // constant within the cell
-  if (State[g].ahead)
-    return f[p].s; // no crossing in front of the restrict box: homogeneous
-  const std::int32_t nx = Next[p];
-  if (nx < 0)
-    return f[p].s;
-  // Linear in distance along the ray between this grid's own crossings p, nx;
-  // homogeneous integration takes the mean of the two segment ends (3.1.6).
-  const double u0 = U[p], u1 = U[nx];
-  const double s0 = f[p].s, s1 = f[nx].s;
-  if (!(u1 > u0))
-    return 0.5 * (s0 + s1);
-  const double ta = (ua - u0) / (u1 - u0);
-  const double tb = (ub - u0) / (u1 - u0);
-  return s0 + (s1 - s0) * 0.5 * (ta + tb);
+  // Homogeneous integration takes the mean of the segment's two ends (3.1.6).
+  double va, vb;
+  gridEnds(g, f, ua, ub, va, vb);
+  return 0.5 * (va + vb);
 }
 
 void Compositor::gridEnds(
@@ -99,13 +95,8 @@ bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3],
     C[2] += w * smp.b;
     A += w;
   };
-  const IntegrationMethod method =
-    Settings.integration == IntegrationMethod::PreIntegrated &&
-        Settings.overlap == OverlapPolicy::Sum
-      ? IntegrationMethod::Subdivided // Sum of media is not linear in one scalar
-      : Settings.integration;
-  if (method == IntegrationMethod::Homogeneous ||
-      (!Pre && method == IntegrationMethod::PreIntegrated))
+  const IntegrationMethod method = Method;
+  if (method == IntegrationMethod::Homogeneous)
   {
     homogeneous(segmentSample(f, ua, ub), L);
     return A >= Settings.earlyTerminationOpacity;

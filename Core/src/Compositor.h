@@ -80,6 +80,9 @@ private:
   std::vector<double> U;            ///< world distance of each crossing from the first
   const PreIntegrationTable* Pre;   ///< for IntegrationMethod::PreIntegrated
   mutable std::vector<double> Cuts; ///< scratch: a segment's pieces
+  /// Settings.integration after its fallbacks, decided once, not per segment.
+  static IntegrationMethod resolvedMethod(const RenderSettings& s);
+  IntegrationMethod Method;
 };
 
 } // namespace slv
