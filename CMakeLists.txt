@@ -29,7 +29,7 @@ add_subdirectory(Core)
 set(scanline_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
-  InteractionStyle FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+  InteractionStyle FiltersCore FiltersExtraction FiltersGeneral FiltersSources FiltersGeometry
   IOXML IOLegacy IOParallel IOExodus IOImage ImagingCore)
 
 if(SCANLINE_WITH_PARAVIEW)

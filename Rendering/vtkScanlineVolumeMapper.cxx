@@ -289,11 +289,19 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   if (d.TableProperty != prop || d.TableTime != prop->GetMTime() ||
       d.TableSamples != this->TransferFunctionSamples)
   {
-    d.Table = sampleTransferFunction(prop, this->TransferFunctionSamples);
+    slv::TransferTable fresh = sampleTransferFunction(prop, this->TransferFunctionSamples);
+    // A property's MTime also moves when nothing we sample changed (vtkVolume
+    // and other mappers touch it while rendering): the pre-integration table
+    // is stale only when the samples themselves differ.
+    const auto same = [](const slv::TransferTable::Entry& a, const slv::TransferTable::Entry& b)
+    { return a.r == b.r && a.g == b.g && a.b == b.b && a.sigma == b.sigma; };
+    d.PreStale = d.PreStale || fresh.lo != d.Table.lo || fresh.hi != d.Table.hi ||
+      fresh.entries.size() != d.Table.entries.size() ||
+      !std::equal(fresh.entries.begin(), fresh.entries.end(), d.Table.entries.begin(), same);
+    d.Table = std::move(fresh);
     d.TableProperty = prop;
     d.TableTime = prop->GetMTime();
     d.TableSamples = this->TransferFunctionSamples;
-    d.PreStale = true;
   }
   if (this->IntegrationMethod == PRE_INTEGRATED &&
       (d.PreStale || !d.Pre || d.Pre->size() != this->PreIntegrationTableSize))

@@ -6,6 +6,17 @@ include(GoogleTest)
 add_subdirectory(Reference)
 # Ground-truth integrator of the datasets' own interpolants (tests and reports only).
 add_subdirectory(GroundTruth)
+# The report scenes, shared by the report tools and the accuracy tests.
+add_subdirectory(Scenes)
+# The accuracy-vs-time report's measuring tool (a benchmark, not a test; it
+# needs the ground truth, hence here rather than in Benchmarks/).
+add_executable(accuracy-vs-time Benchmarks/accuracy-vs-time.cxx)
+target_link_libraries(accuracy-vs-time PRIVATE ScanlineGroundTruth ScanlineReportScenes
+  ScanlineVolume::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::IOImage VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS accuracy-vs-time MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
 
 # Tests that open a render window need an X server: .ci/run wraps ctest in xvfb-run.
 function(scanline_add_gtest name)
@@ -23,7 +34,7 @@ set(scanline_test_libs
   ScanlineVolume::Rendering ScanlineVolume::Filters ScanlineReference
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
-  VTK::IOXML VTK::IOLegacy VTK::IOParallel VTK::IOImage)
+  VTK::IOXML VTK::IOImage VTK::IOLegacy VTK::IOParallel VTK::IOImage)
 
 scanline_add_gtest(TestvtkScanlineVolumeMapper
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineVolumeMapper.cxx
@@ -51,7 +62,7 @@ scanline_add_gtest(TestReferenceIntegrator
   LIBS ${scanline_test_libs})
 scanline_add_gtest(TestIntegrationAccuracy
   SOURCES Cxx/TestIntegrationAccuracy.cxx
-  LIBS ${scanline_test_libs} ScanlineGroundTruth)
+  LIBS ${scanline_test_libs} ScanlineGroundTruth ScanlineReportScenes)
 scanline_add_gtest(TestGroundTruth
   SOURCES GroundTruth/TestGroundTruth.cxx
   LIBS ${scanline_test_libs} ScanlineGroundTruth)

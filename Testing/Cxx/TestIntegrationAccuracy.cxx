@@ -3,6 +3,7 @@
 // dataset's own interpolant, pre-integration is exact up to its table.
 #include "ScanlineTestUtil.h"
 
+#include "ScanlineReportScenes.h"
 #include "vtkScanlineGroundTruth.h"
 
 #include <vtkDataSetTriangleFilter.h>
@@ -118,3 +119,85 @@ TEST(IntegrationAccuracy, PreIntegratedMatchesTheGroundTruthOnTetrahedra)
   EXPECT_LT(rms[1], 0.2 * rms[0]) << "pre-integration is at least 5x closer";
   EXPECT_LT(worst[1], 5e-3);
 }
+
+namespace
+{
+/// The ratio RMSE(pre-integrated) / RMSE(homogeneous) against the ground
+/// truth that each report scene must beat with the sharp transfer function,
+/// measured at 32x32 (printed by the test) with about 2x margin. 1 means
+/// "the two methods must agree": with cell data the scalar is constant in
+/// each cell and both are exact.
+struct SceneBound
+{
+  const char* scene;
+  double maxRatio;
+};
+
+class PreIntegrationOnReportScenes : public ::testing::TestWithParam<SceneBound>
+{
+};
+} // namespace
+
+// Issue 5: pre-integration beats the homogeneous approximation against the
+// ground truth on every scene of Testing/Benchmarks/AccuracyVsTime.md, with
+// the sharp transfer function (a thin opaque band, where 3.1.6's mean of
+// the two end values misses the band inside a cell). The remaining error is
+// the linear-along-the-ray model against trilinear hexahedra, which neither
+// method removes.
+TEST_P(PreIntegrationOnReportScenes, BeatsHomogeneousWithASharpTransferFunction)
+{
+  const SceneBound bound = GetParam();
+  slvscenes::Scene s;
+  ASSERT_TRUE(slvscenes::loadScene(bound.scene, s)) << "data in " << slvscenes::dataDir();
+  auto prop = slvscenes::transferFunction(s, "sharp");
+  vtkNew<vtkCamera> cam;
+  slvscenes::frameScene(s, cam);
+  const int n = 32;
+  slvgt::Options gt;
+  gt.arrayName = s.array;
+  gt.cellData = s.cellData;
+  gt.step = slvgt::DefaultStep(s.data, gt) / 8;
+  const std::vector<double> truth = slvgt::Render(s.data, prop, cam, n, n, gt);
+  double covered = 0;
+  for (std::size_t k = 3; k < truth.size(); k += 4)
+    covered += truth[k] > 1e-2;
+  std::printf("[ %s ] %g of %d pixels have ground-truth opacity > 0.01\n", bound.scene, covered,
+    n * n);
+  // The crushed can is a thin shell: 68 of 1024 pixels at the time of writing.
+  ASSERT_GT(covered, n * n / 25) << "the comparison must see the volume";
+
+  std::vector<std::vector<float>> img;
+  std::vector<double> rms;
+  for (int method :
+    { vtkScanlineVolumeMapper::HOMOGENEOUS, vtkScanlineVolumeMapper::PRE_INTEGRATED })
+  {
+    Render r;
+    r.renderer->GetActiveCamera()->DeepCopy(cam);
+    r.mapper->SelectScalarArray(s.array.c_str());
+    if (s.cellData)
+      r.mapper->SetScalarModeToUseCellFieldData();
+    else
+      r.mapper->SetScalarModeToUsePointFieldData();
+    r.mapper->SetIntegrationMethod(method);
+    img.push_back(r.run(s.data, prop, n, n));
+    ASSERT_FALSE(img.back().empty());
+    rms.push_back(rmsAgainst(img.back(), truth));
+  }
+  std::printf("[ %s ] RMSE vs ground truth: homogeneous %.3g, pre-integrated %.3g (ratio %.3f)\n",
+    bound.scene, rms[0], rms[1], rms[1] / rms[0]);
+  if (bound.maxRatio == 1)
+  {
+    EXPECT_LT(maxDiff(img[0], img[1]), 1e-5) << "constant per cell: both methods are exact";
+    EXPECT_LT(rms[0], 1e-3);
+  }
+  else
+    EXPECT_LT(rms[1], bound.maxRatio * rms[0]);
+}
+
+INSTANTIATE_TEST_SUITE_P(ReportScenes, PreIntegrationOnReportScenes,
+  // Measured ratios: bluntfin 0.315, combustor 0.223, loxpost 0.208,
+  // overlap 0.141, posttets 0.006 (tetrahedra: the linear model is exact).
+  ::testing::Values(SceneBound{ "bluntfin", 0.6 }, SceneBound{ "combustor", 0.45 },
+    SceneBound{ "loxpost", 0.45 }, SceneBound{ "overlap", 0.3 }, SceneBound{ "can", 1 },
+    SceneBound{ "posttets", 0.02 }),
+  [](const ::testing::TestParamInfo<SceneBound>& info) { return std::string(info.param.scene); });

@@ -93,6 +93,54 @@ TEST(vtkScanlineVolumeMapper, CameraChangesNeverRebuildTheTriangles)
   EXPECT_EQ(r.mapper->GetSceneBuildCount(), 3);
 }
 
+TEST(vtkScanlineVolumeMapper, PreIntegrationTableSurvivesASecondVolume)
+{
+  // vtkVolume::SetProperty calls the property's UpdateMTimes(), which moves
+  // its MTime although no transfer function changed (found by
+  // accuracy-vs-time: every volume given the property made every earlier
+  // mapper rebuild its table); the table must follow the sampled values, not
+  // the MTime.
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 0.5 + 0.3 * x + 0.2 * y * z; });
+  auto prop = rampProperty(0, 1, 0.8, 0.5);
+  struct View
+  {
+    vtkNew<vtkScanlineVolumeMapper> mapper;
+    vtkNew<vtkVolume> vol;
+    vtkNew<vtkRenderer> ren;
+    vtkNew<vtkRenderWindow> win;
+  };
+  View views[2];
+  for (View& v : views)
+  {
+    v.mapper->SetInputDataObject(im);
+    v.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::PRE_INTEGRATED);
+    v.vol->SetMapper(v.mapper);
+    v.ren->AddVolume(v.vol);
+    v.win->SetOffScreenRendering(1);
+    v.win->SetSize(32, 32);
+    v.win->AddRenderer(v.ren);
+    v.ren->GetActiveCamera()->SetPosition(1.5, 1, 2.5);
+    v.ren->ResetCamera();
+  }
+  views[0].vol->SetProperty(prop);
+  views[0].win->Render();
+  const vtkMTimeType before = prop->GetMTime();
+  views[1].vol->SetProperty(prop);
+  views[1].win->Render();
+  for (int frame = 0; frame < 3; ++frame)
+  {
+    views[0].ren->GetActiveCamera()->Azimuth(10);
+    views[0].win->Render();
+  }
+  EXPECT_GT(prop->GetMTime(), before) << "the case this test is about no longer arises";
+  EXPECT_EQ(views[0].mapper->GetPreIntegrationBuildCount(), 1);
+  EXPECT_EQ(views[1].mapper->GetPreIntegrationBuildCount(), 1);
+  prop->GetScalarOpacity()->AddPoint(0.5, 0.05);
+  views[0].win->Render();
+  EXPECT_EQ(views[0].mapper->GetPreIntegrationBuildCount(), 2);
+}
+
 TEST(vtkScanlineVolumeMapper, PreIntegrationTableFollowsTheTransferFunctionNotTheCamera)
 {
   const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };

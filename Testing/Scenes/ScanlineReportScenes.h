@@ -1,0 +1,80 @@
+// The scenes of the accuracy and anchor reports (issues 5 and 8), shared by
+// their tools and by the tests that check the same claims
+// (Testing/Cxx/TestIntegrationAccuracy.cxx): the real datasets of
+// ../shared/data read with the settings of its README, the overlapping demo
+// grids, two transfer functions and one camera per scene.
+#ifndef ScanlineReportScenes_h
+#define ScanlineReportScenes_h
+
+#include <vtkSmartPointer.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkDataObject;
+class vtkDataSet;
+class vtkStructuredGrid;
+class vtkUnstructuredGrid;
+class vtkVolumeProperty;
+
+namespace slvscenes
+{
+/// The data folder: $SCANLINE_DATA_DIR, else the compiled-in default.
+std::string dataDir();
+
+/// The scene names, in report order.
+const std::vector<std::string>& names();
+
+/// One scene: its data (for this mapper and the ground truth), the array
+/// shown and its range over all blocks, the bounds and the view.
+struct Scene
+{
+  std::string name;
+  std::string what; // one line for the report
+  vtkSmartPointer<vtkDataObject> data;
+  std::string array;
+  bool cellData = false;
+  double azimuth = 30, elevation = 30;
+  double range[2] = { 0, 1 };
+  double bounds[6] = { 0, 1, 0, 1, 0, 1 };
+  // VTK's unstructured mappers: present cells merged into one grid and
+  // tetrahedralised (built once; its time is reported).
+  vtkSmartPointer<vtkUnstructuredGrid> tets;
+  double tetsSeconds = 0;
+};
+
+/// Loads a scene by name (names()); false when it is unknown or its data
+/// cannot be read.
+bool loadScene(const std::string& name, Scene& s);
+
+/// "smooth": colour and opacity ramps over the scene's range, opacity 0 ->
+/// 0.3 per diagonal/20. "sharp": a thin opaque band (4% of the range, at 60%)
+/// on a faint background, with a colour change across it: what exposes the
+/// homogeneous approximation (thesis 3.1.6) and the choice of diagonal
+/// (thesis Figure 4.10).
+vtkSmartPointer<vtkVolumeProperty> transferFunction(const Scene& s, const std::string& kind);
+
+/// A 30-degree perspective camera that frames the scene from its azimuth
+/// and elevation (the view of Testing/Cxx/TestRealData).
+void frameScene(const Scene& s, vtkCamera* out);
+
+/// Fills s.tets and s.tetsSeconds: the scene's present cells (the mapper's
+/// rule: not blanked, no point with IBlank <= 0) of all blocks appended and
+/// tetrahedralised, as VTK's unstructured-grid mappers need them.
+void buildTets(Scene& s);
+
+/// The structured grid with its i index reversed: the same cells, points and
+/// field, but every face spanned by i has its lowest-ID corner, and so the
+/// 2-split's diagonal, on the other side (thesis Figure 4.10).
+vtkSmartPointer<vtkStructuredGrid> reverseI(vtkStructuredGrid* g);
+
+/// Calls f on every vtkDataSet leaf of d (or d itself).
+void forEachLeaf(vtkDataObject* d, const std::function<void(vtkDataSet*)>& f);
+
+/// The diagonal of a bounding box.
+double diagonal(const double b[6]);
+}
+
+#endif
