@@ -2,7 +2,8 @@
 # Installs everything ScanlineVolume needs on a fresh Debian 12 machine.
 # paraview-dev under-declares its needs; the extra -dev packages below are
 # what find_package(ParaView) requires (see ../shared/PLATFORM.md), plus the
-# HDF5/NetCDF headers whose CMake targets VTK::IOExodus names.
+# HDF5/NetCDF headers whose CMake targets VTK::IOExodus names; clang for the
+# fuzz target (libFuzzer) and matplotlib for the benchmark plots.
 set -euo pipefail
 packages=(
   paraview paraview-dev python3-paraview
@@ -10,6 +11,7 @@ packages=(
   libutfcpp-dev libeigen3-dev python3-dev
   libhdf5-dev libnetcdf-dev libx11-dev libgl1-mesa-dri
   cmake ninja-build build-essential libgtest-dev xvfb xauth
+  clang python3-matplotlib python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up and run every test: the ParaView build (plugin included), the
-# VTK-only build, and a debug build under AddressSanitizer and UBSan.
+# VTK-only build, a debug build under AddressSanitizer and UBSan, and five
+# minutes of fuzzing the core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
@@ -33,4 +34,6 @@ cmake --build --preset asan
 # Mesa and the X libraries leak by design; leaks are not what this run checks.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   run_ctest asan
+echo "== Fuzzing the core (libFuzzer, ASan + UBSan, 5 minutes)"
+bash scripts/fuzz.sh 300
 echo "all test runs passed"

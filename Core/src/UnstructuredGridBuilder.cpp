@@ -173,16 +173,20 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
         cyc[k] = q[(first + k) % nv];
       // Newell normal of the polygon against the owner's centroid: the face
       // must point away from its owner (cellNeg), whatever the cell ordering.
+      // Relative to the owner's centroid: on absolute coordinates the cross
+      // products of points at 1e6 cancel to nothing for a cell 1e-3 wide
+      // (Core/test/TestStability.cpp, DegenerateCellsKeepTheSlabExact).
+      const Vec3& c0 = centroid[own.cell];
       Vec3 nrm, fc;
       for (int k = 0; k < nv; ++k)
       {
-        const Vec3& p0 = P[cyc[k]];
-        const Vec3& p1 = P[cyc[(k + 1) % nv]];
+        const Vec3 p0 = P[cyc[k]] - c0;
+        const Vec3 p1 = P[cyc[(k + 1) % nv]] - c0;
         nrm = nrm + cross(p0, p1);
         fc = fc + p0;
       }
       fc = (1.0 / nv) * fc;
-      if (dot(nrm, fc - centroid[own.cell]) < 0)
+      if (dot(nrm, fc) < 0)
         std::reverse(cyc + 1, cyc + nv);
       const std::int32_t neg = static_cast<std::int32_t>(own.cell);
       if (nv == 4 && in.quadSplit == 4)

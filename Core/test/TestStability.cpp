@@ -1,0 +1,805 @@
+// Issue 6: hard cases stay numerically stable. Each test pushes one danger
+// the thesis names to its limit and asserts a quantitative bound against an
+// analytic answer; where a naive formula exists, the same bound is shown to
+// fail with it (the naive variants live here, not in the product). The
+// bounds and the naive failures measured are listed in Testing/Stability.md.
+#include "CoreTestUtil.h"
+#include "slv/PreIntegration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <array>
+#include <cstdio>
+#include <functional>
+#include <random>
+
+using namespace slv;
+using slvtest::alphaAt;
+using slvtest::boxGrid;
+
+namespace
+{
+/// A transfer table of constant colour and opacity `alpha` per
+/// `unitDistance` (VTK's scalar opacity unit distance).
+TransferTable constantPer(double unitDistance, float alpha)
+{
+  const float rgb[6] = { 1, 1, 1, 1, 1, 1 };
+  const float a[2] = { alpha, alpha };
+  return TransferTable::fromSamples(0.0, 1.0, rgb, a, 2, unitDistance);
+}
+
+/// Direction (not normalised, z component -1 in view space) of the ray
+/// through pixel point (px, py) of an n x n image, for a camera looking down
+/// -z with vertical view angle `angle` degrees: x_e / z_e and y_e / z_e.
+void pixelSlope(double px, double py, int n, double angle, double& sx, double& sy)
+{
+  const double f = 0.5 * n / std::tan(0.5 * angle * M_PI / 180);
+  sx = (px - 0.5 * n) / f;
+  sy = (py - 0.5 * n) / f;
+}
+
+/// The standard OpenGL projection-matrix depth, in float as a depth buffer
+/// or a float vertex attribute holds it: z_ndc = (f + n)/(f - n) - 2 f n /
+/// ((f - n) z_e), and back.
+float naiveNdc(double ze, double n, double f)
+{
+  return static_cast<float>((f + n) / (f - n) - 2 * f * n / ((f - n) * ze));
+}
+double naiveViewDepth(float ndc, double n, double f)
+{
+  return 2 * f * n / ((f + n) - double(ndc) * (f - n));
+}
+} // namespace
+
+// Case 1. A slab 1e-4 thick, seen from 10 to 10,000 thicknesses away and far
+// off-centre (rays up to 44 degrees off the axis). Its opacity is
+// 1 - exp(-sigma L) with L the true path length t / cos(theta). The
+// engine's depth (eq. 3.3 with the scene centre at depth 0, lengths from
+// eqs. 3.4-3.5) keeps the relative error of L at rounding level: bound 1e-5
+// relative on the optical depth. The projection-matrix depth with a usual
+// near/far ratio (near = d/100, far = 100 d) in float loses L to the depth
+// quantum (2e-6 in NDC against a slab 2e-6 deep at d = 1): it misses the
+// same bound from 100 thicknesses on (measured: 2.6e-4 at d = 1e-2, 1.3e-2
+// at d = 1; the engine 1.0e-7 at every distance, the float image's rounding).
+TEST(Stability, PerspectiveDepthOfAThinSlabFarFromTheEye)
+{
+  const double t = 1e-4;
+  const int n = 48;
+  const double angle = 70; // wide: the image corners are 44 degrees off-axis
+  TransferTable tf = constantPer(t, 0.5f);
+  const double sigma = std::log(2.0) / t;
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  for (double d : { 1e-3, 1e-2, 1e-1, 1.0 })
+    for (double offCentre : { 0.0, 0.6 })
+    {
+      // Slab z in [-t/2, t/2]; its centre offCentre * d to the side of the
+      // axis, wide enough to cover the image; the eye d in front of it.
+      const double half = 2.5 * d;
+      const double cx = offCentre * d;
+      Grid g = boxGrid({ cx - half, -half, -t / 2 }, { cx + half, half, t / 2 }, 2);
+      Camera c;
+      c.position = { 0, 0, d };
+      c.focalPoint = { 0, 0, 0 };
+      c.viewAngle = angle;
+      RenderStats stats;
+      Image im = slvtest::renderGrids({ &g }, c, n, n, tf, rs, &stats);
+      double worst = 0, worstNaive = 0;
+      const double nearP = d / 100, farP = 100 * d;
+      for (int j = 0; j < n; j += 3)
+        for (int i = 0; i < n; i += 3)
+        {
+          double sx, sy;
+          pixelSlope(i + 0.5, j + 0.5, n, angle, sx, sy);
+          const double xHit = d * sx; // where the ray meets z = 0
+          if (std::abs(xHit - cx) > 0.9 * half || std::abs(d * sy) > 0.9 * half)
+            continue;
+          const double secant = std::sqrt(1 + sx * sx + sy * sy);
+          const double tau = sigma * t * secant;
+          const double a = alphaAt(im, i, j);
+          const double tauEngine = -std::log1p(-a);
+          worst = std::max(worst, std::abs(tauEngine - tau) / tau);
+          // Naive: the two faces' view depths through a float NDC depth.
+          const double z0 = naiveViewDepth(naiveNdc(d - t / 2, nearP, farP), nearP, farP);
+          const double z1 = naiveViewDepth(naiveNdc(d + t / 2, nearP, farP), nearP, farP);
+          const double tauNaive = sigma * (z1 - z0) * secant;
+          worstNaive = std::max(worstNaive, std::abs(tauNaive - tau) / tau);
+        }
+      std::printf("d = %g (%g thicknesses), off-centre %g: relative error of the optical depth "
+                  "%.2e (engine), %.2e (projection-matrix depth in float)\n",
+        d, d / t, offCentre, worst, worstNaive);
+      EXPECT_LT(worst, 1e-5) << "d = " << d;
+      EXPECT_EQ(stats.stateErrors, 0u);
+      if (d >= 0.01)
+        EXPECT_GT(worstNaive, 1e-5) << "the naive depth should fail the bound at d = " << d;
+    }
+}
+
+// Case 2. 1,000 to 10,000 overlapping grids whose parallel faces are 1e-6 of
+// the volume's size apart. Grid k is the slab z in [k e, 0.5 + k e]. Under
+// Average every depth interval is covered by some of them with one value, so
+// the ray sees one medium over the union, of length 0.5 + (N - 1) e; under Sum
+// the optical depths add: N * 0.5 * sigma. A mis-sorted crossing or a
+// negative length toggles a grid's inside state out of turn, which the
+// engine counts (state errors must be 0), and each crossing must be counted
+// once (fragments = 2 N per pixel). The opacity bound, 1e-5, allows float
+// accumulation over N segments (measured: 4e-9 at worst).
+TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
+{
+  // With 10,000 layers a pixel holds 20,000 crossings that arrive in reverse
+  // depth order; the per-pixel insertion sort is then quadratic (85 s for
+  // 8 x 8 pixels here), so that case renders 2 x 2 pixels.
+  for (int count : { 1000, 10000 })
+  {
+    const double e = 1e-6;
+    const int n = count > 1000 ? 2 : 8;
+    std::vector<Grid> grids;
+    grids.reserve(count);
+    for (int k = 0; k < count; ++k)
+      grids.push_back(boxGrid({ -0.5, -0.5, k * e }, { 0.5, 0.5, 0.5 + k * e }, 2));
+    std::vector<const Grid*> ptrs;
+    for (const Grid& g : grids)
+      ptrs.push_back(&g);
+    Camera c = slvtest::orthoCamera();
+    c.parallelScale = 0.4; // every pixel inside the slabs' x, y extent
+    for (OverlapPolicy policy : { OverlapPolicy::Average, OverlapPolicy::Sum })
+    {
+      const double perUnit = policy == OverlapPolicy::Sum ? 0.2 / count : 0.2;
+      TransferTable tf = constantPer(1.0, static_cast<float>(perUnit));
+      RenderSettings rs;
+      rs.earlyTerminationOpacity = 1.0;
+      rs.overlap = policy;
+      RenderStats stats;
+      Image im = slvtest::renderGrids(ptrs, c, n, n, tf, rs, &stats);
+      const double sigma = -std::log1p(-perUnit);
+      const double tau = policy == OverlapPolicy::Sum ? count * 0.5 * sigma
+                                                      : (0.5 + (count - 1) * e) * sigma;
+      const double expected = -std::expm1(-tau);
+      double worst = 0;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+        {
+          const double a = alphaAt(im, i, j);
+          ASSERT_TRUE(std::isfinite(a));
+          worst = std::max(worst, std::abs(a - expected));
+        }
+      std::printf("%d grids, %s: opacity %.8f expected, worst error %.2e, state errors %llu\n",
+        count, policy == OverlapPolicy::Sum ? "Sum" : "Average", expected, worst,
+        static_cast<unsigned long long>(stats.stateErrors));
+      EXPECT_LT(worst, 1e-5);
+      EXPECT_EQ(stats.stateErrors, 0u);
+      EXPECT_EQ(stats.fragments, std::uint64_t(2) * count * n * n);
+    }
+  }
+}
+
+// Case 8. Extreme transfer functions. A scalar opacity unit distance of 1e-6
+// (opacity saturates within the first micrometre: alpha = 1 to float), of
+// 1e6 (alpha ~ 7e-7 per unit: computed as 1 - exp(-x) in float it would
+// lose two of its digits, since 1 - expf(-x) has a float quantum of 6e-8
+// (measured: 3e-3 relative); the engine's expm1 in double keeps it to 1e-5,
+// measured 2e-9) and opacity exactly 1
+// (clamped to 1 - 1e-7 so that sigma stays finite). Results stay in [0, 1],
+// finite, and match 1 - exp(-sigma L).
+TEST(Stability, ExtremeUnitDistancesAndOpacityOne)
+{
+  Grid g = boxGrid({ -0.5, -0.5, -0.3 }, { 0.5, 0.5, 0.3 }, 2); // L = 0.6
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  struct Case
+  {
+    double unit;
+    float alpha;
+    double relTol;
+  };
+  for (const Case& k : { Case{ 1e-6, 0.5f, 1e-6 }, Case{ 1e6, 0.5f, 1e-5 }, Case{ 1.0, 1.0f, 1e-6 } })
+  {
+    TransferTable tf = constantPer(k.unit, k.alpha);
+    Image im = slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 16, 16, tf, rs);
+    const double sigma = -std::log1p(-std::min(double(k.alpha), 1 - 1e-7)) / k.unit;
+    const double expected = -std::expm1(-sigma * 0.6);
+    const double a = alphaAt(im, 8, 8);
+    const float naive = 1.0f - std::exp(-static_cast<float>(sigma * 0.6));
+    std::printf("unit distance %g, alpha %g: opacity %.9g, expected %.9g, naive float %.9g\n",
+      k.unit, double(k.alpha), a, expected, double(naive));
+    EXPECT_TRUE(a >= 0 && a <= 1);
+    EXPECT_NEAR(a, expected, k.relTol * expected);
+    if (k.unit == 1e6)
+      EXPECT_GT(std::abs(naive - expected), k.relTol * expected)
+        << "1 - exp(-x) in float should fail this bound";
+    for (float v : im.rgba)
+      ASSERT_TRUE(std::isfinite(v) && v >= 0 && v <= 1);
+  }
+}
+
+// Case 8, continued. A step opacity function (0 below s = 0.7, 0.9 per unit
+// above) across a field linear along the ray, s = z + 0.5 over z in [-0.5,
+// 0.5]: only the 0.3 nearest the eye absorbs. Pre-integration integrates the
+// sampled table's steep ramp exactly: bound 2 / (table samples) of the
+// length. The homogeneous mean of the two end values (3.1.6) cannot see a
+// step inside one cell: with one cell across the ray it is off by far more.
+TEST(Stability, StepOpacityFunctionPreIntegrated)
+{
+  const int samples = 4096;
+  std::vector<float> rgb(3 * samples, 1.0f), alpha(samples);
+  for (int k = 0; k < samples; ++k)
+    alpha[k] = (double(k) / (samples - 1) >= 0.7) ? 0.9f : 0.0f;
+  TransferTable tf = TransferTable::fromSamples(0.0, 1.0, rgb.data(), alpha.data(), samples, 1.0);
+  PreIntegrationTable pre(tf, 256);
+  Grid g = boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 2,
+    [](const Vec3& p) { return p.z + 0.5; });
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  rs.integration = IntegrationMethod::PreIntegrated;
+  rs.preIntegration = &pre;
+  Camera c = slvtest::orthoCamera();
+  c.parallelScale = 0.4;
+  Image im = slvtest::renderGrids({ &g }, c, 8, 8, tf, rs);
+  const double sigma = -std::log1p(-0.9);
+  const double expected = -std::expm1(-sigma * 0.3);
+  const double a = alphaAt(im, 4, 4);
+  rs.integration = IntegrationMethod::Homogeneous;
+  rs.preIntegration = nullptr;
+  const double h = alphaAt(slvtest::renderGrids({ &g }, c, 8, 8, tf, rs), 4, 4);
+  std::printf("step opacity: pre-integrated %.6f, homogeneous %.6f, exact %.6f\n", a, h, expected);
+  EXPECT_NEAR(a, expected, sigma * 2.0 / samples);
+  EXPECT_GT(std::abs(h - expected), 0.1);
+}
+
+namespace
+{
+/// A box of half-extents h about the origin, rotated by R (rows: the box's
+/// axes in world coordinates), as an m x m x m-point structured grid with
+/// constant scalar s.
+struct OrientedBox
+{
+  Vec3 h;
+  double R[3][3];
+  float s;
+  Grid grid(int m) const
+  {
+    StructuredInput in;
+    in.dims = { m, m, m };
+    for (int k = 0; k < m; ++k)
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < m; ++i)
+        {
+          const double u[3] = { h.x * (2.0 * i / (m - 1) - 1), h.y * (2.0 * j / (m - 1) - 1),
+            h.z * (2.0 * k / (m - 1) - 1) };
+          Vec3 p{ 0, 0, 0 };
+          p.x = R[0][0] * u[0] + R[1][0] * u[1] + R[2][0] * u[2];
+          p.y = R[0][1] * u[0] + R[1][1] * u[1] + R[2][1] * u[2];
+          p.z = R[0][2] * u[0] + R[1][2] * u[1] + R[2][2] * u[2];
+          in.points.push_back(p);
+          in.scalars.push_back(s);
+        }
+    BuildReport report;
+    return buildStructuredGrid(std::move(in), report);
+  }
+  /// Parameters t of the ray o + t d inside the box (slab method in the
+  /// box's frame); false when it misses.
+  bool clip(const double o[3], const double d[3], double& t0, double& t1) const
+  {
+    t0 = -1e300;
+    t1 = 1e300;
+    const double hh[3] = { h.x, h.y, h.z };
+    for (int a = 0; a < 3; ++a)
+    {
+      const double oo = R[a][0] * o[0] + R[a][1] * o[1] + R[a][2] * o[2];
+      const double dd = R[a][0] * d[0] + R[a][1] * d[1] + R[a][2] * d[2];
+      if (std::abs(dd) < 1e-300)
+      {
+        if (std::abs(oo) > hh[a])
+          return false;
+        continue;
+      }
+      double ta = (-hh[a] - oo) / dd, tb = (hh[a] - oo) / dd;
+      if (ta > tb)
+        std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    return t1 > t0;
+  }
+};
+
+OrientedBox rotatedBox(Vec3 h, double yaw, double pitch, float s)
+{
+  // R = Rx(pitch) * Ry(yaw); rows are the box axes.
+  const double cy = std::cos(yaw), sy = std::sin(yaw), cp = std::cos(pitch), sp = std::sin(pitch);
+  OrientedBox b{ h, { { cy, 0, -sy }, { sy * sp, cp, cy * sp }, { sy * cp, -sp, cy * cp } }, s };
+  return b;
+}
+} // namespace
+
+// Case 5. Two thin boxes that cross each other like an X in depth, so that
+// along each scan-line their faces swap depth order between adjacent pixels
+// (many times: each box is a 4 x 4 x 4-point grid). Under Sum each keeps its
+// own colour (red at s = 0, blue at s = 1), so any mis-ordered pair of
+// crossings changes the colour. The reference sorts, per pixel and by brute
+// force in double, the exact ray-box intervals and composites the pieces
+// (extinctions add, colour extinction-weighted). Bound 2e-6: the engine's
+// float depths and colours.
+TEST(Stability, DepthOrderSwapsInsideAScanLineMatchBruteForceSorting)
+{
+  const OrientedBox boxes[2] = { rotatedBox({ 0.7, 0.6, 0.05 }, 0.7, 0.15, 0.0f),
+    rotatedBox({ 0.7, 0.6, 0.05 }, -0.7, -0.1, 1.0f) };
+  Grid a = boxes[0].grid(4), b = boxes[1].grid(4);
+  const float rgb[6] = { 1, 0, 0, 0, 0, 1 };
+  const float alpha[2] = { 0.6f, 0.6f };
+  TransferTable tf = TransferTable::fromSamples(0.0, 1.0, rgb, alpha, 2, 0.1);
+  const double sigma = -std::log1p(-0.6) / 0.1;
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  rs.overlap = OverlapPolicy::Sum;
+  const int n = 64;
+  RenderStats stats;
+  Image im = slvtest::renderGrids({ &a, &b }, slvtest::orthoCamera(), n, n, tf, rs, &stats);
+  double worst = 0;
+  int both = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const double o[3] = { -1 + (i + 0.5) * 2.0 / n, -1 + (j + 0.5) * 2.0 / n, 10 };
+      const double d[3] = { 0, 0, -1 };
+      std::vector<double> cuts;
+      double in[2][2];
+      bool hit[2];
+      for (int k = 0; k < 2; ++k)
+      {
+        hit[k] = boxes[k].clip(o, d, in[k][0], in[k][1]);
+        if (hit[k])
+          cuts.insert(cuts.end(), { in[k][0], in[k][1] });
+      }
+      both += hit[0] && hit[1];
+      std::sort(cuts.begin(), cuts.end());
+      double C[3] = { 0, 0, 0 }, A = 0;
+      for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
+      {
+        const double mid = 0.5 * (cuts[c] + cuts[c + 1]), len = cuts[c + 1] - cuts[c];
+        double s = 0, col[3] = { 0, 0, 0 };
+        for (int k = 0; k < 2; ++k)
+          if (hit[k] && mid > in[k][0] && mid < in[k][1])
+          {
+            s += sigma;
+            for (int ch = 0; ch < 3; ++ch)
+              col[ch] += sigma * rgb[3 * k + ch];
+          }
+        if (s == 0)
+          continue;
+        const double al = -std::expm1(-s * len);
+        for (int ch = 0; ch < 3; ++ch)
+          C[ch] += (1 - A) * al * col[ch] / s;
+        A += (1 - A) * al;
+      }
+      const float* px = &im.rgba[4 * (static_cast<std::size_t>(j) * n + i)];
+      for (int ch = 0; ch < 3; ++ch)
+        worst = std::max(worst, std::abs(px[ch] - C[ch]));
+      worst = std::max(worst, std::abs(px[3] - A));
+    }
+  std::printf("%d pixels see both boxes; worst difference from brute-force sorting %.2e\n", both,
+    worst);
+  EXPECT_GT(both, n * n / 4);
+  EXPECT_LT(worst, 2e-6);
+  EXPECT_EQ(stats.stateErrors, 0u);
+}
+
+namespace
+{
+/// The box [-0.5, 0.5]^2 x [-0.3, 0.3] as a lattice of 3 x 3 x 3 hexahedra
+/// (z levels as given), each cell's 8 IDs in VTK order, scalar 0.5.
+struct Lattice
+{
+  UnstructuredInput in;
+  std::vector<std::array<std::int64_t, 8>> hexes;
+  explicit Lattice(const double zl[4] = nullptr)
+  {
+    static const double zDefault[4] = { -0.3, -0.1, 0.1, 0.3 };
+    const double* z = zl ? zl : zDefault;
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+        {
+          in.points.push_back({ -0.5 + i / 3.0, -0.5 + j / 3.0, z[k] });
+          in.scalars.push_back(0.5f);
+        }
+    auto id = [](int i, int j, int k) { return std::int64_t((k * 4 + j) * 4 + i); };
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+          hexes.push_back({ id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) });
+  }
+  void add(const std::array<std::int64_t, 8>& h)
+  {
+    if (in.offsets.empty())
+      in.offsets.push_back(0);
+    in.shapes.push_back(CellShape::Hexahedron);
+    in.connectivity.insert(in.connectivity.end(), h.begin(), h.end());
+    in.offsets.push_back(static_cast<std::int64_t>(in.connectivity.size()));
+  }
+  std::int64_t addPoint(const Vec3& p)
+  {
+    in.points.push_back(p);
+    in.scalars.push_back(0.5f);
+    return static_cast<std::int64_t>(in.points.size() - 1);
+  }
+  Grid build(BuildReport& report)
+  {
+    in.offsets.insert(in.offsets.begin(), 0);
+    in.offsets.erase(in.offsets.begin() + 1, in.offsets.end());
+    in.shapes.clear();
+    in.connectivity.clear();
+    for (const auto& h : hexes)
+      add(h);
+    return buildUnstructuredGrid(in, report);
+  }
+};
+
+/// Worst difference from 1 - exp(-sigma 0.6) inside the box's silhouette and
+/// from 0 outside, in an n x n orthographic view down z of [-1, 1]^2
+/// (scaled by `scale` about `centre`).
+double slabError(const Grid& g, const TransferTable& tf, double sigma, RenderStats& stats,
+  double scale = 1, Vec3 centre = { 0, 0, 0 })
+{
+  const int n = 40;
+  Camera c = slvtest::orthoCamera();
+  c.position = { centre.x, centre.y, centre.z + 10 * scale };
+  c.focalPoint = centre;
+  c.parallelScale = scale;
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  slv::ScreenTransform xf(c, n, n, n, n, centre);
+  Image im;
+  Renderer().render({ &g }, xf, tf, rs, nullptr, im, stats);
+  const double expected = -std::expm1(-sigma * 0.6);
+  double worst = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
+      const bool in = std::abs(x) < 0.5 && std::abs(y) < 0.5;
+      for (int ch = 0; ch < 4; ++ch)
+      {
+        const float v = im.rgba[4 * (static_cast<std::size_t>(j) * n + i) + ch];
+        if (!std::isfinite(v))
+          return 1e30;
+        worst = std::max(worst, std::abs(v - (in ? expected : 0.0)));
+      }
+    }
+  return worst;
+}
+} // namespace
+
+// Case 6. Degenerate geometry inside an otherwise clean box of 27 hexahedra
+// of one constant value, viewed straight down: whatever the cells, the box
+// is one medium 0.6 deep, so every image must be 1 - exp(-sigma 0.6) inside
+// the silhouette and 0 outside (bound 1e-5: float compositing over up to
+// four cells) with no inside/outside contradiction.
+TEST(Stability, DegenerateCellsKeepTheSlabExact)
+{
+  const float white[6] = { 1, 1, 1, 1, 1, 1 }, a[2] = { 0.5f, 0.5f };
+  TransferTable tf = TransferTable::fromSamples(0.0, 1.0, white, a, 2, 1.0);
+  const double sigma = std::log(2.0);
+  struct Variant
+  {
+    const char* name;
+    std::function<void(Lattice&)> edit;
+  };
+  const std::vector<Variant> variants = {
+    { "clean", [](Lattice&) {} },
+    { "wedge-like collapsed hexahedra (a hex split into two, each with a repeated edge)",
+      [](Lattice& L)
+      {
+        const auto h = L.hexes[13]; // the centre cell
+        L.hexes[13] = { h[0], h[1], h[2], h[2], h[4], h[5], h[6], h[6] };
+        L.hexes.push_back({ h[0], h[2], h[3], h[3], h[4], h[6], h[7], h[7] });
+      } },
+    { "pyramid-like collapsed hexahedra (a hex as six pyramids on its centre)",
+      [](Lattice& L)
+      {
+        const auto h = L.hexes[13];
+        Vec3 m{ 0, 0, 0 };
+        for (auto id : h)
+          m = m + (1.0 / 8) * L.in.points[id];
+        const std::int64_t c = L.addPoint(m);
+        // Each face (outward-ordered as VTK's hexahedron faces), apex c.
+        const int faces[6][4] = { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 },
+          { 0, 3, 2, 1 }, { 4, 5, 6, 7 } };
+        L.hexes.erase(L.hexes.begin() + 13);
+        for (const auto& f : faces)
+          L.hexes.push_back({ h[f[0]], h[f[1]], h[f[2]], h[f[3]], c, c, c, c });
+      } },
+    { "inverted hexahedra (negative Jacobian: top and bottom swapped)",
+      [](Lattice& L)
+      {
+        for (std::size_t k = 0; k < L.hexes.size(); k += 2)
+        {
+          const auto h = L.hexes[k];
+          L.hexes[k] = { h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3] };
+        }
+      } },
+    { "duplicate points (the centre cell on its own copies of its corners)",
+      [](Lattice& L)
+      {
+        auto& h = L.hexes[13];
+        for (auto& id : h)
+          id = L.addPoint(L.in.points[id]);
+      } },
+    { "zero-volume cells (a hex with all corners on one face) and zero-area faces",
+      [](Lattice& L)
+      {
+        const auto h = L.hexes[13];
+        L.hexes.push_back({ h[0], h[1], h[2], h[3], h[0], h[1], h[2], h[3] });
+        L.hexes.push_back({ h[0], h[0], h[0], h[0], h[1], h[1], h[1], h[1] });
+      } },
+  };
+  for (const Variant& v : variants)
+  {
+    Lattice L;
+    v.edit(L);
+    BuildReport report;
+    Grid g = L.build(report);
+    RenderStats stats;
+    const double err = slabError(g, tf, sigma, stats);
+    std::printf("%s: worst error %.2e, state errors %llu, degenerate cells skipped %zu\n", v.name,
+      err, static_cast<unsigned long long>(stats.stateErrors), report.degenerateCells);
+    EXPECT_LT(err, 1e-5) << v.name;
+    EXPECT_EQ(stats.stateErrors, 0u) << v.name;
+  }
+
+  // Cells 1e-9 of the box thick: a layer between z = -0.1 and -0.1 + 6e-10.
+  {
+    const double zl[4] = { -0.3, -0.1, -0.1 + 6e-10, 0.3 };
+    Lattice L(zl);
+    BuildReport report;
+    Grid g = L.build(report);
+    RenderStats stats;
+    const double err = slabError(g, tf, sigma, stats);
+    std::printf("a layer 6e-10 thick: worst error %.2e, state errors %llu\n", err,
+      static_cast<unsigned long long>(stats.stateErrors));
+    EXPECT_LT(err, 1e-5);
+    EXPECT_EQ(stats.stateErrors, 0u);
+  }
+  // Coordinates around 1e6 with an extent of 1e-2: the same box scaled by
+  // 0.01 and moved to (1e6, 1e6, 1e6), opacity per 0.01 (float coordinates
+  // could not hold it: their quantum at 1e6 is 0.0625). The engine works
+  // relative to the volume's centre; the unstructured builder's face
+  // orientation once took cross products of absolute coordinates, which
+  // cancel here (measured before the fix: error 0.098, 399 state errors).
+  {
+    Lattice L;
+    const Vec3 o{ 1e6, 1e6, 1e6 };
+    for (Vec3& p : L.in.points)
+      p = o + 0.01 * p;
+    BuildReport report;
+    Grid g = L.build(report);
+    TransferTable small = TransferTable::fromSamples(0.0, 1.0, white, a, 2, 0.01);
+    RenderStats stats;
+    const double err = slabError(g, small, sigma, stats, 0.01, o);
+    std::printf("at 1e6 with extent 1e-2: worst error %.2e, state errors %llu\n", err,
+      static_cast<unsigned long long>(stats.stateErrors));
+    EXPECT_LT(err, 1e-5);
+    EXPECT_EQ(stats.stateErrors, 0u);
+  }
+  // Values far outside the transfer function's range clamp to its ends.
+  for (float value : { -1e30f, 5.0f, 1e30f })
+  {
+    Lattice L;
+    std::fill(L.in.scalars.begin(), L.in.scalars.end(), value);
+    BuildReport report;
+    Grid g = L.build(report);
+    const float rgb[6] = { 1, 1, 1, 1, 1, 1 }, ramp[2] = { 0.2f, 0.5f };
+    TransferTable t = TransferTable::fromSamples(0.0, 1.0, rgb, ramp, 2, 1.0);
+    RenderStats stats;
+    const double s = -std::log1p(-(value < 0 ? 0.2 : 0.5));
+    const double err = slabError(g, t, s, stats);
+    std::printf("scalar %g outside [0, 1]: worst error %.2e\n", double(value), err);
+    EXPECT_LT(err, 1e-5) << value;
+  }
+}
+
+namespace
+{
+/// The box [lo, hi] as an m x m x m lattice of cubes, each cut into the six
+/// Kuhn tetrahedra around its main diagonal (conforming across cubes), with
+/// interior points moved by `jitter` (a fixed-seed random sub-pixel offset);
+/// constant scalar 0.5.
+Grid kuhnTets(Vec3 lo, Vec3 hi, int m, double jitter, unsigned seed)
+{
+  UnstructuredInput in;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  auto id = [m](int i, int j, int k) { return std::int64_t((k * (m + 1) + j) * (m + 1) + i); };
+  for (int k = 0; k <= m; ++k)
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= m; ++i)
+      {
+        Vec3 p{ lo.x + (hi.x - lo.x) * i / m, lo.y + (hi.y - lo.y) * j / m,
+          lo.z + (hi.z - lo.z) * k / m };
+        const bool interior = i > 0 && i < m && j > 0 && j < m && k > 0 && k < m;
+        if (interior && jitter > 0)
+          p = p + Vec3{ u(rng), u(rng), u(rng) };
+        in.points.push_back(p);
+        in.scalars.push_back(0.5f);
+      }
+  in.offsets.push_back(0);
+  static const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+    { 2, 1, 0 } };
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        for (const auto& p : perms)
+        {
+          int c[3] = { i, j, k };
+          in.shapes.push_back(CellShape::Tetra);
+          in.connectivity.push_back(id(c[0], c[1], c[2]));
+          for (int s = 0; s < 2; ++s)
+          {
+            ++c[p[s]];
+            in.connectivity.push_back(id(c[0], c[1], c[2]));
+          }
+          in.connectivity.push_back(id(i + 1, j + 1, k + 1));
+          in.offsets.push_back(static_cast<std::int64_t>(in.connectivity.size()));
+        }
+  BuildReport report;
+  return buildUnstructuredGrid(std::move(in), report);
+}
+
+/// Renders g (a box [lo, hi] of one medium, sigma per unit) orthographically
+/// from `position` towards the box centre, 40 x 40 pixels over [-1, 1]^2,
+/// and compares every pixel with 1 - exp(-sigma L), L the exact chord of the
+/// pixel's ray through the box. A ray within 1e-9 of the box's silhouette
+/// may be counted in or out (the fill rule decides) but must be one or the
+/// other. Returns the worst error; counts state errors into `stateErrors`.
+double boxChordError(const Grid& g, Vec3 lo, Vec3 hi, Vec3 position, double sigma,
+  std::uint64_t& stateErrors, int& silhouettePixels)
+{
+  const int n = 40;
+  Camera c = slvtest::orthoCamera();
+  c.position = position;
+  c.focalPoint = { 0, 0, 0 };
+  const float white[6] = { 1, 1, 1, 1, 1, 1 };
+  const float a = static_cast<float>(-std::expm1(-sigma));
+  const float al[2] = { a, a };
+  TransferTable tf = TransferTable::fromSamples(0.0, 1.0, white, al, 2, 1.0);
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  RenderStats stats;
+  Image im = slvtest::renderGrids({ &g }, c, n, n, tf, rs, &stats);
+  stateErrors = stats.stateErrors;
+  // The camera frame, as ScreenTransform builds it.
+  const Vec3 dir = (1.0 / std::sqrt(dot(position, position))) * (-1.0 * position);
+  Vec3 right = cross(dir, c.viewUp);
+  right = (1.0 / std::sqrt(dot(right, right))) * right;
+  const Vec3 up = cross(right, dir);
+  double worst = 0;
+  silhouettePixels = 0;
+  const double l3[3] = { lo.x, lo.y, lo.z }, h3[3] = { hi.x, hi.y, hi.z };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
+      const Vec3 o = position + x * right + y * up;
+      const double o3[3] = { o.x, o.y, o.z }, d3[3] = { dir.x, dir.y, dir.z };
+      double t0 = -1e300, t1 = 1e300, margin = 1e300;
+      for (int k = 0; k < 3; ++k)
+      {
+        if (std::abs(d3[k]) < 1e-15)
+        {
+          margin = std::min(margin, std::min(o3[k] - l3[k], h3[k] - o3[k]));
+          if (o3[k] < l3[k] || o3[k] > h3[k])
+            t1 = -1e300;
+          continue;
+        }
+        double ta = (l3[k] - o3[k]) / d3[k], tb = (h3[k] - o3[k]) / d3[k];
+        if (ta > tb)
+          std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+      }
+      const double L = std::max(0.0, t1 - t0);
+      // Distance of the ray from the silhouette: where the chord's ends meet.
+      const bool onSilhouette = std::abs(margin) < 1e-9 || (L > 0 && L < 1e-9) ||
+        (std::abs(t1 - t0) < 1e-9);
+      const double expected = -std::expm1(-sigma * L);
+      const double got = alphaAt(im, i, j);
+      if (onSilhouette)
+      {
+        ++silhouettePixels;
+        worst = std::max(worst, std::min(std::abs(got), std::abs(got - expected)));
+      }
+      else
+        worst = std::max(worst, std::abs(got - expected));
+    }
+  return worst;
+}
+} // namespace
+
+// Case 3. Watertightness. Structured grids and Kuhn tetrahedra of a box of
+// one medium, with their vertices exactly on pixel centres, exactly on
+// scan-lines only, and (tetrahedra) with interior vertices at random
+// sub-pixel positions (fixed seeds), seen straight on (rays through
+// vertices shared by up to 14 faces and along silhouette edges) and
+// obliquely. A crack or a doubled crossing of the boundary changes a pixel
+// by the whole opacity and toggles the grid's inside state out of turn: the
+// image must match the exact chord (bound 1e-5, float compositing) and the
+// state-error count must be 0.
+TEST(Stability, WatertightStructuredAndTetrahedralGrids)
+{
+  const double sigma = 1.2;
+  // Pixel centres are at -1 + (i + 0.5) / 20: -0.975 ... 0.975 in steps of 0.05.
+  struct Layout
+  {
+    const char* name;
+    Vec3 lo, hi;
+  };
+  const Layout layouts[] = {
+    { "vertices on pixel centres", { -0.775, -0.775, -0.4 }, { 0.775, 0.775, 0.4 } },
+    { "vertices on scan-lines, between pixel centres in x", { -0.76, -0.775, -0.4 },
+      { 0.74, 0.775, 0.4 } },
+  };
+  const Vec3 views[] = { { 0, 0, 10 }, { 3, 2, 10 } };
+  for (const Layout& L : layouts)
+    for (const Vec3& view : views)
+    {
+      // 32 points (31 cells) per edge: vertex spacing 0.05, one pixel.
+      Grid s = boxGrid(L.lo, L.hi, 32);
+      std::uint64_t errors = 0;
+      int sil = 0;
+      const double es = boxChordError(s, L.lo, L.hi, view, sigma, errors, sil);
+      std::printf("structured, %s, view (%g, %g, %g): worst %.2e, state errors %llu, %d "
+                  "silhouette rays\n",
+        L.name, view.x, view.y, view.z, es, static_cast<unsigned long long>(errors), sil);
+      EXPECT_LT(es, 1e-5) << L.name;
+      EXPECT_EQ(errors, 0u) << L.name;
+      for (double jitter : { 0.0, 0.0123 })
+      {
+        Grid t = kuhnTets(L.lo, L.hi, 31, jitter, 5);
+        const double et = boxChordError(t, L.lo, L.hi, view, sigma, errors, sil);
+        std::printf("tetrahedra, %s, jitter %g, view (%g, %g, %g): worst %.2e, state errors "
+                    "%llu\n",
+          L.name, jitter, view.x, view.y, view.z, et, static_cast<unsigned long long>(errors));
+        EXPECT_LT(et, 1e-5) << L.name << " jitter " << jitter;
+        EXPECT_EQ(errors, 0u) << L.name << " jitter " << jitter;
+      }
+    }
+}
+
+// Case 3, the fill rule itself. The closed fan of ScanConversion's test
+// covers each pixel centre exactly once under the engine's top-left rule;
+// an inclusive rule (a centre on an edge belongs to every triangle touching
+// it) counts the hub and the centres on shared spokes twice, which the same
+// coverage check catches.
+TEST(Stability, InclusiveFillRuleDoubleCountsSharedEdges)
+{
+  const double hub[2] = { 5.5, 5.5 };
+  std::vector<std::array<double, 2>> rim;
+  for (int k = 0; k < 6; ++k)
+  {
+    const double a = 2 * M_PI * k / 6;
+    rim.push_back({ hub[0] + 4 * std::cos(a), hub[1] + 4 * std::sin(a) });
+  }
+  rim[0] = { 9.5, 5.5 }; // a spoke along a scan-line through pixel centres
+  int doubled = 0;
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i)
+    {
+      const double p[2] = { i + 0.5, j + 0.5 };
+      int inclusive = 0;
+      for (int k = 0; k < 6; ++k)
+      {
+        const double* a = hub;
+        const double* b = rim[k].data();
+        const double* c = rim[(k + 1) % 6].data();
+        auto edge = [&](const double* u, const double* v)
+        { return (v[0] - u[0]) * (p[1] - u[1]) - (v[1] - u[1]) * (p[0] - u[0]); };
+        const double e0 = edge(a, b), e1 = edge(b, c), e2 = edge(c, a);
+        inclusive += e0 >= 0 && e1 >= 0 && e2 >= 0;
+      }
+      doubled += inclusive > 1;
+    }
+  std::printf("inclusive rule: %d pixel centres covered more than once\n", doubled);
+  EXPECT_GT(doubled, 3) << "the naive rule must fail the once-per-centre check";
+}
