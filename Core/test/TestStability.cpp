@@ -803,3 +803,112 @@ TEST(Stability, InclusiveFillRuleDoubleCountsSharedEdges)
   std::printf("inclusive rule: %d pixel centres covered more than once\n", doubled);
   EXPECT_GT(doubled, 3) << "the naive rule must fail the once-per-centre check";
 }
+
+// Case 4. Coincident boundary faces. (a) Two grids that abut on the plane
+// x = 0 (each face of one lies exactly on a face of the other) are one
+// medium: the image equals that of the single grid over both, with no seam
+// (bound 1e-5, float; measured: bitwise equal), under every overlap policy. (b) Two overlapping grids that share a
+// boundary surface exactly (an overset body surface at z = -0.3): views a
+// hair apart (1e-9 radians) give the same image (no flicker: bound 1e-5),
+// and the image is the exact chord through the union. (c) Ties break
+// deterministically: the same frame twice, and with 1 and 3 threads, is
+// bitwise identical.
+TEST(Stability, CoincidentBoundaryFacesShowNoSeamAndNoFlicker)
+{
+  auto field = [](const Vec3& p) { return 0.5 + 0.3 * p.x * p.y + 0.2 * p.z; };
+  const float rgb[6] = { 0.2f, 0.4f, 1.0f, 1.0f, 0.6f, 0.1f };
+  const float al[2] = { 0.2f, 0.7f };
+  TransferTable tf = TransferTable::fromSamples(0.0, 1.0, rgb, al, 2, 1.0);
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  // (a) Abutting halves against the whole, on one lattice (spacing 0.125 in
+  // x, 0.25 in y, 0.2 in z).
+  auto lattice = [&](double x0, double x1, int nx)
+  {
+    StructuredInput in;
+    in.dims = { nx, 5, 4 };
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+          const Vec3 p{ x0 + (x1 - x0) * i / (nx - 1), -0.5 + 0.25 * j, -0.3 + 0.2 * k };
+          in.points.push_back(p);
+          in.scalars.push_back(static_cast<float>(field(p)));
+        }
+    BuildReport report;
+    return buildStructuredGrid(std::move(in), report);
+  };
+  Grid whole = lattice(-0.75, 0.75, 13);
+  Grid left = lattice(-0.75, 0.0, 7);
+  Grid right = lattice(0.0, 0.75, 7);
+  for (const Vec3& view : { Vec3{ 0, 0, 10 }, Vec3{ 4, 1, 10 }, Vec3{ 10, 0.5, 0.2 } })
+  {
+    Camera c = slvtest::orthoCamera();
+    c.position = view;
+    Image one = slvtest::renderGrids({ &whole }, c, 48, 48, tf, rs);
+    for (OverlapPolicy policy :
+      { OverlapPolicy::Average, OverlapPolicy::Priority, OverlapPolicy::Sum })
+    {
+      RenderSettings r2 = rs;
+      r2.overlap = policy;
+      RenderStats stats;
+      Image two = slvtest::renderGrids({ &left, &right }, c, 48, 48, tf, r2, &stats);
+      const double d = slvtest::maxAbsDiff(one, two);
+      std::printf("abutting halves, view (%g, %g, %g), policy %d: max difference from the whole "
+                  "%.2e\n",
+        view.x, view.y, view.z, int(policy), d);
+      EXPECT_LT(d, 1e-5);
+      EXPECT_EQ(stats.stateErrors, 0u);
+    }
+  }
+  // (b) An outer grid and a finer inner grid sharing the surface z = -0.3.
+  Grid outer = boxGrid({ -0.8, -0.8, -0.3 }, { 0.8, 0.8, 0.3 }, 5);
+  Grid inner = boxGrid({ -0.4, -0.4, -0.3 }, { 0.4, 0.4, 0.6 }, 9);
+  const float white[6] = { 1, 1, 1, 1, 1, 1 }, half[2] = { 0.5f, 0.5f };
+  TransferTable constant = TransferTable::fromSamples(0.0, 1.0, white, half, 2, 1.0);
+  const double sigma = std::log(2.0);
+  for (double tilt : { 0.0, 0.3 })
+  {
+    std::vector<Image> frames;
+    for (double hair : { 0.0, 1e-9, -1e-9 })
+    {
+      Camera c = slvtest::orthoCamera();
+      const double a = tilt + hair;
+      c.position = { 0, 10 * std::sin(a), 10 * std::cos(a) };
+      RenderStats stats;
+      frames.push_back(slvtest::renderGrids({ &outer, &inner }, c, 40, 40, constant, rs, &stats));
+      EXPECT_EQ(stats.stateErrors, 0u);
+      if (tilt == 0)
+      {
+        // Straight down: the union is 0.6 deep over the outer box, 0.9 over the inner.
+        for (int j = 0; j < 40; ++j)
+          for (int i = 0; i < 40; ++i)
+          {
+            const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
+            const double L = (std::abs(x) < 0.4 && std::abs(y) < 0.4) ? 0.9
+              : (std::abs(x) < 0.8 && std::abs(y) < 0.8)              ? 0.6
+                                                                       : 0.0;
+            ASSERT_NEAR(alphaAt(frames.back(), i, j), -std::expm1(-sigma * L), 1e-5)
+              << i << "," << j;
+          }
+      }
+    }
+    const double flicker =
+      std::max(slvtest::maxAbsDiff(frames[0], frames[1]), slvtest::maxAbsDiff(frames[0], frames[2]));
+    std::printf("shared body surface, tilt %g: largest change between views 1e-9 apart %.2e\n",
+      tilt, flicker);
+    EXPECT_LT(flicker, 1e-5);
+  }
+  // (c) Determinism of the ties.
+  Camera c = slvtest::orthoCamera();
+  Image a = slvtest::renderGrids({ &outer, &inner }, c, 40, 40, constant, rs);
+  Image b = slvtest::renderGrids({ &outer, &inner }, c, 40, 40, constant, rs);
+  RenderSettings r1 = rs, r3 = rs;
+  r1.threads = 1;
+  r3.threads = 3;
+  Image t1 = slvtest::renderGrids({ &outer, &inner }, c, 40, 40, constant, r1);
+  Image t3 = slvtest::renderGrids({ &outer, &inner }, c, 40, 40, constant, r3);
+  EXPECT_EQ(a.rgba, b.rgba);
+  EXPECT_EQ(t1.rgba, t3.rgba);
+  EXPECT_EQ(a.rgba, t1.rgba);
+}

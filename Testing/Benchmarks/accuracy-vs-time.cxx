@@ -345,8 +345,7 @@ struct Args
   double gtDivisor = 8; // ground-truth step = DefaultStep / gtDivisor
   double slow = 2;      // rows whose first frame takes longer are timed once
   // ZSweep is skipped on scenes with more tetrahedra than this: on the LOX
-  // post (see loadScene) its 4 integrators x 2 frames at 64x64 had not
-  // finished after 10 minutes here.
+  // post one ZSweep frame took 59 to 75 s at 64x64 here (blunt fin: 11 s).
   long zsweepMaxTets = 300000;
 };
 

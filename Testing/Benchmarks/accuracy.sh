@@ -6,7 +6,7 @@
 # two image sizes and two transfer functions. Not a test: timings never
 # decide pass or fail. Needs the data in ../shared/data (or
 # SCANLINE_DATA_DIR) and Debian's python3-matplotlib.
-# Usage: Testing/Benchmarks/accuracy.sh [RUNS]   (about 40 minutes on 2 cores)
+# Usage: Testing/Benchmarks/accuracy.sh [RUNS]   (the report says how long it took)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 runs=${1:-5}
@@ -25,8 +25,9 @@ export VTK_SMP_BACKEND_IN_USE=STDThread
 fig=$(mktemp -d)
 trap 'rm -rf "$fig"' EXIT
 x() { xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"; }
+start=$SECONDS
 x "$tool" --figure-4-10 --dump "$fig" --runs "$runs" --sizes 256
 x "$tool" --runs "$runs" --csv "$out/AccuracyVsTime.csv"
-/usr/bin/python3 "$out/accuracy_vs_time.py" "$out/AccuracyVsTime.csv" "$out" \
+ACCURACY_SECONDS=$((SECONDS - start)) /usr/bin/python3 "$out/accuracy_vs_time.py" "$out/AccuracyVsTime.csv" "$out" \
   "Testing/Benchmarks/accuracy.sh $runs" "$fig"
 echo "wrote $out/AccuracyVsTime.md, $out/AccuracyVsTime.png and $out/Figure410.png"

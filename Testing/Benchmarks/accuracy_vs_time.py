@@ -23,6 +23,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 QUANT_FLOOR = 1 / 255 / math.sqrt(12)  # RMSE of rounding to 8 bits
+# RMSE ratios are taken only where the reference row's RMSE is above this:
+# with cell data (the can) every method is exact and the ratios would only
+# compare rounding.
+RESOLVED = 1e-4
 
 
 def load(path):
@@ -129,7 +133,8 @@ def figure410(fig_dir, out_dir):
                                                 ("reversed", "i index reversed"),
                                                 ("diff", "|difference| x 10"))):
                 img = mpimg.imread(os.path.join(fig_dir, f"fig410_{m}_{split}split_{name}.png"))
-                row[c].imshow(img[::-1], interpolation="nearest")
+                # Premultiplied RGB is the image over black.
+                row[c].imshow(img[::-1, :, :3], interpolation="nearest")
                 row[c].set_title(f"{m}, {split}-split: {title}", fontsize=9)
                 row[c].axis("off")
     fig.tight_layout()
@@ -148,7 +153,7 @@ def figure410(fig_dir, out_dir):
          "|---|---|---|---|---|---|---|"]
     for r in rs:
         L.append(f"| {r['method']} | {r['quad_split']} | {r['index_order']} | "
-                 f"{fmt_t(float(r['median_s']))} ({r['runs']} runs) | {fmt_e(float(r['rmse']))} | "
+                 f"{fmt_t(float(r['median_s']))} (runs: {r['runs']}) | {fmt_e(float(r['rmse']))} | "
                  f"{fmt_e(float(r['max_err']))} | {fmt_e(float(r['order_rmse']))} / "
                  f"{fmt_e(float(r['order_max']))} |")
     L.append("")
@@ -166,7 +171,8 @@ def report(rows, command, out_md, extra=()):
       "against the ground truth of `Testing/GroundTruth` (the volume-rendering integral of "
       "each dataset's own interpolant, sampled densely in double precision).")
     w("")
-    w("Regenerate (about half an hour here):")
+    took = os.environ.get("ACCURACY_SECONDS")
+    w("Regenerate" + (f" (this run took {int(took) // 60} minutes):" if took else ":"))
     w("")
     w("```sh")
     w(command)
@@ -176,7 +182,7 @@ def report(rows, command, out_md, extra=()):
       "renders through an offscreen `vtkRenderWindow` of the image size (Mesa, under Xvfb), "
       "the rows taking turns round after round so that machine noise hits them alike. "
       "Early termination is off (opacity 1) in this mapper, as in the ground truth; this mapper "
-      "runs on all cores, Bunyk on one thread, ZSweep is single-threaded.")
+      "and Bunyk run on all cores (OpenMP; vtkMultiThreader's default), ZSweep is single-threaded.")
     w("")
     w("![error against time](AccuracyVsTime.png)")
     w("")
@@ -220,7 +226,7 @@ def report(rows, command, out_md, extra=()):
         if base:
             for r in ok:
                 ratio_t[r["label"]].append(r["median_s"] / base["median_s"])
-                if base["rmse"] > 0:
+                if base["rmse"] > RESOLVED:
                     ratio_e[r["label"]].append(r["rmse"] / base["rmse"])
 
     def gmean(v):
@@ -230,7 +236,9 @@ def report(rows, command, out_md, extra=()):
     w("## Summary over all scenes, sizes and transfer functions")
     w("")
     w(f"{n_cases} cases (scene × size × transfer function). Time and RMSE are given as ratios "
-      "to the scan-line homogeneous 2-split row of the same case (geometric mean over cases); "
+      "to the scan-line homogeneous 2-split row of the same case (geometric mean over cases; "
+      f"RMSE ratios only over the cases where that row's RMSE exceeds {RESOLVED:g}, which leaves "
+      "out the can: with cell data every method is exact there). "
       "'Pareto' counts the cases in which the row is on that case's Pareto front.")
     w("")
     w("| row | time ratio | RMSE ratio | Pareto |")
@@ -241,7 +249,7 @@ def report(rows, command, out_md, extra=()):
     w("")
     for tf in ("smooth", "sharp"):
         w(f"RMSE ratio with the {tf} transfer function only: " + ", ".join(
-            f"{m} {gmean([r['rmse'] / b['rmse'] for key, rs in cs.items() if key[2] == tf for r in rs for b in rs if r['ok'] and b['ok'] and r['renderer'] == 'scanline' and r['quad_split'] == 2 and r['isd'] == 1 and r['method'] == m and b['renderer'] == 'scanline' and b['method'] == 'homogeneous' and b['quad_split'] == 2 and b['isd'] == 1 and b['rmse'] > 0]):.3f}"
+            f"{m} {gmean([r['rmse'] / b['rmse'] for key, rs in cs.items() if key[2] == tf for r in rs for b in rs if r['ok'] and b['ok'] and r['renderer'] == 'scanline' and r['quad_split'] == 2 and r['isd'] == 1 and r['method'] == m and b['renderer'] == 'scanline' and b['method'] == 'homogeneous' and b['quad_split'] == 2 and b['isd'] == 1 and b['rmse'] > RESOLVED]):.3f}"
             for m in ("preintegrated", "subdivided:4", "subdivided:16")) + ".")
         w("")
 
@@ -262,8 +270,8 @@ def report(rows, command, out_md, extra=()):
     w("")
     w("★ marks the case's Pareto front. 'refused': the mapper reported an error for this input. "
       "ZSweep is not run on scenes of more than 300,000 tetrahedra (`--zsweep-max-tets`): on the "
-      "LOX post its four integrators had not finished two frames each at 64x64 after ten "
-      "minutes here.")
+      "LOX post one ZSweep frame took 59 to 75 s at 64x64 in a trial run here (the blunt fin: "
+      "11 s).")
     w("")
     for key, rs in cs.items():
         scene, size, tf = key

@@ -206,6 +206,7 @@ bool loadScene(const std::string& name, Scene& s)
     return false;
 
   bool first = true;
+  std::vector<double> values;
   forEachLeaf(s.data,
     [&](vtkDataSet* ds)
     {
@@ -213,6 +214,8 @@ bool loadScene(const std::string& name, Scene& s)
                                    : ds->GetPointData()->GetArray(s.array.c_str());
       if (!a || ds->GetNumberOfCells() == 0)
         return;
+      for (vtkIdType k = 0; k < a->GetNumberOfTuples(); ++k)
+        values.push_back(a->GetComponent(k, 0));
       double r[2], b[6];
       a->GetRange(r, 0);
       ds->GetBounds(b);
@@ -231,6 +234,11 @@ bool loadScene(const std::string& name, Scene& s)
         s.bounds[2 * k + 1] = std::max(s.bounds[2 * k + 1], b[2 * k + 1]);
       }
     });
+  if (!values.empty())
+  {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    s.median = values[values.size() / 2];
+  }
   return !first;
 }
 
@@ -251,15 +259,16 @@ vtkSmartPointer<vtkVolumeProperty> transferFunction(const Scene& s, const std::s
   }
   else
   {
+    const double m = std::clamp(s.median, lo + 0.03 * w, hi - 0.03 * w);
     c->AddRGBPoint(lo, 0.1, 0.2, 1.0);
-    c->AddRGBPoint(lo + 0.58 * w, 0.2, 1.0, 0.3);
-    c->AddRGBPoint(lo + 0.62 * w, 1.0, 0.3, 0.1);
+    c->AddRGBPoint(m - 0.02 * w, 0.2, 1.0, 0.3);
+    c->AddRGBPoint(m + 0.02 * w, 1.0, 0.3, 0.1);
     c->AddRGBPoint(hi, 1.0, 1.0, 1.0);
     c->SetColorSpaceToRGB();
     o->AddPoint(lo, 0.01);
-    o->AddPoint(lo + 0.58 * w, 0.01);
-    o->AddPoint(lo + 0.60 * w, 0.9);
-    o->AddPoint(lo + 0.62 * w, 0.01);
+    o->AddPoint(m - 0.02 * w, 0.01);
+    o->AddPoint(m, 0.9);
+    o->AddPoint(m + 0.02 * w, 0.01);
     o->AddPoint(hi, 0.01);
   }
   prop->SetColor(c);

@@ -38,6 +38,7 @@ struct Scene
   bool cellData = false;
   double azimuth = 30, elevation = 30;
   double range[2] = { 0, 1 };
+  double median = 0.5; // of the array's values over all blocks
   double bounds[6] = { 0, 1, 0, 1, 0, 1 };
   // VTK's unstructured mappers: present cells merged into one grid and
   // tetrahedralised (built once; its time is reported).
@@ -50,8 +51,9 @@ struct Scene
 bool loadScene(const std::string& name, Scene& s);
 
 /// "smooth": colour and opacity ramps over the scene's range, opacity 0 ->
-/// 0.3 per diagonal/20. "sharp": a thin opaque band (4% of the range, at 60%)
-/// on a faint background, with a colour change across it: what exposes the
+/// 0.3 per diagonal/20. "sharp": a thin opaque band (4% of the range, centred
+/// on the median value, so that it cuts through much of the volume) on a
+/// faint background, with a colour change across it: what exposes the
 /// homogeneous approximation (thesis 3.1.6) and the choice of diagonal
 /// (thesis Figure 4.10).
 vtkSmartPointer<vtkVolumeProperty> transferFunction(const Scene& s, const std::string& kind);
