@@ -127,9 +127,10 @@ TEST(Stability, PerspectiveDepthOfAThinSlabFarFromTheEye)
 // accumulation over N segments (measured: 4e-9 at worst).
 TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
 {
-  // With 10,000 layers a pixel holds 20,000 crossings that arrive in reverse
-  // depth order; the per-pixel insertion sort is then quadratic (85 s for
-  // 8 x 8 pixels here), so that case renders 2 x 2 pixels.
+  // With 10,000 layers a pixel holds 20,000 crossings and every interval is
+  // covered by up to 10,000 grids: the cost per pixel grows as the square
+  // of the layer count (8 x 8 pixels took 85 to 120 s here), so that case
+  // renders 2 x 2 pixels.
   for (int count : { 1000, 10000 })
   {
     const double e = 1e-6;
@@ -911,4 +912,44 @@ TEST(Stability, CoincidentBoundaryFacesShowNoSeamAndNoFlicker)
   EXPECT_EQ(a.rgba, b.rgba);
   EXPECT_EQ(t1.rgba, t3.rgba);
   EXPECT_EQ(a.rgba, t1.rgba);
+}
+
+// Case 7, in part: the camera extremely far away. A perspective camera 1e3
+// to 1e9 box sizes away with a view angle that keeps the box filling the
+// image sees nearly parallel rays: every covered pixel is 1 - exp(-sigma L)
+// with L the exact chord (secant of the ray's angle, within 1e-14 of 1).
+// Depth z_s = K (z_e - z_c) / z_e keeps the box's depth range resolved at
+// any distance because z_e - z_c is computed as (p - centre) . dir (3.3);
+// bound 1e-5 (float compositing). The eye inside or the near plane cutting
+// a grid is not handled yet (Testing/Stability.md).
+TEST(Stability, CameraExtremelyFarAway)
+{
+  Grid g = boxGrid({ -0.5, -0.5, -0.3 }, { 0.5, 0.5, 0.3 }, 3);
+  const float white[6] = { 1, 1, 1, 1, 1, 1 }, half[2] = { 0.5f, 0.5f };
+  TransferTable tf = TransferTable::fromSamples(0.0, 1.0, white, half, 2, 1.0);
+  const double sigma = std::log(2.0);
+  RenderSettings rs;
+  rs.earlyTerminationOpacity = 1.0;
+  for (double D : { 1e3, 1e6, 1e9 })
+  {
+    Camera c;
+    c.position = { 0, 0, D };
+    c.viewAngle = 2 * std::atan(1.0 / D) * 180 / M_PI; // [-1, 1] at the box
+    RenderStats stats;
+    Image im = slvtest::renderGrids({ &g }, c, 40, 40, tf, rs, &stats);
+    double worst = 0;
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i)
+      {
+        const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
+        const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
+        const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
+        if (in || out)
+          worst = std::max(worst, std::abs(alphaAt(im, i, j) - (in ? -std::expm1(-sigma * 0.6) : 0)));
+      }
+    std::printf("camera %g away: worst error %.2e, state errors %llu\n", D, worst,
+      static_cast<unsigned long long>(stats.stateErrors));
+    EXPECT_LT(worst, 1e-5) << D;
+    EXPECT_EQ(stats.stateErrors, 0u);
+  }
 }
