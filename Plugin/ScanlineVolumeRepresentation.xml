@@ -167,7 +167,7 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty command="SetIntegrationMethod"
-                         default_values="0"
+                         default_values="1"
                          name="IntegrationMethod"
                          number_of_elements="1">
         <EnumerationDomain name="enum">
@@ -177,12 +177,14 @@
         </EnumerationDomain>
         <Documentation>
           How each depth interval between two face crossings is integrated.
-          Homogeneous (0, default): the mean of its end values through the
-          transfer function, integrated exponentially (Tarantino 3.1.6), the
-          cheapest. Pre-integrated (1): exact for the scalar varying linearly
+          Homogeneous (0): the mean of its end values through the transfer
+          function, integrated exponentially (Tarantino 3.1.6), the cheapest.
+          Pre-integrated (1, default): exact for the scalar varying linearly
           along the interval, up to the error of the pre-integration table;
           under OverlapPolicy Sum it falls back to Subdivided. Subdivided (2):
-          Subdivisions homogeneous sub-steps.
+          Subdivisions homogeneous sub-steps. The default was chosen from the
+          accuracy-against-time report (Testing/Benchmarks/AccuracyVsTime.md):
+          about 3x closer to the ground truth for about 1.9x the time.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty command="SetSubdivisions"

@@ -149,13 +149,17 @@ public:
   ///@{
   /**
    * How each depth interval between two crossings is integrated.
-   * HOMOGENEOUS (0, default): the thesis's 3.1.6, the mean of the two end
-   * values through the transfer function, integrated exponentially.
-   * PRE_INTEGRATED (1): exact for the scalar varying linearly along the
-   * interval and the sampled transfer function (piecewise linear), up to
-   * the error of a PreIntegrationTableSize^2 table; under OverlapPolicy SUM
-   * it falls back to SUBDIVIDED. SUBDIVIDED (2): Subdivisions homogeneous
-   * sub-steps, for convergence studies. Range 0..2.
+   * HOMOGENEOUS (0): the thesis's 3.1.6, the mean of the two end values
+   * through the transfer function, integrated exponentially; the cheapest.
+   * PRE_INTEGRATED (1, default): exact for the scalar varying linearly along
+   * the interval and the sampled transfer function (piecewise linear), up
+   * to the error of a PreIntegrationTableSize^2 table; under OverlapPolicy
+   * SUM it falls back to SUBDIVIDED. SUBDIVIDED (2): Subdivisions
+   * homogeneous sub-steps, for convergence studies. Range 0..2.
+   * The default follows Testing/Benchmarks/AccuracyVsTime.md: over its 24
+   * cases pre-integration cut the RMSE against the ground truth to 0.30 of
+   * the homogeneous method's (0.16 with sharp transfer functions) for 1.86
+   * times its frame time (geometric means).
    */
   vtkSetClampMacro(IntegrationMethod, int, HOMOGENEOUS, SUBDIVIDED);
   vtkGetMacro(IntegrationMethod, int);
@@ -326,7 +330,7 @@ protected:
   int TransferFunctionSamples = 4096;
   int NumberOfThreads = 0;
   int UseKdTree = 1;
-  int IntegrationMethod = HOMOGENEOUS;
+  int IntegrationMethod = PRE_INTEGRATED;
   int Subdivisions = 8;
   int QuadSplit = 2;
   int PreIntegrationTableSize = 256;

@@ -229,7 +229,7 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --image-sample-distance X        in [1,32] (default 1)\n"
      << "  --threads N                      scan-line threads, 0 = all (default 0)\n"
      << "  --integration homogeneous|preintegrated|subdivided:N\n"
-     << "                                   per-interval integration (default homogeneous;\n"
+     << "                                   per-interval integration (default preintegrated;\n"
      << "                                   N sub-steps, 1..1024)\n"
      << "  --preintegration-table N         pre-integration table side, 16..1024 (default 256)\n"
      << "  --quad-split 2|4                 triangles per quadrilateral face (default 2; 4 adds\n"

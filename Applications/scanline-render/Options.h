@@ -65,7 +65,7 @@ struct Options
   std::optional<double> earlyTermination;
   std::optional<double> imageSampleDistance;
   std::optional<int> threads;
-  int integration = 0;  ///< vtkScanlineVolumeMapper::IntegrationMethods
+  int integration = 1;  ///< vtkScanlineVolumeMapper::IntegrationMethods (its default)
   int subdivisions = 8; ///< with --integration subdivided:N
   std::optional<int> preIntegrationTableSize;
   int quadSplit = 2; ///< triangles per quadrilateral face

@@ -126,7 +126,7 @@ public:
   ///@{
   /**
    * Integration (see vtkScanlineVolumeMapper): IntegrationMethod 0..2
-   * (Homogeneous, Pre-integrated, Subdivided; default 0), Subdivisions
+   * (Homogeneous, Pre-integrated, Subdivided; default 1), Subdivisions
    * 1..1024 (default 8), PreIntegrationTableSize 16..1024 (default 256).
    * Out-of-range values are clamped.
    */
@@ -270,7 +270,7 @@ protected:
   int PriorityRule = 0;
   double EarlyTerminationOpacity = 0.99;
   int NumberOfThreads = 0;
-  int IntegrationMethod = 0;
+  int IntegrationMethod = 1; // PRE_INTEGRATED, the mapper's default
   int Subdivisions = 8;
   int PreIntegrationTableSize = 256;
   int QuadSplit = 2;

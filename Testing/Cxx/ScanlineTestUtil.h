@@ -107,6 +107,10 @@ struct Render
   {
     volume->SetMapper(mapper);
     mapper->SetEarlyTerminationOpacity(1.0);
+    // The brute-force reference (Testing/Reference) integrates each interval
+    // homogeneously, as the thesis (3.1.6): comparisons with it use that
+    // method; tests of the other methods set theirs.
+    mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::HOMOGENEOUS);
   }
 
   std::vector<float>& run(vtkDataObject* data, vtkVolumeProperty* prop, int w, int h)

@@ -118,12 +118,17 @@ for method in (1, 2, 0):
     check(info(rep, "IntegrationMethodInfo") == method, "IntegrationMethod %d in effect" % method)
     img = u.check_volume_image(u.screenshot(view, "integration_%d.png" % method),
                                "IntegrationMethod %d" % method)
-    # The same field and transfer function. Measured against Homogeneous:
-    # Pre-integrated differs by up to 45 levels at 256^2 (the segments are
-    # long, the transfer function is not linear), one Subdivided step by 0.
-    limit = 0 if method != 1 else 64
-    check(img.max_difference(fixed) <= limit, "method %d: at most %d levels from Homogeneous (%d)"
+    # The same field and transfer function; `fixed` used the default,
+    # Pre-integrated with a 256^2 table. Measured: with the clamped 16^2
+    # table it differs by 1 level; Homogeneous (and one Subdivided step,
+    # which is Homogeneous) by up to 45 levels at 256^2 (the segments are
+    # long, the transfer function is not linear).
+    limit = 3 if method == 1 else 64
+    check(img.max_difference(fixed) <= limit,
+          "method %d: at most %d levels from the default, Pre-integrated (%d)"
           % (method, limit, img.max_difference(fixed)))
+    if method == 0:
+        check(img.max_difference(fixed) > 0, "Homogeneous is not the default's image")
 rep.Subdivisions = 8
 rep.PreIntegrationTableSize = 256
 

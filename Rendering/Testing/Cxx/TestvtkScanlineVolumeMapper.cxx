@@ -147,10 +147,14 @@ TEST(vtkScanlineVolumeMapper, PreIntegrationTableFollowsTheTransferFunctionNotTh
   auto im =
     box(lo, hi, 5, [](double x, double y, double z) { return 0.5 + 0.4 * x * y + 0.3 * z; });
   auto prop = rampProperty(0, 1, 0.8, 0.5);
-  Render r;
-  EXPECT_EQ(r.mapper->GetIntegrationMethod(), vtkScanlineVolumeMapper::HOMOGENEOUS);
-  EXPECT_EQ(r.mapper->GetSubdivisions(), 8);
-  EXPECT_EQ(r.mapper->GetPreIntegrationTableSize(), 256);
+  {
+    // The defaults (PRE_INTEGRATED chosen from Testing/Benchmarks/AccuracyVsTime.md).
+    vtkNew<vtkScanlineVolumeMapper> fresh;
+    EXPECT_EQ(fresh->GetIntegrationMethod(), vtkScanlineVolumeMapper::PRE_INTEGRATED);
+    EXPECT_EQ(fresh->GetSubdivisions(), 8);
+    EXPECT_EQ(fresh->GetPreIntegrationTableSize(), 256);
+  }
+  Render r; // the test helper selects HOMOGENEOUS, the reference's model
   r.mapper->SetIntegrationMethod(99);
   EXPECT_EQ(r.mapper->GetIntegrationMethod(), vtkScanlineVolumeMapper::SUBDIVIDED);
   r.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::PRE_INTEGRATED);
