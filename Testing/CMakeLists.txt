@@ -53,7 +53,7 @@ scanline_add_gtest(TestRenderingAccuracy
   LIBS ${scanline_test_libs})
 scanline_add_gtest(TestRealData
   SOURCES Cxx/TestRealData.cxx
-  LIBS ${scanline_test_libs})
+  LIBS ${scanline_test_libs} ScanlineReportScenes)
 scanline_add_gtest(TestBadInput
   SOURCES Cxx/TestBadInput.cxx
   LIBS ${scanline_test_libs})

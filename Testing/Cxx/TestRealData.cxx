@@ -1,6 +1,7 @@
 // The engine on the real datasets of /work/shared/data (see its README.md for
 // the files and the exact reader settings), against the independent
 // brute-force reference (Testing/Reference) at small image sizes.
+#include "ScanlineReportScenes.h"
 #include "ScanlineTestUtil.h"
 
 #include <vtkCellArray.h>
@@ -47,27 +48,7 @@ constexpr int kSize = 32;
 // still changes such a pixel by more than 0.05.
 constexpr double kTwoValuedTol = 1e-2;
 
-/// vtkMultiBlockPLOT3DReader with the README's settings for the single-grid,
-/// C binary, big-endian float32 files (bluntfin, combustor, LOx post).
-vtkSmartPointer<vtkMultiBlockDataSet> readPlot3D(
-  const std::string& xyz, const std::string& q, bool iblanking)
-{
-  vtkNew<vtkMultiBlockPLOT3DReader> r;
-  r->SetXYZFileName((kData + "/" + xyz).c_str());
-  r->SetQFileName((kData + "/" + q).c_str());
-  r->AutoDetectFormatOff();
-  r->BinaryFileOn();
-  r->MultiGridOff();
-  r->HasByteCountOff();
-  r->SetIBlanking(iblanking ? 1 : 0);
-  r->SetByteOrderToBigEndian();
-  r->TwoDimensionalGeometryOff();
-  r->DoublePrecisionOff();
-  r->SetScalarFunctionNumber(100); // density (also stored as the Density array)
-  r->Update();
-  vtkSmartPointer<vtkMultiBlockDataSet> out = r->GetOutput();
-  return out;
-}
+using slvscenes::readPlot3D; // the data README's reader settings
 
 vtkStructuredGrid* firstGrid(vtkMultiBlockDataSet* mb)
 {
@@ -532,18 +513,8 @@ TEST(RealData, CanCellScalarsEQPS)
   // defined there. Points - DISPL is the undeformed can, a valid hexahedral
   // shell; EQPS is shown on it (cell scalars, constant per cell).
   EXPECT_EQ(foldedHexahedra(ug).size(), 51u);
-  auto undeformed = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  undeformed->DeepCopy(ug);
-  vtkPoints* pts = undeformed->GetPoints();
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pts->GetPoint(i, p);
-    for (int a = 0; a < 3; ++a)
-      p[a] -= displ->GetComponent(i, a);
-    pts->SetPoint(i, p);
-  }
-  pts->Modified();
+  auto undeformed = slvscenes::undisplaced(ug, "DISPL");
+  ASSERT_NE(undeformed, nullptr);
   ASSERT_TRUE(foldedHexahedra(undeformed).empty());
   compareWithReference(undeformed, "EQPS", true, 0.3, 30, 25, true, "can EQPS undeformed");
 

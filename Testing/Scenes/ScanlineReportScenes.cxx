@@ -50,8 +50,6 @@ double diagonal(const double b[6])
     (b[5] - b[4]) * (b[5] - b[4]));
 }
 
-namespace
-{
 vtkSmartPointer<vtkMultiBlockDataSet> readPlot3D(
   const std::string& xyz, const std::string& q, bool iblanking)
 {
@@ -72,7 +70,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> readPlot3D(
   return out;
 }
 
-} // namespace
 
 void forEachLeaf(vtkDataObject* d, const std::function<void(vtkDataSet*)>& f)
 {
@@ -141,6 +138,26 @@ void buildTets(Scene& s)
   s.tetsSeconds = t->GetElapsedTime();
 }
 
+vtkSmartPointer<vtkUnstructuredGrid> undisplaced(vtkUnstructuredGrid* ug, const char* array)
+{
+  vtkDataArray* displ = ug ? ug->GetPointData()->GetArray(array) : nullptr;
+  if (!displ || displ->GetNumberOfComponents() < 3 || !ug->GetPoints())
+    return nullptr;
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->DeepCopy(ug);
+  vtkPoints* pts = out->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+      p[a] -= displ->GetComponent(i, a);
+    pts->SetPoint(i, p);
+  }
+  pts->Modified();
+  return out;
+}
+
 bool loadScene(const std::string& name, Scene& s)
 {
   s.name = name;
@@ -172,20 +189,9 @@ bool loadScene(const std::string& name, Scene& s)
     vtkObject::GlobalWarningDisplayOff(); // Exodus information keys, unused
     r->Update();
     vtkObject::GlobalWarningDisplayOn();
-    auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    ug->DeepCopy(r->GetOutput());
-    vtkDataArray* displ = ug->GetPointData()->GetArray("DISPL");
-    if (!displ || !ug->GetCellData()->GetArray("EQPS"))
+    auto ug = undisplaced(r->GetOutput(), "DISPL");
+    if (!ug || !ug->GetCellData()->GetArray("EQPS"))
       return false;
-    vtkPoints* pts = ug->GetPoints();
-    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      pts->GetPoint(i, p);
-      for (int a = 0; a < 3; ++a)
-        p[a] -= displ->GetComponent(i, a);
-      pts->SetPoint(i, p);
-    }
     s.data = ug;
     s.array = "EQPS";
     s.cellData = true;

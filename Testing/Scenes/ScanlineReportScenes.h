@@ -15,6 +15,7 @@
 class vtkCamera;
 class vtkDataObject;
 class vtkDataSet;
+class vtkMultiBlockDataSet;
 class vtkStructuredGrid;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -71,6 +72,16 @@ void buildTets(Scene& s);
 /// field, but every face spanned by i has its lowest-ID corner, and so the
 /// 2-split's diagonal, on the other side (thesis Figure 4.10).
 vtkSmartPointer<vtkStructuredGrid> reverseI(vtkStructuredGrid* g);
+
+/// vtkMultiBlockPLOT3DReader with the data README's settings for the
+/// single-grid, C binary, big-endian float32 files (bluntfin, combustor,
+/// LOX post), paths relative to dataDir(), scalar function 100 (density).
+vtkSmartPointer<vtkMultiBlockDataSet> readPlot3D(
+  const std::string& xyz, const std::string& q, bool iblanking);
+
+/// A deep copy of ug with its points moved back by the displacement array
+/// (points - DISPL: the undeformed can); nullptr without a 3-component array.
+vtkSmartPointer<vtkUnstructuredGrid> undisplaced(vtkUnstructuredGrid* ug, const char* array);
 
 /// Calls f on every vtkDataSet leaf of d (or d itself).
 void forEachLeaf(vtkDataObject* d, const std::function<void(vtkDataSet*)>& f);
