@@ -63,14 +63,18 @@ void Compositor::gridEnds(
   vb = s0 + (s1 - s0) * (ub - u0) / (u1 - u0);
 }
 
-TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, double t) const
+namespace
+{
+/// Separate media (OverlapPolicy::Sum): extinctions add, emission is
+/// extinction-weighted; valueOf(g) is grid g's scalar at the sample.
+template<typename ValueOf>
+TransferTable::Entry mixMedia(
+  const TransferTable& tf, const std::vector<std::uint32_t>& covering, ValueOf valueOf)
 {
   double r = 0, gg = 0, b = 0, sigma = 0;
-  for (std::uint32_t g : Covering)
+  for (std::uint32_t g : covering)
   {
-    double va, vb;
-    gridEnds(g, f, ua, ub, va, vb);
-    const TransferTable::Entry e = Tf.lookup(va + (vb - va) * t);
+    const TransferTable::Entry e = tf.lookup(valueOf(g));
     r += double(e.sigma) * e.r;
     gg += double(e.sigma) * e.g;
     b += double(e.sigma) * e.b;
@@ -79,6 +83,18 @@ TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, 
   if (!(sigma > 0))
     return { 0, 0, 0, 0 };
   return { float(r / sigma), float(gg / sigma), float(b / sigma), float(sigma) };
+}
+} // namespace
+
+TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, double t) const
+{
+  return mixMedia(Tf, Covering,
+    [&](std::uint32_t g)
+    {
+      double va, vb;
+      gridEnds(g, f, ua, ub, va, vb);
+      return va + (vb - va) * t;
+    });
 }
 
 bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const
@@ -206,19 +222,8 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
     case OverlapPolicy::Sum:
     default:
     {
-      // Separate media: extinctions add, emission is extinction-weighted.
-      double r = 0, gg = 0, b = 0, sigma = 0;
-      for (std::uint32_t g : Covering)
-      {
-        const TransferTable::Entry e = Tf.lookup(gridValue(g, f, ua, ub));
-        r += double(e.sigma) * e.r;
-        gg += double(e.sigma) * e.g;
-        b += double(e.sigma) * e.b;
-        sigma += e.sigma;
-      }
-      if (!(sigma > 0))
-        return { 0, 0, 0, 0 };
-      return { float(r / sigma), float(gg / sigma), float(b / sigma), float(sigma) };
+      return mixMedia(
+        Tf, Covering, [&](std::uint32_t g) { return gridValue(g, f, ua, ub); });
     }
   }
 }
