@@ -5,6 +5,7 @@ set(core_sources
   src/StructuredGridBuilder.cpp
   src/UnstructuredGridBuilder.cpp
   src/YBuckets.cpp
+  src/NearClip.cpp
   src/ActiveTriangleList.cpp
   src/SpanList.cpp
   src/Compositor.cpp

@@ -136,6 +136,9 @@ slv::Camera coreCamera(vtkCamera* cam)
   c.viewAngle = cam->GetViewAngle();
   c.parallel = cam->GetParallelProjection() != 0;
   c.parallelScale = cam->GetParallelScale();
+  // The near clipping plane cuts the volume as it does VTK's other mappers;
+  // the eye may be inside the grids (the core's NearClip).
+  c.nearClip = cam->GetClippingRange()[0];
   return c;
 }
 } // namespace
@@ -295,7 +298,8 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     // is stale only when the samples themselves differ.
     const auto same = [](const slv::TransferTable::Entry& a, const slv::TransferTable::Entry& b)
     { return a.r == b.r && a.g == b.g && a.b == b.b && a.sigma == b.sigma; };
-    d.PreStale = d.PreStale || fresh.lo != d.Table.lo || fresh.hi != d.Table.hi ||
+    d.PreStale =
+      d.PreStale || fresh.lo != d.Table.lo || fresh.hi != d.Table.hi ||
       fresh.entries.size() != d.Table.entries.size() ||
       !std::equal(fresh.entries.begin(), fresh.entries.end(), d.Table.entries.begin(), same);
     d.Table = std::move(fresh);
@@ -428,10 +432,6 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
                   << "nothing rendered.");
     return false;
   }
-  if (stats.nearClippedTriangles)
-    vtkWarningMacro(<< stats.nearClippedTriangles
-                    << " triangles have a vertex behind the camera and were skipped; move the "
-                       "camera out of the volume.");
   return true;
 }
 

@@ -14,8 +14,11 @@
  *
  * Where several grids cover a depth interval the value is combined by
  * OverlapPolicy. Opaque geometry rendered before the volume ends each ray at
- * its depth exactly. The triangle data are rebuilt only when the input or the
- * selected array changes, never for a camera change.
+ * its depth exactly. The camera's near clipping plane cuts the volume, as in
+ * VTK's other volume mappers, and the camera may be inside one or several
+ * grids: the cut cells are capped on the plane with their interpolated field.
+ * The triangle data are rebuilt only when the input or the selected array
+ * changes, never for a camera change.
  *
  * Scalars are chosen with the usual vtkAbstractVolumeMapper API
  * (SelectScalarArray, SetScalarMode); point and cell scalars both work.
@@ -262,8 +265,8 @@ public:
   ///@{
   /**
    * Statistics of the last render: triangle IDs, triangles that entered a
-   * Y-bucket, fragments (pixel-face crossings), triangles skipped at the near
-   * limit, inside/outside contradictions (0 on valid meshes), and the seconds
+   * Y-bucket, fragments (pixel-face crossings), faces cut at the camera's
+   * near clipping plane, inside/outside contradictions (0 on valid meshes), and the seconds
    * spent transforming vertices, building Y-buckets and scanning.
    */
   vtkGetMacro(LastTriangleCount, vtkTypeUInt64);

@@ -3,7 +3,8 @@
 # paraview-dev under-declares its needs; the extra -dev packages below are
 # what find_package(ParaView) requires (see ../shared/PLATFORM.md), plus the
 # HDF5/NetCDF headers whose CMake targets VTK::IOExodus names; clang for the
-# fuzz target (libFuzzer) and matplotlib for the benchmark plots.
+# fuzz target (libFuzzer), clang-format for the format check and matplotlib
+# for the benchmark plots.
 set -euo pipefail
 packages=(
   paraview paraview-dev python3-paraview
@@ -11,7 +12,7 @@ packages=(
   libutfcpp-dev libeigen3-dev python3-dev
   libhdf5-dev libnetcdf-dev libx11-dev libgl1-mesa-dri
   cmake ninja-build build-essential libgtest-dev xvfb xauth
-  clang python3-matplotlib python3-numpy
+  clang clang-format python3-matplotlib python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

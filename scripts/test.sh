@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
+bash scripts/format.sh --check
 
 run_ctest() { # preset
   # Rendering tests open (offscreen) windows: Debian's VTK needs an X server.

@@ -66,9 +66,11 @@ slv::Grid structured(FuzzedDataProvider& in)
     d = in.ConsumeIntegralInRange<int>(0, 5);
   const int n = s.dims[0] * s.dims[1] * s.dims[2];
   s.cellScalars = in.ConsumeBool();
-  const int cells = std::max(0, s.dims[0] - 1) * std::max(0, s.dims[1] - 1) * std::max(0, s.dims[2] - 1);
+  const int cells =
+    std::max(0, s.dims[0] - 1) * std::max(0, s.dims[1] - 1) * std::max(0, s.dims[2] - 1);
   // Sometimes a wrong number of points or scalars: the builder must refuse.
-  const int np = in.ConsumeIntegralInRange<int>(0, 15) == 0 ? in.ConsumeIntegralInRange<int>(0, 130) : n;
+  const int np =
+    in.ConsumeIntegralInRange<int>(0, 15) == 0 ? in.ConsumeIntegralInRange<int>(0, 130) : n;
   for (int k = 0; k < np; ++k)
     s.points.push_back(anyPoint(in));
   const int ns = s.cellScalars ? cells : np;
@@ -132,6 +134,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cam.parallel = in.ConsumeBool();
   cam.viewAngle = in.ConsumeBool() ? 30.0 : anyDouble(in) * 90;
   cam.parallelScale = in.ConsumeBool() ? 1.0 : anyDouble(in);
+  cam.nearClip = in.ConsumeBool() ? 0.0 : anyDouble(in); // may cut the grids (NearClip)
   const int w = in.ConsumeIntegralInRange<int>(1, 24), h = in.ConsumeIntegralInRange<int>(1, 24);
   const int iw = in.ConsumeIntegralInRange<int>(1, w), ih = in.ConsumeIntegralInRange<int>(1, h);
   const slv::ScreenTransform xf(cam, w, h, iw, ih, in.ConsumeBool() ? slv::Vec3{} : anyPoint(in));
@@ -147,8 +150,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double unit = in.ConsumeBool() ? 1.0 : std::abs(anyDouble(in));
   const double lo = in.ConsumeFloatingPointInRange<double>(-1, 1);
   const double hi = lo + (in.ConsumeBool() ? 1.0 : std::abs(anyDouble(in)));
-  const slv::TransferTable tf = slv::TransferTable::fromSamples(lo, hi, rgb.data(), alpha.data(),
-    samples, std::isfinite(unit) && unit > 0 ? unit : 1.0);
+  const slv::TransferTable tf = slv::TransferTable::fromSamples(
+    lo, hi, rgb.data(), alpha.data(), samples, std::isfinite(unit) && unit > 0 ? unit : 1.0);
 
   slv::RenderSettings rs;
   rs.threads = 1;

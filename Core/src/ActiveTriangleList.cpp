@@ -32,12 +32,10 @@ void ActiveTriangleList::add(
 {
   for (const std::uint32_t* it = first; it != last; ++it)
   {
-    const std::uint32_t g = frame.gridOf(*it);
-    const std::size_t id = *it - frame.triangleOffset[g];
-    Face f;
-    frame.grids[g]->faces->face(id, f);
-    const std::uint32_t base = static_cast<std::uint32_t>(frame.vertexOffset[g]);
-    std::uint32_t v[3] = { base + f.v[0], base + f.v[1], base + f.v[2] };
+    FrameTriangle f;
+    if (!frame.triangle(*it, f))
+      continue;
+    const std::uint32_t* v = f.v;
     const double area = cross2(frame.screen[v[0]], frame.screen[v[1]], frame.screen[v[2]]);
     if (area == 0)
       continue; // edge-on: covers no pixel centre under the fill rule
@@ -45,10 +43,10 @@ void ActiveTriangleList::add(
     // the ray passes from the cellPos side to the cellNeg side (3.1.5).
     const bool front = area > 0;
     ActiveTriangle t;
-    t.grid = g;
+    t.grid = f.grid;
     t.cellAfter = front ? f.cellNeg : f.cellPos;
     t.cellBefore = front ? f.cellPos : f.cellNeg;
-    t.key = (static_cast<std::uint64_t>(g) << 40) | id;
+    t.key = f.key;
     // Bottom vertex, then the other two in CCW order (right, left, bottom).
     std::uint32_t lo = v[0];
     for (int k = 1; k < 3; ++k)

@@ -222,8 +222,7 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
     case OverlapPolicy::Sum:
     default:
     {
-      return mixMedia(
-        Tf, Covering, [&](std::uint32_t g) { return gridValue(g, f, ua, ub); });
+      return mixMedia(Tf, Covering, [&](std::uint32_t g) { return gridValue(g, f, ua, ub); });
     }
   }
 }

@@ -10,6 +10,16 @@
 namespace slv
 {
 
+/// A triangle of the frame: a grid's face, or one NearClip made. Vertex
+/// indices are global (into FrameData::screen).
+struct FrameTriangle
+{
+  std::uint32_t v[3];
+  std::uint32_t grid;
+  std::int32_t cellPos, cellNeg; ///< as in Face
+  std::uint64_t key;             ///< unique per triangle: ties in depth (Span)
+};
+
 /// The scene after the vertex transform (thesis 3.1: "the conversion of the
 /// vertices from world space to screen space"): one array for all grids.
 struct FrameData
@@ -22,15 +32,44 @@ struct FrameData
   std::unique_ptr<ScreenVertex[]> screen;
   std::unique_ptr<double[]> q;                ///< s * omega(z) (point scalars; else 0)
   std::unique_ptr<unsigned char[]> projected; ///< 0: vertex at or behind the near limit
-  std::vector<unsigned char> selected;        ///< per triangle, 0 = culled; empty = all
+  std::vector<unsigned char> selected;        ///< per grid triangle, 0 = culled; empty = all
+  /// Triangles made by NearClip, with IDs from triangleOffset.back() on and
+  /// vertices from vertexOffset.back() on; empty unless a face crosses the
+  /// near plane.
+  std::vector<FrameTriangle> clipped;
 
-  /// Grid of a global triangle ID.
-  std::uint32_t gridOf(std::size_t globalTri) const
+  /// All triangle IDs: the grids' faces, then the clip triangles.
+  std::size_t triangleCount() const { return triangleOffset.back() + clipped.size(); }
+
+  /// Grid of a grid triangle's ID.
+  std::uint32_t gridOf(std::size_t id) const
   {
     std::uint32_t g = 0;
-    while (triangleOffset[g + 1] <= globalTri)
+    while (triangleOffset[g + 1] <= id)
       ++g;
     return g;
+  }
+  /// Triangle `id` (below triangleCount()); false when it names none.
+  bool triangle(std::size_t id, FrameTriangle& t) const
+  {
+    if (id >= triangleOffset.back())
+    {
+      t = clipped[id - triangleOffset.back()];
+      return true;
+    }
+    return gridTriangle(gridOf(id), id, t);
+  }
+  /// Triangle `id` known to belong to grid g.
+  bool gridTriangle(std::uint32_t g, std::size_t id, FrameTriangle& t) const
+  {
+    const std::size_t local = id - triangleOffset[g];
+    Face f;
+    if (!grids[g]->faces->face(local, f))
+      return false;
+    const std::uint32_t base = static_cast<std::uint32_t>(vertexOffset[g]);
+    t = { { base + f.v[0], base + f.v[1], base + f.v[2] }, g, f.cellPos, f.cellNeg,
+      (static_cast<std::uint64_t>(g) << 40) | local };
+    return true;
   }
 };
 

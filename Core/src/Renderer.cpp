@@ -3,6 +3,7 @@
 #include "ActiveTriangleList.h"
 #include "Compositor.h"
 #include "FrameData.h"
+#include "NearClip.h"
 #include "SpanList.h"
 #include "YBuckets.h"
 
@@ -274,12 +275,20 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
     stats.treeMismatch = true;
   else if (settings.tree)
     stats.culledTriangles = cull(*settings.tree, xf, settings, frame, threads);
+  // After the culling, which decides whether a cut face's pieces are kept.
+  if (std::any_of(frame.projected.get(), frame.projected.get() + frame.vertexOffset.back(),
+        [](unsigned char p) { return p == 0; }))
+    stats.nearClippedTriangles = clipAtNearPlane(xf, threads, frame);
+  if (frame.triangleCount() >= UINT32_MAX)
+  {
+    stats.tooManyTriangles = true;
+    return;
+  }
   const auto tc = Clock::now();
 
   YBuckets buckets;
   buckets.build(frame, out.width, out.height, threads);
   stats.activeTriangles = buckets.ids.size();
-  stats.nearClippedTriangles = buckets.nearClipped;
   const auto t2 = Clock::now();
 
   // The shared queue of scan-lines (3.2) is OpenMP's dynamic schedule over

@@ -37,6 +37,7 @@ ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double
     const double pixelsPerUnit = 0.5 * viewportHeight / cam.parallelScale;
     Ex = pixelsPerUnit * sx;
     Ey = pixelsPerUnit * sy;
+    Near = std::isfinite(cam.nearClip) ? std::max(0.0, cam.nearClip) : 0.0;
   }
   else
   {
@@ -48,12 +49,20 @@ ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double
     // value is valid; the scene centre keeps the depths of the volume small.
     const double zc = dot(Center - Eye, Dir);
     const double scale = std::max(1e-300, std::sqrt(dot(Center - Eye, Center - Eye)));
-    Zc = zc > 1e-6 * scale ? zc : 1e-6 * scale;
+    Zc = zc;
+    if (!(zc > 1e-3 * scale))
+    {
+      // The eye inside the volume, the centre beside or behind it: depth 0
+      // moves to a point ahead at the same distance. Depths must grow with
+      // z_e beyond the near plane, and project() measures them from Center.
+      Zc = scale;
+      Center = Eye + scale * Dir;
+    }
     OmegaA = K;
     OmegaB = 1.0;
     // The thesis keeps every vertex at least NearClip in front of the eye;
-    // triangles with a vertex closer than this are skipped and counted.
-    Near = 1e-9 * scale;
+    // faces crossing it are cut there (NearClip.h).
+    Near = std::isfinite(cam.nearClip) ? std::max(1e-9 * scale, cam.nearClip) : 1e-9 * scale;
   }
   const auto finitePositive = [](double v) { return std::isfinite(v) && v > 0; };
   Valid = dot(Dir, Dir) > 0.5 && dot(Right, Right) > 0.5 && finitePositive(Ex) &&
@@ -73,14 +82,22 @@ bool ScreenTransform::project(const Vec3& p, ScreenVertex& out) const
   const double ye = dot(d, Up);
   // (p - centre) . dir, not z_e - z_c: no cancellation between large numbers.
   const double w = dot(p - Center, Dir);
-  if (Parallel)
-  {
-    out = { Cx + Ex * xe, Cy + Ey * ye, w };
-    return dot(d, Dir) >= 0; // behind the camera plane: not seen
-  }
   const double ze = dot(d, Dir);
-  out = { Cx + Ex * xe / ze, Cy + Ey * ye / ze, K * w / ze };
+  if (Parallel)
+    out = { Cx + Ex * xe, Cy + Ey * ye, w };
+  else
+    out = { Cx + Ex * xe / ze, Cy + Ey * ye / ze, K * w / ze };
   return ze > Near;
+}
+
+ScreenVertex ScreenTransform::projectOnNearPlane(const Vec3& p) const
+{
+  const Vec3 d = p - Eye;
+  const double xe = dot(d, Right), ye = dot(d, Up);
+  const double z = screenDepthOfViewDepth(Near);
+  if (Parallel)
+    return { Cx + Ex * xe, Cy + Ey * ye, z };
+  return { Cx + Ex * xe / Near, Cy + Ey * ye / Near, z };
 }
 
 double ScreenTransform::screenDepthOfViewDepth(double ze) const
@@ -126,7 +143,7 @@ bool ScreenTransform::boxDepthRange(
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
   }
-  const double start = Parallel ? 0.0 : Near;
+  const double start = Near;
   if (!(t0 <= t1) || t1 <= start)
     return false;
   z0 = t0 <= start ? -std::numeric_limits<double>::infinity() : screenDepthOfViewDepth(t0);

@@ -9,38 +9,40 @@ namespace slv
 {
 namespace
 {
-/// First pass for global triangle IDs [lo, hi): the first and last covered
+/// First pass for triangle IDs [lo, hi): the first and last covered
 /// scan-line of each (or -1), counted per line and per carried band.
 void classify(const FrameData& frame, int width, int height, std::size_t lo, std::size_t hi,
-  std::int32_t* bucketOf, std::int32_t* lastOf, std::size_t* lineCount, std::size_t* bandCount,
-  std::uint64_t& nearClipped)
+  std::int32_t* bucketOf, std::int32_t* lastOf, std::size_t* lineCount, std::size_t* bandCount)
 {
-  std::size_t g = 0;
+  const std::size_t gridTriangles = frame.triangleOffset.back();
+  std::uint32_t g = 0;
   while (g + 1 < frame.triangleOffset.size() && frame.triangleOffset[g + 1] <= lo)
     ++g;
-  Face f;
+  FrameTriangle f;
   for (std::size_t t = lo; t < hi; ++t)
   {
     // Every entry of the range is written here, by this thread: no serial
     // initialisation of the two arrays (5.4M entries each on the shuttle).
     bucketOf[t] = -1;
     lastOf[t] = -1;
-    while (frame.triangleOffset[g + 1] <= t)
-      ++g;
-    if (!frame.selected.empty() && !frame.selected[t])
-      continue;
-    if (!frame.grids[g]->faces->face(t - frame.triangleOffset[g], f))
-      continue;
-    const std::size_t vbase = frame.vertexOffset[g];
-    const std::size_t a = vbase + f.v[0], b = vbase + f.v[1], c = vbase + f.v[2];
-    if (!frame.projected[a] || !frame.projected[b] || !frame.projected[c])
+    if (t < gridTriangles)
     {
-      ++nearClipped;
-      continue;
+      while (frame.triangleOffset[g + 1] <= t)
+        ++g;
+      if (!frame.selected.empty() && !frame.selected[t])
+        continue;
+      if (!frame.gridTriangle(g, t, f))
+        continue;
     }
-    const ScreenVertex& A = frame.screen[a];
-    const ScreenVertex& B = frame.screen[b];
-    const ScreenVertex& C = frame.screen[c];
+    else
+      f = frame.clipped[t - gridTriangles];
+    // A face with a vertex on the eye's side of the near plane is drawn as
+    // NearClip's pieces instead.
+    if (!frame.projected[f.v[0]] || !frame.projected[f.v[1]] || !frame.projected[f.v[2]])
+      continue;
+    const ScreenVertex& A = frame.screen[f.v[0]];
+    const ScreenVertex& B = frame.screen[f.v[1]];
+    const ScreenVertex& C = frame.screen[f.v[2]];
     const double ylo = std::min({ A.y, B.y, C.y }), yhi = std::max({ A.y, B.y, C.y });
     const double xlo = std::min({ A.x, B.x, C.x }), xhi = std::max({ A.x, B.x, C.x });
     const int j0 = std::max(0, firstCenterAtOrAbove(ylo));
@@ -80,7 +82,7 @@ void startOffsets(std::vector<std::vector<std::size_t>>& counts, std::size_t buc
 
 void YBuckets::build(const FrameData& frame, int width, int height, int threads)
 {
-  const std::size_t total = frame.triangleOffset.back();
+  const std::size_t total = frame.triangleCount();
   const int bandCount = (height + kBandLines - 1) / kBandLines;
   const int nt = std::max(1, threads);
   // The thesis' bucket_clip_info; filled by classify().
@@ -88,7 +90,6 @@ void YBuckets::build(const FrameData& frame, int width, int height, int threads)
   std::unique_ptr<std::int32_t[]> lastOf(new std::int32_t[total]);
   std::vector<std::vector<std::size_t>> lineStart(nt, std::vector<std::size_t>(height, 0));
   std::vector<std::vector<std::size_t>> bandStart(nt, std::vector<std::size_t>(bandCount, 0));
-  std::vector<std::uint64_t> clipped(nt, 0);
   // Each thread owns one contiguous ID range in both passes, so the arrays
   // come out in ID order whatever the thread count.
   const auto lo = [&](int p) { return total * p / nt; };
@@ -98,16 +99,13 @@ void YBuckets::build(const FrameData& frame, int width, int height, int threads)
 #endif
   for (int p = 0; p < nt; ++p)
     classify(frame, width, height, lo(p), lo(p + 1), bucketOf.get(), lastOf.get(),
-      lineStart[p].data(), bandStart[p].data(), clipped[p]);
+      lineStart[p].data(), bandStart[p].data());
 
   const auto serialStart = std::chrono::steady_clock::now();
   startOffsets(lineStart, height, offsets);
   startOffsets(bandStart, bandCount, carryOffsets);
   ids.resize(offsets[height]);
   carryIds.resize(carryOffsets[bandCount]);
-  nearClipped = 0;
-  for (std::uint64_t c : clipped)
-    nearClipped += c;
   serialSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - serialStart).count();
 

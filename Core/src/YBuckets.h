@@ -16,8 +16,7 @@ struct YBuckets
 {
   std::vector<std::uint32_t> ids;   ///< global triangle IDs, bucket after bucket
   std::vector<std::size_t> offsets; ///< height + 1 entries
-  std::uint64_t nearClipped = 0;
-  double serialSeconds = 0; ///< of build(): the single-threaded middle step
+  double serialSeconds = 0;         ///< of build(): the single-threaded middle step
 
   /// Scan-lines are processed in bands of this many lines, each band on its
   /// own from an initial active list: the unit of the shared scan-line queue
@@ -31,7 +30,7 @@ struct YBuckets
 
   /// Two passes as in 3.2, each split over `threads` contiguous ID ranges:
   /// first the bucket of each triangle (or -1 when it covers no pixel
-  /// centre, is off screen or crosses the near limit) and per-thread counts,
+  /// centre, is off screen or crosses the near plane) and per-thread counts,
   /// then a conflict-free fill from per-thread offsets (Figure 3.7). The
   /// result is the same for any thread count.
   void build(const FrameData& frame, int width, int height, int threads = 1);

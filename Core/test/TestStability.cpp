@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -154,8 +154,8 @@ TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
       RenderStats stats;
       Image im = slvtest::renderGrids(ptrs, c, n, n, tf, rs, &stats);
       const double sigma = -std::log1p(-perUnit);
-      const double tau = policy == OverlapPolicy::Sum ? count * 0.5 * sigma
-                                                      : (0.5 + (count - 1) * e) * sigma;
+      const double tau =
+        policy == OverlapPolicy::Sum ? count * 0.5 * sigma : (0.5 + (count - 1) * e) * sigma;
       const double expected = -std::expm1(-tau);
       double worst = 0;
       for (int j = 0; j < n; ++j)
@@ -194,7 +194,8 @@ TEST(Stability, ExtremeUnitDistancesAndOpacityOne)
     float alpha;
     double relTol;
   };
-  for (const Case& k : { Case{ 1e-6, 0.5f, 1e-6 }, Case{ 1e6, 0.5f, 1e-5 }, Case{ 1.0, 1.0f, 1e-6 } })
+  for (const Case& k :
+    { Case{ 1e-6, 0.5f, 1e-6 }, Case{ 1e6, 0.5f, 1e-5 }, Case{ 1.0, 1.0f, 1e-6 } })
   {
     TransferTable tf = constantPer(k.unit, k.alpha);
     Image im = slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 16, 16, tf, rs);
@@ -228,8 +229,8 @@ TEST(Stability, StepOpacityFunctionPreIntegrated)
     alpha[k] = (double(k) / (samples - 1) >= 0.7) ? 0.9f : 0.0f;
   TransferTable tf = TransferTable::fromSamples(0.0, 1.0, rgb.data(), alpha.data(), samples, 1.0);
   PreIntegrationTable pre(tf, 256);
-  Grid g = boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 2,
-    [](const Vec3& p) { return p.z + 0.5; });
+  Grid g =
+    boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 2, [](const Vec3& p) { return p.z + 0.5; });
   RenderSettings rs;
   rs.earlyTerminationOpacity = 1.0;
   rs.integration = IntegrationMethod::PreIntegrated;
@@ -379,8 +380,8 @@ TEST(Stability, DepthOrderSwapsInsideAScanLineMatchBruteForceSorting)
         worst = std::max(worst, std::abs(px[ch] - C[ch]));
       worst = std::max(worst, std::abs(px[3] - A));
     }
-  std::printf("%d pixels see both boxes; worst difference from brute-force sorting %.2e\n", both,
-    worst);
+  std::printf(
+    "%d pixels see both boxes; worst difference from brute-force sorting %.2e\n", both, worst);
   EXPECT_GT(both, n * n / 4);
   EXPECT_LT(worst, 2e-6);
   EXPECT_EQ(stats.stateErrors, 0u);
@@ -606,8 +607,9 @@ namespace
 /// The box [lo, hi] as an m x m x m lattice of cubes, each cut into the six
 /// Kuhn tetrahedra around its main diagonal (conforming across cubes), with
 /// interior points moved by `jitter` (a fixed-seed random sub-pixel offset);
-/// constant scalar 0.5.
-Grid kuhnTets(Vec3 lo, Vec3 hi, int m, double jitter, unsigned seed)
+/// scalar `field` (constant 0.5 when none).
+Grid kuhnTets(Vec3 lo, Vec3 hi, int m, double jitter, unsigned seed,
+  const std::function<double(const Vec3&)>& field = nullptr)
 {
   UnstructuredInput in;
   std::mt19937 rng(seed);
@@ -623,7 +625,7 @@ Grid kuhnTets(Vec3 lo, Vec3 hi, int m, double jitter, unsigned seed)
         if (interior && jitter > 0)
           p = p + Vec3{ u(rng), u(rng), u(rng) };
         in.points.push_back(p);
-        in.scalars.push_back(0.5f);
+        in.scalars.push_back(field ? static_cast<float>(field(p)) : 0.5f);
       }
   in.offsets.push_back(0);
   static const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
@@ -702,8 +704,8 @@ double boxChordError(const Grid& g, Vec3 lo, Vec3 hi, Vec3 position, double sigm
       }
       const double L = std::max(0.0, t1 - t0);
       // Distance of the ray from the silhouette: where the chord's ends meet.
-      const bool onSilhouette = std::abs(margin) < 1e-9 || (L > 0 && L < 1e-9) ||
-        (std::abs(t1 - t0) < 1e-9);
+      const bool onSilhouette =
+        std::abs(margin) < 1e-9 || (L > 0 && L < 1e-9) || (std::abs(t1 - t0) < 1e-9);
       const double expected = -std::expm1(-sigma * L);
       const double got = alphaAt(im, i, j);
       if (onSilhouette)
@@ -808,12 +810,11 @@ TEST(Stability, InclusiveFillRuleDoubleCountsSharedEdges)
 // Case 4. Coincident boundary faces. (a) Two grids that abut on the plane
 // x = 0 (each face of one lies exactly on a face of the other) are one
 // medium: the image equals that of the single grid over both, with no seam
-// (bound 1e-5, float; measured: bitwise equal), under every overlap policy. (b) Two overlapping grids that share a
-// boundary surface exactly (an overset body surface at z = -0.3): views a
-// hair apart (1e-9 radians) give the same image (no flicker: bound 1e-5),
-// and the image is the exact chord through the union. (c) Ties break
-// deterministically: the same frame twice, and with 1 and 3 threads, is
-// bitwise identical.
+// (bound 1e-5, float; measured: bitwise equal), under every overlap policy. (b) Two overlapping
+// grids that share a boundary surface exactly (an overset body surface at z = -0.3): views a hair
+// apart (1e-9 radians) give the same image (no flicker: bound 1e-5), and the image is the exact
+// chord through the union. (c) Ties break deterministically: the same frame twice, and with 1 and 3
+// threads, is bitwise identical.
 TEST(Stability, CoincidentBoundaryFacesShowNoSeamAndNoFlicker)
 {
   auto field = [](const Vec3& p) { return 0.5 + 0.3 * p.x * p.y + 0.2 * p.z; };
@@ -886,16 +887,16 @@ TEST(Stability, CoincidentBoundaryFacesShowNoSeamAndNoFlicker)
           for (int i = 0; i < 40; ++i)
           {
             const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
-            const double L = (std::abs(x) < 0.4 && std::abs(y) < 0.4) ? 0.9
-              : (std::abs(x) < 0.8 && std::abs(y) < 0.8)              ? 0.6
-                                                                       : 0.0;
+            const double L = (std::abs(x) < 0.4 && std::abs(y) < 0.4)   ? 0.9
+                             : (std::abs(x) < 0.8 && std::abs(y) < 0.8) ? 0.6
+                                                                        : 0.0;
             ASSERT_NEAR(alphaAt(frames.back(), i, j), -std::expm1(-sigma * L), 1e-5)
               << i << "," << j;
           }
       }
     }
-    const double flicker =
-      std::max(slvtest::maxAbsDiff(frames[0], frames[1]), slvtest::maxAbsDiff(frames[0], frames[2]));
+    const double flicker = std::max(
+      slvtest::maxAbsDiff(frames[0], frames[1]), slvtest::maxAbsDiff(frames[0], frames[2]));
     std::printf("shared body surface, tilt %g: largest change between views 1e-9 apart %.2e\n",
       tilt, flicker);
     EXPECT_LT(flicker, 1e-5);
@@ -945,11 +946,223 @@ TEST(Stability, CameraExtremelyFarAway)
         const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
         const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
         if (in || out)
-          worst = std::max(worst, std::abs(alphaAt(im, i, j) - (in ? -std::expm1(-sigma * 0.6) : 0)));
+          worst =
+            std::max(worst, std::abs(alphaAt(im, i, j) - (in ? -std::expm1(-sigma * 0.6) : 0)));
       }
     std::printf("camera %g away: worst error %.2e, state errors %llu\n", D, worst,
       static_cast<unsigned long long>(stats.stateErrors));
     EXPECT_LT(worst, 1e-5) << D;
     EXPECT_EQ(stats.stateErrors, 0u);
+  }
+}
+
+namespace
+{
+/// A box of one grid whose scalar is linear, s(p) = s0 + g.p, in a transfer
+/// function whose extinction is linear in s, sigma(s) = a + b s. Along any
+/// chord s is linear, so the optical depth is the chord's length times
+/// sigma at its midpoint: a closed form for any ray start.
+struct LinearMedium
+{
+  Vec3 lo, hi;
+  double s0;
+  Vec3 g;
+  double s(const Vec3& p) const { return s0 + dot(g, p); }
+};
+constexpr double kSigmaA = 0.3, kSigmaB = 1.2; // sigma(s) = a + b s on [0, 1]
+
+TransferTable linearExtinction()
+{
+  const float rgb[6] = { 1, 1, 1, 1, 1, 1 };
+  const float a[2] = { static_cast<float>(-std::expm1(-kSigmaA)),
+    static_cast<float>(-std::expm1(-(kSigmaA + kSigmaB))) };
+  return TransferTable::fromSamples(0.0, 1.0, rgb, a, 2, 1.0);
+}
+
+/// Optical depth of ray o + t d (t the view depth, d . view = 1) through the
+/// medium's box for t >= tStart.
+double chordDepth(const LinearMedium& m, const Vec3& o, const Vec3& d, double tStart)
+{
+  const double o3[3] = { o.x, o.y, o.z }, d3[3] = { d.x, d.y, d.z };
+  const double l3[3] = { m.lo.x, m.lo.y, m.lo.z }, h3[3] = { m.hi.x, m.hi.y, m.hi.z };
+  double t0 = tStart, t1 = 1e300;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (d3[k] == 0)
+    {
+      if (o3[k] < l3[k] || o3[k] > h3[k])
+        return 0;
+      continue;
+    }
+    double ta = (l3[k] - o3[k]) / d3[k], tb = (h3[k] - o3[k]) / d3[k];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (!(t1 > t0))
+    return 0;
+  const Vec3 mid = o + (0.5 * (t0 + t1)) * d;
+  return std::sqrt(dot(d, d)) * (t1 - t0) * (kSigmaA + kSigmaB * m.s(mid));
+}
+
+struct ClipResult
+{
+  double worst = 0;
+  RenderStats stats;
+  Image image;
+};
+
+/// Renders `grids` (the media of `media`, one per grid) under Sum from
+/// camera c on an n x n image and compares every pixel with
+/// 1 - exp(-sum of optical depths from the near plane on).
+ClipResult compareWithChords(const std::vector<const Grid*>& grids,
+  const std::vector<LinearMedium>& media, const Camera& c, int threads = 0)
+{
+  const int n = 48;
+  RenderSettings rs;
+  rs.overlap = OverlapPolicy::Sum;
+  rs.integration = IntegrationMethod::Homogeneous; // exact here: sigma linear along segments
+  rs.earlyTerminationOpacity = 1.0;
+  rs.threads = threads;
+  ClipResult r;
+  r.image = slvtest::renderGrids(grids, c, n, n, TransferTable(linearExtinction()), rs, &r.stats);
+  // The camera frame and rays as ScreenTransform builds them (scene centre 0).
+  const Vec3 eye = c.position;
+  Vec3 dir = c.focalPoint - eye;
+  dir = (1.0 / std::sqrt(dot(dir, dir))) * dir;
+  Vec3 right = cross(dir, c.viewUp);
+  right = (1.0 / std::sqrt(dot(right, right))) * right;
+  const Vec3 up = cross(right, dir);
+  const double scale = std::sqrt(dot(eye, eye));
+  const double nearT = c.parallel ? std::max(0.0, c.nearClip) : std::max(1e-9 * scale, c.nearClip);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      Vec3 o = eye, d = dir;
+      if (c.parallel)
+      {
+        const double ppu = 0.5 * n / c.parallelScale;
+        o = eye + ((i + 0.5 - 0.5 * n) / ppu) * right + ((j + 0.5 - 0.5 * n) / ppu) * up;
+      }
+      else
+      {
+        double sx, sy;
+        pixelSlope(i + 0.5, j + 0.5, n, c.viewAngle, sx, sy);
+        d = dir + sx * right + sy * up;
+      }
+      double tau = 0;
+      for (const LinearMedium& m : media)
+        tau += chordDepth(m, o, d, nearT);
+      r.worst = std::max(r.worst, std::abs(double(alphaAt(r.image, i, j)) + std::expm1(-tau)));
+    }
+  return r;
+}
+
+const LinearMedium kCube{ { -1, -1, -1 }, { 1, 1, 1 }, 0.5, { 0.2, 0.15, -0.1 } };
+const LinearMedium kShifted{ { -0.8, -0.9, -0.7 }, { 1.2, 0.9, 1.1 }, 0.45, { -0.1, 0.2, 0.15 } };
+
+Grid hexesOf(const LinearMedium& m, int n)
+{
+  return boxGrid(m.lo, m.hi, n, [&](const Vec3& p) { return m.s(p); });
+}
+Grid tetsOf(const LinearMedium& m, int cubes)
+{
+  return kuhnTets(m.lo, m.hi, cubes, 0.0, 1, [&](const Vec3& p) { return m.s(p); });
+}
+} // namespace
+
+// Case 7. The eye inside one grid. Faces crossing the near plane are cut
+// there, and each cell the plane cuts gets a cap that enters it with the
+// field interpolated on the plane (NearClip.h): the ray's walk starts inside
+// the right cells with the right values. The answer is the closed form from
+// the near plane on (linear field, extinction linear in the scalar: exact
+// for the engine's model), for hexahedra and tetrahedra, near planes from
+// the engine's own limit (2e-10 here, caps some 1e10 pixels wide) to 0.3,
+// and any thread count (bitwise), looking towards the cube's centre and away
+// from it. Bound 5e-7: the float image (measured 4e-8 to 6e-8). Before the
+// near-plane clip the engine skipped every face with a vertex in front of
+// the plane and these views were off by up to 0.87 (Stability.md).
+TEST(Stability, EyeInsideOneGridMatchesTheChordFromTheNearPlane)
+{
+  const Grid hexes = hexesOf(kCube, 5), tets = tetsOf(kCube, 4);
+  // Towards the cube's centre, and away from it (the centre behind the eye).
+  for (const Vec3 focal : { Vec3{ 0.5, 0.3, -1 }, Vec3{ 0.3, 0.1, 1.5 } })
+    for (const Grid* g : { &hexes, &tets })
+      for (double nearClip : { 0.0, 1e-3, 0.3 })
+      {
+        Camera c;
+        c.position = { 0.1, -0.05, 0.2 };
+        c.focalPoint = focal;
+        c.viewUp = { 0.1, 1, 0 };
+        c.viewAngle = 70;
+        c.nearClip = nearClip;
+        const ClipResult r = compareWithChords({ g }, { kCube }, c);
+        std::printf("eye inside %s, near %g: worst %.2e, %llu faces cut, state errors %llu\n",
+          g == &hexes ? "hexahedra" : "tetrahedra", nearClip, r.worst,
+          static_cast<unsigned long long>(r.stats.nearClippedTriangles),
+          static_cast<unsigned long long>(r.stats.stateErrors));
+        EXPECT_LT(r.worst, 5e-7) << nearClip;
+        EXPECT_GT(r.stats.nearClippedTriangles, 0u);
+        EXPECT_EQ(r.stats.stateErrors, 0u);
+        const ClipResult one = compareWithChords({ g }, { kCube }, c, 1);
+        const ClipResult two = compareWithChords({ g }, { kCube }, c, 2);
+        EXPECT_EQ(one.image.rgba, r.image.rgba);
+        EXPECT_EQ(two.image.rgba, r.image.rgba);
+      }
+}
+
+// Case 7. The eye inside two overlapping grids (a hexahedral and a
+// tetrahedral one, each with its own linear field): each grid's inside
+// state starts from its own cap. Under Sum the optical depths add. Bound
+// 5e-7 as above.
+TEST(Stability, EyeInsideTwoOverlappingGrids)
+{
+  const Grid hexes = hexesOf(kCube, 4), tets = tetsOf(kShifted, 3);
+  for (double nearClip : { 0.0, 0.05 })
+  {
+    Camera c;
+    c.position = { 0.1, -0.05, 0.2 };
+    c.focalPoint = { -0.4, 0.6, 1 };
+    c.viewUp = { 0, 0.2, 1 };
+    c.viewAngle = 80;
+    c.nearClip = nearClip;
+    const ClipResult r = compareWithChords({ &hexes, &tets }, { kCube, kShifted }, c);
+    std::printf("eye inside two grids, near %g: worst %.2e, %llu faces cut, state errors %llu\n",
+      nearClip, r.worst, static_cast<unsigned long long>(r.stats.nearClippedTriangles),
+      static_cast<unsigned long long>(r.stats.stateErrors));
+    EXPECT_LT(r.worst, 5e-7) << nearClip;
+    EXPECT_EQ(r.stats.stateErrors, 0u);
+  }
+}
+
+// Case 7. Grids crossing the near plane with the eye outside them: an
+// oblique near plane cuts the cube (and, in the second scene, both grids)
+// through cells, in perspective and parallel projection. The image is the
+// closed form of what lies beyond the plane. Bound 5e-7 as above.
+TEST(Stability, GridsCrossingTheNearPlane)
+{
+  const Grid hexes = hexesOf(kCube, 5), tets = tetsOf(kShifted, 3);
+  for (bool parallel : { false, true })
+  {
+    Camera c;
+    c.position = { 1.5, 2.5, 2.0 };
+    c.focalPoint = { 0, 0, 0 };
+    c.viewUp = { 0, 0, 1 };
+    c.viewAngle = 40;
+    c.parallel = parallel;
+    c.parallelScale = 1.8;
+    c.nearClip = 3.2; // the eye is 3.54 from the centre: the plane cuts both grids
+    const ClipResult one = compareWithChords({ &hexes }, { kCube }, c);
+    const ClipResult both = compareWithChords({ &hexes, &tets }, { kCube, kShifted }, c);
+    std::printf("%s, near plane through the grids: worst %.2e (one grid), %.2e (two), %llu "
+                "faces cut\n",
+      parallel ? "parallel" : "perspective", one.worst, both.worst,
+      static_cast<unsigned long long>(both.stats.nearClippedTriangles));
+    EXPECT_LT(one.worst, 5e-7);
+    EXPECT_LT(both.worst, 5e-7);
+    EXPECT_GT(both.stats.nearClippedTriangles, 0u);
+    EXPECT_EQ(one.stats.stateErrors, 0u);
+    EXPECT_EQ(both.stats.stateErrors, 0u);
   }
 }

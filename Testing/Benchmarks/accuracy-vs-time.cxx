@@ -67,10 +67,10 @@
 
 namespace
 {
-using slvscenes::Scene;
 using slvscenes::dataDir;
 using slvscenes::frameScene;
 using slvscenes::loadScene;
+using slvscenes::Scene;
 using slvscenes::transferFunction;
 
 std::vector<std::string> split(const std::string& s)
@@ -156,9 +156,9 @@ struct Setup
   vtkSmartPointer<vtkAbstractVolumeMapper> mapper;
   ErrorCounter errors;
   std::vector<double> seconds;
-  double warmup = 0;          // the first frame's seconds (not in the median)
-  std::vector<double> image;  // VTK rows: read back right after the first frame
-  bool skipped = false;       // not run (--zsweep-max-tets)
+  double warmup = 0;         // the first frame's seconds (not in the median)
+  std::vector<double> image; // VTK rows: read back right after the first frame
+  bool skipped = false;      // not run (--zsweep-max-tets)
 };
 
 void configure(Setup& st, Scene& s, vtkVolumeProperty* prop, vtkCamera* cam, int size)
@@ -258,7 +258,8 @@ std::vector<double> upsample(const float* src, int w, int h, int n)
     {
       const double sx = std::clamp((x + 0.5) * w / n - 0.5, 0.0, w - 1.0);
       const double sy = std::clamp((y + 0.5) * h / n - 0.5, 0.0, h - 1.0);
-      const int x0 = std::min(static_cast<int>(sx), w - 1), y0 = std::min(static_cast<int>(sy), h - 1);
+      const int x0 = std::min(static_cast<int>(sx), w - 1),
+                y0 = std::min(static_cast<int>(sy), h - 1);
       const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
       const double fx = sx - x0, fy = sy - y0;
       for (int c = 0; c < 4; ++c)
@@ -340,13 +341,14 @@ struct Args
   std::vector<std::string> tfs{ "smooth", "sharp" };
   bool anchors = true;
   std::string csv = "AccuracyVsTime.csv";
-  std::string dump; // folder for a PNG of every row's image (empty: none)
-  bool figure = false; // --figure-4-10: the diagonal study only
+  std::string dump;     // folder for a PNG of every row's image (empty: none)
+  bool figure = false;  // --figure-4-10: the diagonal study only
   double gtDivisor = 8; // ground-truth step = DefaultStep / gtDivisor
   double slow = 2;      // rows whose first frame takes longer are timed once
-  // ZSweep is skipped on scenes with more tetrahedra than this: on the LOX
-  // post one ZSweep frame took 59 to 75 s at 64x64 here (blunt fin: 11 s).
-  long zsweepMaxTets = 300000;
+  // ZSweep is skipped on scenes with more tetrahedra than this. The default
+  // runs it everywhere; on the LOX post (591,408 tets) one ZSweep frame took
+  // 59 to 75 s at 64x64 here (blunt fin: 11 s), so lower it for quick runs.
+  long zsweepMaxTets = 2000000;
 };
 
 Args parse(int argc, char** argv)
@@ -479,8 +481,9 @@ int figure410(const Args& args)
     }
     writePng(diff, size,
       args.dump + "/fig410_" + cs[k].method + "_" + std::to_string(cs[k].split) + "split_diff.png");
-    std::cerr << cs[k].method << " " << cs[k].split << "-split: the two index orders differ by RMSE "
-              << between.rmse << ", max " << between.maxErr << "\n";
+    std::cerr << cs[k].method << " " << cs[k].split
+              << "-split: the two index orders differ by RMSE " << between.rmse << ", max "
+              << between.maxErr << "\n";
   }
   return 0;
 }
@@ -576,30 +579,32 @@ int main(int argc, char** argv)
         {
           Setup& st = *sp;
           const std::vector<double> img = st.errors.errors || st.skipped
-            ? std::vector<double>()
-            : (st.scan ? imageOf(st, size) : st.image);
+                                            ? std::vector<double>()
+                                            : (st.scan ? imageOf(st, size) : st.image);
           const bool ok = !st.skipped && st.errors.errors == 0 && img.size() == truth.size();
           if (!args.dump.empty() && ok)
           {
             std::string label = st.row.label();
-            std::replace_if(label.begin(), label.end(), [](char c) { return !std::isalnum(c); }, '_');
+            std::replace_if(
+              label.begin(), label.end(), [](char c) { return !std::isalnum(c); }, '_');
             const std::string stem = args.dump + "/" + name + "_" + std::to_string(size) + "_" + tf;
             writePng(img, size, stem + "_" + label + ".png");
             writePng(truth, size, stem + "_truth.png");
           }
           const Errors e = ok ? compare(img, truth) : Errors{};
           const bool vtk = st.row.renderer != "scanline";
-          csv << name << ',' << size << ',' << tf << ',' << st.row.renderer << ','
-              << st.row.method << ',' << st.row.quadSplit << ',' << st.row.isd << ",\""
-              << st.row.label() << "\"," << (ok ? median(st.seconds) : std::nan("")) << ','
-              << st.seconds.size() << ',' << e.rmse << ',' << e.maxErr << ',' << e.psnr << ','
-              << (ok ? "ok" : (st.skipped ? "skipped" : "refused")) << ',' << gtSeconds << ',' << halving << ','
-              << (vtk ? s.tetsSeconds : 0.0) << ','
+          csv << name << ',' << size << ',' << tf << ',' << st.row.renderer << ',' << st.row.method
+              << ',' << st.row.quadSplit << ',' << st.row.isd << ",\"" << st.row.label() << "\","
+              << (ok ? median(st.seconds) : std::nan("")) << ',' << st.seconds.size() << ','
+              << e.rmse << ',' << e.maxErr << ',' << e.psnr << ','
+              << (ok ? "ok" : (st.skipped ? "skipped" : "refused")) << ',' << gtSeconds << ','
+              << halving << ',' << (vtk ? s.tetsSeconds : 0.0) << ','
               << (vtk && s.tets ? s.tets->GetNumberOfCells() : 0) << '\n';
           std::cerr << "   " << st.row.label() << ": " << (ok ? median(st.seconds) : -1.0)
                     << " s, RMSE " << e.rmse << ", max " << e.maxErr;
           if (st.scan)
-            std::cerr << ", pre-integration tables built " << st.scan->GetPreIntegrationBuildCount();
+            std::cerr << ", pre-integration tables built "
+                      << st.scan->GetPreIntegrationBuildCount();
           std::cerr << "\n";
         }
         csv.flush();

@@ -819,6 +819,10 @@ TEST(BadInput, ImageSizes)
   }
 }
 
+// The camera inside the volume is no error: the near plane cuts the grid
+// (case 7 of Testing/Stability.md; checked against the ground truth in
+// TestIntegrationAccuracy). No warning, a finite image in range, every ray
+// inside.
 TEST(BadInput, CameraInsideTheVolume)
 {
   auto g = grid(6);
@@ -830,8 +834,9 @@ TEST(BadInput, CameraInsideTheVolume)
   ASSERT_FALSE(img.empty());
   EXPECT_TRUE(allFinite(img));
   EXPECT_GT(c.r.mapper->GetLastNearClippedCount(), 0u);
-  EXPECT_GE(c.messages->warnings, 1) << c.messages->text;
-  EXPECT_TRUE(c.mentions("behind the camera")) << c.messages->text;
+  EXPECT_EQ(c.r.mapper->GetLastStateErrors(), 0u);
+  EXPECT_EQ(c.messages->warnings, 0) << c.messages->text;
+  EXPECT_EQ(c.messages->errors, 0) << c.messages->text;
   for (std::size_t k = 0; k < img.size(); ++k)
     ASSERT_TRUE(img[k] >= 0 && img[k] <= 1.0001) << k << ": " << img[k];
 }
@@ -842,6 +847,8 @@ TEST(BadInput, VertexJustInFrontOfTheEye)
   // engine's near limit of 1e-9 x the distance to the scene centre) and 0.5
   // to the side: it projects some 1e10 pixels off screen, beyond int range.
   // The rest of the tetra is in view and must render as the reference has it.
+  // The near clipping plane is put below that limit, or it would cut the
+  // vertex off.
   const std::vector<std::array<double, 3>> pts = { { { 0.5, 0.0, 2.0 - 2e-9 } },
     { { -0.5, -0.5, -0.5 } }, { { 0.5, -0.5, -0.3 } }, { { 0.0, 0.5, -0.4 } } };
   auto tet = cells(pts, { { VTK_TETRA, { 0, 1, 2, 3 } } });
@@ -849,6 +856,7 @@ TEST(BadInput, VertexJustInFrontOfTheEye)
   vtkCamera* cam = c.r.renderer->GetActiveCamera();
   cam->SetPosition(0, 0, 2);
   cam->SetFocalPoint(0, 0, 0);
+  cam->SetClippingRange(1e-10, 10);
   const auto img = c.run(tet);
   ASSERT_FALSE(img.empty());
   EXPECT_TRUE(allFinite(img));
@@ -871,7 +879,7 @@ TEST(BadInput, VolumeBehindTheEye)
   ASSERT_FALSE(img.empty());
   EXPECT_TRUE(allFinite(img));
   EXPECT_EQ(maxAlpha(img), 0.0) << "nothing behind the eye may show";
-  EXPECT_GE(c.messages->warnings, 1) << c.messages->text;
+  EXPECT_EQ(c.messages->errors, 0) << c.messages->text;
 
   // Parallel projection looking away: the volume is behind the view plane.
   Case p;

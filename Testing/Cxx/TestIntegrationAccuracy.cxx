@@ -8,9 +8,12 @@
 
 #include <vtkDataSetTriangleFilter.h>
 #include <vtkDoubleArray.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
+#include <vtkTransform.h>
+#include <vtkTransformFilter.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <gtest/gtest.h>
@@ -120,6 +123,81 @@ TEST(IntegrationAccuracy, PreIntegratedMatchesTheGroundTruthOnTetrahedra)
   EXPECT_LT(worst[1], 5e-3);
 }
 
+// Issue 6, case 7: the camera inside the volume, at the ground truth's
+// level. The eye is inside a warped tetrahedral mesh, and then inside it and
+// a rotated, shifted copy that overlaps it (AVERAGE, PRIORITY and SUM), looking
+// towards the centre and away from it; the camera's near plane (0.02) cuts
+// the cells around the eye. The ground truth starts its rays on the same
+// plane. Pre-integration is exact for the linear model in tetrahedra: what
+// remains is the psi table, the sampled transfer function and float
+// arithmetic and the ground truth's own step (2e-3): bound 5e-4, measured
+// at most 2.2e-4 (16x16; SUM subdivided into 64). Before the near-plane clip, the faces crossing
+// the plane were skipped and these views were wrong by whole cells.
+TEST(IntegrationAccuracy, CameraInsideOverlappingGridsMatchesTheGroundTruth)
+{
+  auto mesh = tetMesh(7);
+  vtkNew<vtkTransform> move;
+  move->Translate(0.15, -0.1, 0.05);
+  move->RotateWXYZ(25, 0.3, 1, 0.2);
+  vtkNew<vtkTransformFilter> copy;
+  copy->SetInputData(mesh);
+  copy->SetTransform(move);
+  copy->Update();
+  auto two = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  two->SetNumberOfBlocks(2);
+  two->SetBlock(0, mesh);
+  two->SetBlock(1, copy->GetOutput());
+  auto prop = sharpProperty();
+  const int n = 16;
+  struct View
+  {
+    double focal[3];
+  };
+  for (const View& v : { View{ { 0.6, -0.3, -1 } }, View{ { -0.9, 0.5, 1.2 } } })
+    for (int policy = -1; policy <= vtkScanlineVolumeMapper::SUM; ++policy)
+    {
+      vtkDataObject* data = policy < 0 ? static_cast<vtkDataObject*>(mesh) : two.Get();
+      vtkNew<vtkCamera> cam;
+      cam->SetPosition(0.1, 0.05, 0.15);
+      cam->SetFocalPoint(v.focal[0], v.focal[1], v.focal[2]);
+      cam->SetViewUp(0, 1, 0);
+      cam->SetViewAngle(60);
+      cam->SetClippingRange(0.02, 10);
+      slvgt::Options gt;
+      gt.earlyTermination = 1.0;
+      gt.step = 2e-3;
+      if (policy >= 0)
+        gt.overlap = static_cast<slvgt::Overlap>(policy);
+      const std::vector<double> truth = slvgt::Render(data, prop, cam, n, n, gt);
+      double covered = 0;
+      for (std::size_t k = 3; k < truth.size(); k += 4)
+        covered += truth[k] > 1e-2;
+      ASSERT_GT(covered, 0.9 * n * n) << "the eye is inside: every ray sees the volume";
+
+      Render r;
+      r.renderer->GetActiveCamera()->DeepCopy(cam);
+      r.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::PRE_INTEGRATED);
+      r.mapper->SetPreIntegrationTableSize(512);
+      r.mapper->SetTransferFunctionSamples(8192);
+      if (policy >= 0)
+        r.mapper->SetOverlapPolicy(policy);
+      // Under SUM pre-integration falls back to SUBDIVIDED (a sum of media
+      // is not linear in one scalar): fine enough for the same bound.
+      r.mapper->SetSubdivisions(64);
+      const auto& img = r.run(data, prop, n, n);
+      ASSERT_FALSE(img.empty());
+      const double worst = maxDiff(img, truth);
+      std::printf("eye inside %s, policy %d, focal (%g, %g, %g): rms %.3g max %.3g, %llu faces "
+                  "cut\n",
+        policy < 0 ? "one mesh" : "two meshes", policy, v.focal[0], v.focal[1], v.focal[2],
+        rmsAgainst(img, truth), worst,
+        static_cast<unsigned long long>(r.mapper->GetLastNearClippedCount()));
+      EXPECT_LT(worst, 5e-4) << policy;
+      EXPECT_GT(r.mapper->GetLastNearClippedCount(), 0u);
+      EXPECT_EQ(r.mapper->GetLastStateErrors(), 0u);
+    }
+}
+
 namespace
 {
 /// The ratio RMSE(pre-integrated) / RMSE(homogeneous) against the ground
@@ -161,8 +239,8 @@ TEST_P(PreIntegrationOnReportScenes, BeatsHomogeneousWithASharpTransferFunction)
   double covered = 0;
   for (std::size_t k = 3; k < truth.size(); k += 4)
     covered += truth[k] > 1e-2;
-  std::printf("[ %s ] %g of %d pixels have ground-truth opacity > 0.01\n", bound.scene, covered,
-    n * n);
+  std::printf(
+    "[ %s ] %g of %d pixels have ground-truth opacity > 0.01\n", bound.scene, covered, n * n);
   // The crushed can is a thin shell: 68 of 1024 pixels at the time of writing.
   ASSERT_GT(covered, n * n / 25) << "the comparison must see the volume";
 

@@ -79,6 +79,9 @@ void frame(vtkRenderer* ren, const double bounds[6], double azimuth, double elev
   cam->Elevation(elevation);
   cam->OrthogonalizeViewUp();
   cam->Zoom(1.3);
+  // As an interactor or ParaView does after moving the camera: the turned
+  // view's near plane must not cut the data (the mapper honours it).
+  ren->ResetCameraClippingRange(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
 }
 
 struct Coverage

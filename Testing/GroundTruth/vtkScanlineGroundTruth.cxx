@@ -803,12 +803,14 @@ int MaxCellSize(const std::vector<Block>& blocks)
 }
 
 // The ray's parameter range to integrate: inside the scene bounds, the clip
-// box and the depth limit, with t >= 0. False when empty.
-bool RayExtent(const Ray& ray, const Vec3& lo, const Vec3& hi, const Options& opt,
+// box and the depth limit, beyond the near clipping plane at view depth
+// nearDepth (VTK's convention: the camera may be inside the volume). False
+// when empty.
+bool RayExtent(const Ray& ray, const Vec3& lo, const Vec3& hi, const Options& opt, double nearDepth,
   double depthLimit, double& t0, double& t1)
 {
   const double bounds[6] = { lo[0], hi[0], lo[1], hi[1], lo[2], hi[2] };
-  t0 = 0;
+  t0 = std::max(0.0, nearDepth / ray.depthPerT);
   t1 = HUGE_VAL;
   if (std::isfinite(depthLimit))
     t1 = depthLimit / ray.depthPerT;
@@ -842,6 +844,7 @@ std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCam
   const PixelRays rays(cam, width, height);
   const Transfer tf(prop);
   const int maxCellSize = MaxCellSize(blocks);
+  const double nearDepth = cam->GetClippingRange()[0];
   const std::vector<double>* limits = opt.viewDepthLimit;
   const bool useLimits = limits && limits->size() == size_t(width) * height;
 
@@ -857,7 +860,7 @@ std::vector<double> Render(vtkDataObject* input, vtkVolumeProperty* prop, vtkCam
           const Ray ray = rays.Through(i, static_cast<int>(j));
           const double limit = useLimits ? (*limits)[pixel] : HUGE_VAL;
           double t0, t1;
-          if (RayExtent(ray, lo, hi, opt, limit, t0, t1))
+          if (RayExtent(ray, lo, hi, opt, nearDepth, limit, t0, t1))
             integrator.Integrate(ray, t0, t1, step, &image[4 * pixel]);
         }
     });

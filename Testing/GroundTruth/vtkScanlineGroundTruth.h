@@ -103,7 +103,9 @@ struct Options
 };
 
 // Returns width*height*4 premultiplied RGBA doubles, row 0 at the bottom; pixel
-// (i,j) is the ray through viewport point (i+0.5, j+0.5) in pixel units. An
+// (i,j) is the ray through viewport point (i+0.5, j+0.5) in pixel units.
+// Rays start at the camera's near clipping plane, which may cut the volume
+// (the camera inside it), as the mapper and VTK's other mappers have it. An
 // empty vector when width or height is not positive; all zeros when there is
 // nothing to render (no input, no property or camera, no block with the
 // array, no present cell).

@@ -46,8 +46,8 @@ const std::vector<std::string>& names()
 
 double diagonal(const double b[6])
 {
-  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 vtkSmartPointer<vtkMultiBlockDataSet> readPlot3D(
@@ -69,7 +69,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> readPlot3D(
   vtkSmartPointer<vtkMultiBlockDataSet> out = r->GetOutput();
   return out;
 }
-
 
 void forEachLeaf(vtkDataObject* d, const std::function<void(vtkDataSet*)>& f)
 {
@@ -164,13 +163,14 @@ bool loadScene(const std::string& name, Scene& s)
   if (name == "bluntfin" || name == "combustor" || name == "loxpost")
   {
     const bool lox = name == "loxpost";
-    const std::string dir = lox ? "lox_post/post" : (name == "bluntfin" ? "bluntfin/bluntfin" : "combustor/comb");
+    const std::string dir =
+      lox ? "lox_post/post" : (name == "bluntfin" ? "bluntfin/bluntfin" : "combustor/comb");
     s.data = readPlot3D(dir + "xyz.bin", dir + "q.bin", lox);
     // The LOX post's Density is 1.0 everywhere (data README): show its
     // stagnation energy.
     s.array = lox ? "StagnationEnergy" : "Density";
-    s.what = lox ? "LOX post (PLOT3D, IBLANK honoured), StagnationEnergy"
-                 : name + " (PLOT3D), Density";
+    s.what =
+      lox ? "LOX post (PLOT3D, IBLANK honoured), StagnationEnergy" : name + " (PLOT3D), Density";
   }
   else if (name == "overlap")
   {

@@ -40,7 +40,7 @@ struct RenderStats
   std::uint64_t triangles = 0;            ///< triangle IDs of all grids
   std::uint64_t activeTriangles = 0;      ///< triangles that entered a Y-bucket
   std::uint64_t fragments = 0;            ///< pixel-face crossings
-  std::uint64_t nearClippedTriangles = 0; ///< skipped: a vertex at or behind the near limit
+  std::uint64_t nearClippedTriangles = 0; ///< faces cut at the near plane (NearClip.h)
   std::uint64_t stateErrors =
     0; ///< inside/outside contradictions: missed crossings, or a grid overlapping itself
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal

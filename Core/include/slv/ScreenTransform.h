@@ -15,6 +15,10 @@ struct Camera
   double viewAngle = 30.0; ///< degrees, vertical (VTK's convention)
   bool parallel = false;
   double parallelScale = 1.0; ///< half the viewport height in world units
+  /// View depth of the near clipping plane (VTK's ClippingRange[0]): the
+  /// volume in front of it is cut away (NearClip.h). 0 = as close to the eye
+  /// as projection allows (1e-9 of the distance to the scene centre).
+  double nearClip = 0.0;
 };
 
 struct ScreenVertex
@@ -40,9 +44,12 @@ public:
   ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight, int imageWidth,
     int imageHeight, const Vec3& sceneCenter);
 
-  /// Returns false when p is at or behind the near limit (perspective) or
-  /// behind the camera plane (parallel).
+  /// Returns false when p is at or in front of the near plane (view depth
+  /// nearLimit()), which hides it.
   bool project(const Vec3& p, ScreenVertex& out) const;
+  /// Projection of a point the caller has put on the near plane: its depth is
+  /// set to the plane's exactly, so that all clip vertices share one depth.
+  ScreenVertex projectOnNearPlane(const Vec3& p) const;
   /// Distance of p from the eye along the view direction (z_e).
   double viewDepth(const Vec3& p) const;
   /// Screen depth of a view depth z_e (for the opaque depth buffer).
@@ -56,7 +63,7 @@ public:
   /// Screen depths where the ray through pixel point (px, py) enters and
   /// leaves box b (z0 = -inf when it starts inside). False when it misses.
   bool boxDepthRange(double px, double py, const Box& b, double& z0, double& z1) const;
-  /// Smallest view depth a projected vertex may have (a near limit).
+  /// The near plane's view depth: a vertex must lie beyond it to project.
   double nearLimit() const { return Near; }
   bool isParallel() const { return Parallel; }
   /// False for a camera that defines no projection: position on the focal

@@ -101,7 +101,8 @@ TEST(vtkScanlineVolumeMapper, PreIntegrationTableSurvivesASecondVolume)
   // mapper rebuild its table); the table must follow the sampled values, not
   // the MTime.
   const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
-  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 0.5 + 0.3 * x + 0.2 * y * z; });
+  auto im =
+    box(lo, hi, 5, [](double x, double y, double z) { return 0.5 + 0.3 * x + 0.2 * y * z; });
   auto prop = rampProperty(0, 1, 0.8, 0.5);
   struct View
   {
