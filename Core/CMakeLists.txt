@@ -6,6 +6,8 @@ set(core_sources
   src/UnstructuredGridBuilder.cpp
   src/YBuckets.cpp
   src/NearClip.cpp
+  src/RayInterval.cpp
+  src/Kernels.cpp
   src/ActiveTriangleList.cpp
   src/SpanList.cpp
   src/Compositor.cpp

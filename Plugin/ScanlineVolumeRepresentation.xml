@@ -187,6 +187,26 @@
           about 3x closer to the ground truth for about 1.9x the time.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetBlendMode"
+                         default_values="0"
+                         name="BlendMode"
+                         number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Composite" value="0" />
+          <Entry text="Maximum Intensity" value="1" />
+          <Entry text="Minimum Intensity" value="2" />
+          <Entry text="Average Intensity" value="3" />
+          <Entry text="Additive" value="4" />
+        </EnumerationDomain>
+        <Documentation>
+          How samples along a ray combine. Composite (0, default): emission
+          and absorption, front to back. Maximum / Minimum Intensity (1, 2):
+          the extremum of every covering grid's field along the ray, through
+          the transfer function (no depth sort needed). Average Intensity (3)
+          and Additive (4): grey, the mean and the integral per scalar
+          opacity unit distance of the scalar times its opacity.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty command="SetSubdivisions"
                          default_values="8"
                          name="Subdivisions"
@@ -232,6 +252,12 @@
                          name="QuadSplitInfo">
         <SimpleIntInformationHelper />
         <Documentation>The QuadSplit in effect.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="GetBlendMode"
+                         information_only="1"
+                         name="BlendModeInfo">
+        <SimpleIntInformationHelper />
+        <Documentation>The BlendMode in effect (after clamping).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty command="GetIntegrationMethod"
                          information_only="1"
@@ -474,6 +500,7 @@
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
+            <Property name="BlendMode" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -515,6 +542,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="BlendModeInfo" />
             <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
@@ -555,6 +583,7 @@
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
+            <Property name="BlendMode" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -596,6 +625,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="BlendModeInfo" />
             <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
@@ -636,6 +666,7 @@
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
+            <Property name="BlendMode" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -677,6 +708,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="BlendModeInfo" />
             <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />
@@ -717,6 +749,7 @@
             <Property name="InteractiveImageSampleDistance" panel_visibility="advanced" />
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
+            <Property name="BlendMode" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -758,6 +791,7 @@
             <Property name="ImageSampleDistanceInfo" />
             <Property name="PreviewToleranceInfo" />
             <Property name="IntegrationMethodInfo" />
+            <Property name="BlendModeInfo" />
             <Property name="QuadSplitInfo" />
             <Property name="RestrictBoxPositionInfo" />
             <Property name="RestrictBoxScaleInfo" />

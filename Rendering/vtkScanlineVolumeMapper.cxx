@@ -1,5 +1,6 @@
 #include "vtkScanlineVolumeMapper.h"
 
+#include "vtkActor2D.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataObject.h"
@@ -16,7 +17,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -122,6 +126,21 @@ slv::TransferTable sampleTransferFunction(vtkVolumeProperty* prop, int n)
   opacity->GetTable(range[0], range[1], n, alpha.data());
   return slv::TransferTable::fromSamples(
     range[0], range[1], rgb.data(), alpha.data(), n, prop->GetScalarOpacityUnitDistance(0));
+}
+
+/// Has anything that writes depth been drawn before the volume? Without it
+/// the depth buffer is not read at all: a scene without opaque geometry
+/// pays nothing for that effect.
+bool HasOpaqueProps(vtkRenderer* ren)
+{
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* p = props->GetNextProp(it))
+    if (p->GetVisibility() && !vtkVolume::SafeDownCast(p) && !vtkActor2D::SafeDownCast(p) &&
+        p->HasOpaqueGeometry())
+      return true;
+  return false;
 }
 
 slv::Camera coreCamera(vtkCamera* cam)
@@ -363,6 +382,37 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   }
   if (d.TreeUsable)
     rs.tree = &d.Tree.tree;
+  if (this->BlendMode < COMPOSITE_BLEND || this->BlendMode > ADDITIVE_BLEND)
+  {
+    vtkErrorMacro("BlendMode " << this->BlendMode
+                               << " is not supported (composite, maximum, minimum, average "
+                                  "intensity and additive are); nothing rendered.");
+    return false;
+  }
+  rs.blend = static_cast<slv::BlendMode>(this->BlendMode);
+  rs.averageRange[0] = this->AverageIPScalarRange[0];
+  rs.averageRange[1] = this->AverageIPScalarRange[1];
+  if (this->ClippingPlanes)
+  {
+    const int count = this->ClippingPlanes->GetNumberOfItems();
+    for (int i = 0; i < count; ++i)
+    {
+      vtkPlane* plane = this->ClippingPlanes->GetItem(i);
+      const double* o = plane ? plane->GetOrigin() : nullptr;
+      const double* nrm = plane ? plane->GetNormal() : nullptr;
+      const bool usable = plane && std::isfinite(o[0] + o[1] + o[2]) &&
+                          std::isfinite(nrm[0] + nrm[1] + nrm[2]) &&
+                          nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2] > 0;
+      if (!usable)
+      {
+        vtkErrorMacro("Clipping plane " << i
+                                        << " has no finite origin and non-zero normal; nothing "
+                                           "rendered.");
+        return false;
+      }
+      rs.clipPlanes.push_back({ { o[0], o[1], o[2] }, { nrm[0], nrm[1], nrm[2] } });
+    }
+  }
 
   // The preview (3.4.3): the tree's cut drawn as boxes, instead of the cells.
   const slv::KdApproximation* approx = nullptr;
@@ -423,6 +473,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   this->LastFragmentCount = stats.fragments;
   this->LastNearClippedCount = stats.nearClippedTriangles;
   this->LastStateErrors = stats.stateErrors;
+  this->LastKernel = stats.kernel;
   this->LastTransformTime = stats.transformSeconds;
   this->LastBucketTime = stats.bucketSeconds;
   this->LastScanTime = stats.scanSeconds;
@@ -449,7 +500,8 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Opaque geometry already drawn: its depth ends the rays (converted to view
   // depth with the camera's clipping range, sampled at each ray's pixel).
   std::vector<double> depth;
-  if (vtkRenderWindow* win = ren->GetRenderWindow())
+  vtkRenderWindow* win = ren->GetRenderWindow();
+  if (win && HasOpaqueProps(ren))
   {
     std::vector<float> zbuf(static_cast<std::size_t>(vw) * vh, 1.0f);
     if (win->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, zbuf.data()) &&
@@ -553,5 +605,6 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastActiveTriangleCount: " << this->LastActiveTriangleCount << "\n";
   os << indent << "LastFragmentCount: " << this->LastFragmentCount << "\n";
   os << indent << "LastStateErrors: " << this->LastStateErrors << "\n";
+  os << indent << "LastKernel: " << this->LastKernel << "\n";
   os << indent << "SceneBuildCount: " << this->SceneBuildCount << "\n";
 }

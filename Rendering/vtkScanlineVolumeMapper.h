@@ -20,6 +20,19 @@
  * The triangle data are rebuilt only when the input or the selected array
  * changes, never for a camera change.
  *
+ * Blend modes (vtkVolumeMapper::SetBlendMode): COMPOSITE_BLEND (default),
+ * MAXIMUM_INTENSITY_BLEND and MINIMUM_INTENSITY_BLEND (the extremum of every
+ * covering grid's field, through the transfer function), and the grey
+ * AVERAGE_INTENSITY_BLEND (honouring AverageIPScalarRange) and ADDITIVE_BLEND
+ * (the integral of s * opacity(s) per scalar opacity unit distance); the
+ * other modes are refused with an error. Clipping planes
+ * (vtkAbstractMapper::AddClippingPlane, in world coordinates) keep the side
+ * their normal points to; like the cropping box they cut each ray exactly,
+ * partial intervals included. Each frame runs the kernel built for exactly
+ * the effects its scene uses (GetLastKernel): a plain emission-absorption
+ * scene of grids that cannot overlap checks nothing else per fragment, and
+ * the depth buffer is read only when opaque props are in the renderer.
+ *
  * Scalars are chosen with the usual vtkAbstractVolumeMapper API
  * (SelectScalarArray, SetScalarMode); point and cell scalars both work.
  * Colours and opacities come from the vtkVolumeProperty of the vtkVolume
@@ -274,6 +287,9 @@ public:
   vtkGetMacro(LastFragmentCount, vtkTypeUInt64);
   vtkGetMacro(LastNearClippedCount, vtkTypeUInt64);
   vtkGetMacro(LastStateErrors, vtkTypeUInt64);
+  /// The per-pixel kernel of the last render ("minimal, perspective,
+  /// pre-integrated", "generic", ...): only the effects the scene uses.
+  const char* GetLastKernel() const { return this->LastKernel; }
   vtkGetMacro(LastTransformTime, double);
   vtkGetMacro(LastBucketTime, double);
   vtkGetMacro(LastScanTime, double);
@@ -347,6 +363,7 @@ protected:
   vtkTypeUInt64 LastFragmentCount = 0;
   vtkTypeUInt64 LastNearClippedCount = 0;
   vtkTypeUInt64 LastStateErrors = 0;
+  const char* LastKernel = "";
   double LastTransformTime = 0;
   double LastBucketTime = 0;
   double LastScanTime = 0;

@@ -124,8 +124,23 @@ foreach(method IN ITEMS preintegrated subdivided:4)
     FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 endforeach()
 
+# Blend modes and clipping planes from the tool: the kernel each one picks.
+add_test(NAME scanline-render.BlendMax
+  COMMAND $<TARGET_FILE:scanline-render> --blend max --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/blend_max.png)
+set_tests_properties(scanline-render.BlendMax PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":1.*\"kernel\":\"maximum intensity\""
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+add_test(NAME scanline-render.ClipPlane
+  COMMAND $<TARGET_FILE:scanline-render> --clip-plane 0,0,0,1,0.2,0 --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/clip_plane.png)
+set_tests_properties(scanline-render.ClipPlane PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"clipPlanes\":1.*\"kernel\":\"generic\""
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+
 # Bad usage: a clear message and exit status 2, never a crash.
-foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median")
+foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median"
+    "--blend;isosurface" "--clip-plane;0,0,0,0,0,0")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

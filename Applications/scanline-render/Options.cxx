@@ -234,6 +234,9 @@ void PrintUsage(std::ostream& os, const char* program)
      << "  --preintegration-table N         pre-integration table side, 16..1024 (default 256)\n"
      << "  --quad-split 2|4                 triangles per quadrilateral face (default 2; 4 adds\n"
      << "                                   a centre point, independent of the diagonal)\n"
+     << "  --blend composite|max|min|average|additive\n"
+     << "                                   blend mode (default composite)\n"
+     << "  --clip-plane ox,oy,oz,nx,ny,nz   keep the side the normal points to (repeatable)\n"
      << "\n"
      << "k-d tree (thesis 3.4; vtkScanlineKdTreeFilter, built once on the loaded data):\n"
      << "  --kdtree                         attach the tree: culls subtrees outside the\n"
@@ -481,6 +484,31 @@ Options ParseOptions(int argc, char* argv[])
         opt.integration =
           Choice(arg, text, { "homogeneous", "preintegrated" }) == "homogeneous" ? 0 : 1;
       }
+    }
+    else if (arg == "--blend")
+    {
+      const std::string v =
+        Choice(arg, value(), { "composite", "max", "min", "average", "additive" });
+      opt.blend = v == "composite" ? 0 : v == "max" ? 1 : v == "min" ? 2 : v == "average" ? 3 : 4;
+    }
+    else if (arg == "--clip-plane")
+    {
+      const std::string text = value();
+      const auto parts = Split(text, ',');
+      if (parts.size() != 6)
+      {
+        throw UsageError(arg + ": expected ox,oy,oz,nx,ny,nz, got '" + text + "'");
+      }
+      std::array<double, 6> plane;
+      for (int k = 0; k < 6; ++k)
+      {
+        plane[k] = ParseDouble(arg, parts[k]);
+      }
+      if (plane[3] == 0 && plane[4] == 0 && plane[5] == 0)
+      {
+        throw UsageError(arg + ": the normal must not be zero, got '" + text + "'");
+      }
+      opt.clipPlanes.push_back(plane);
     }
     else if (arg == "--quad-split")
     {

@@ -68,7 +68,9 @@ struct Options
   int integration = 1;  ///< vtkScanlineVolumeMapper::IntegrationMethods (its default)
   int subdivisions = 8; ///< with --integration subdivided:N
   std::optional<int> preIntegrationTableSize;
-  int quadSplit = 2; ///< triangles per quadrilateral face
+  int quadSplit = 2;                             ///< triangles per quadrilateral face
+  int blend = 0;                                 ///< vtkVolumeMapper::BlendModes, 0..4
+  std::vector<std::array<double, 6>> clipPlanes; ///< origin, normal
 
   // k-d tree (vtkScanlineKdTreeFilter) and what the mapper does with it.
   bool kdTree = false;                       ///< --kdtree, or implied by --preview-depth

@@ -22,6 +22,7 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -250,6 +251,14 @@ void SetupVolume(
   mapper->SetIntegrationMethod(options.integration);
   mapper->SetSubdivisions(options.subdivisions);
   mapper->SetQuadSplit(options.quadSplit);
+  mapper->SetBlendMode(options.blend);
+  for (const auto& p : options.clipPlanes)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(p[0], p[1], p[2]);
+    plane->SetNormal(p[3], p[4], p[5]);
+    mapper->AddClippingPlane(plane);
+  }
   if (options.preIntegrationTableSize)
   {
     mapper->SetPreIntegrationTableSize(*options.preIntegrationTableSize);
@@ -425,7 +434,9 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
                  ? "homogeneous"
                  : (options.integration == 1 ? "preintegrated" : "subdivided"))
      << ",\"subdivisions\":" << mapper->GetSubdivisions()
-     << ",\"quadSplit\":" << mapper->GetQuadSplit()
+     << ",\"quadSplit\":" << mapper->GetQuadSplit() << ",\"blendMode\":" << mapper->GetBlendMode()
+     << ",\"clipPlanes\":" << options.clipPlanes.size()
+     << ",\"kernel\":" << String(mapper->GetLastKernel())
      << ",\"preIntegrationSeconds\":" << Number(mapper->GetLastPreIntegrationBuildTime())
      << ",\"kdTree\":" << (options.kdTree ? "true" : "false")
      << ",\"kdTreeInUse\":" << (mapper->GetKdTreeInUse() ? "true" : "false")

@@ -178,6 +178,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rs.cropBox.hi[k] = std::fmax(lo3[k], hi3[k]);
     }
   }
+  rs.blend = static_cast<slv::BlendMode>(in.ConsumeIntegralInRange<int>(0, 4));
+  rs.averageRange[0] = in.ConsumeBool() ? -1e300 : anyDouble(in);
+  rs.averageRange[1] = in.ConsumeBool() ? 1e300 : anyDouble(in);
+  for (int k = in.ConsumeIntegralInRange<int>(0, 2); k > 0; --k)
+    rs.clipPlanes.push_back({ anyPoint(in), anyPoint(in) });
+  rs.genericKernel = in.ConsumeBool();
   std::vector<double> depth;
   if (in.ConsumeBool())
     for (int k = 0; k < iw * ih; ++k)

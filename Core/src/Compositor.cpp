@@ -1,5 +1,8 @@
 #include "Compositor.h"
 
+#include "Kernels.h"
+#include "SegmentIntegrals.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,17 +18,8 @@ Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransf
   , Settings(settings)
   , State(grids.size())
   , Pre(settings.preIntegration)
-  , Method(resolvedMethod(settings))
+  , Method(resolvedIntegration(settings))
 {
-}
-
-IntegrationMethod Compositor::resolvedMethod(const RenderSettings& s)
-{
-  if (s.integration != IntegrationMethod::PreIntegrated)
-    return s.integration;
-  if (s.overlap == OverlapPolicy::Sum)
-    return IntegrationMethod::Subdivided; // a sum of media is not linear in one scalar
-  return s.preIntegration ? IntegrationMethod::PreIntegrated : IntegrationMethod::Homogeneous;
 }
 
 double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const
@@ -59,8 +53,11 @@ void Compositor::gridEnds(
     va = vb = 0.5 * (s0 + s1);
     return;
   }
-  va = s0 + (s1 - s0) * (ua - u0) / (u1 - u0);
-  vb = s0 + (s1 - s0) * (ub - u0) / (u1 - u0);
+  // A segment that spans the whole crossing interval takes the crossings'
+  // values as they are: the specialised kernels (Kernels.h) do, and the
+  // image must not depend on which kernel ran.
+  va = ua == u0 ? s0 : s0 + (s1 - s0) * (ua - u0) / (u1 - u0);
+  vb = ub == u1 ? s1 : s0 + (s1 - s0) * (ub - u0) / (u1 - u0);
 }
 
 namespace
@@ -71,6 +68,8 @@ template<typename ValueOf>
 TransferTable::Entry mixMedia(
   const TransferTable& tf, const std::vector<std::uint32_t>& covering, ValueOf valueOf)
 {
+  if (covering.size() == 1)
+    return tf.lookup(valueOf(covering[0])); // one medium: as without overlap
   double r = 0, gg = 0, b = 0, sigma = 0;
   for (std::uint32_t g : covering)
   {
@@ -100,95 +99,54 @@ TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, 
 bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const
 {
   const double L = ub - ua;
-  const auto homogeneous = [&](const TransferTable::Entry& smp, double length)
-  {
-    // Exponential homogeneous integration: alpha = 1 - exp(-sigma L), and
-    // the emitted colour E/sigma (1 - exp(-sigma L)) premultiplied (3.1.6).
-    const double a = -std::expm1(-double(smp.sigma) * length);
-    const double w = (1 - A) * a;
-    C[0] += w * smp.r;
-    C[1] += w * smp.g;
-    C[2] += w * smp.b;
-    A += w;
-  };
   const IntegrationMethod method = Method;
   if (method == IntegrationMethod::Homogeneous)
   {
-    homogeneous(segmentSample(f, ua, ub), L);
+    compositeHomogeneous(segmentSample(f, ua, ub), L, C, A);
     return A >= Settings.earlyTerminationOpacity;
   }
 
   // The covering field at both ends (Average: the mean, Priority: the winner).
   double s0 = 0, s1 = 0;
-  if (Settings.overlap == OverlapPolicy::Average)
-  {
-    for (std::uint32_t g : Covering)
-    {
-      double va, vb;
-      gridEnds(g, f, ua, ub, va, vb);
-      s0 += va;
-      s1 += vb;
-    }
-    s0 /= Covering.size();
-    s1 /= Covering.size();
-  }
-  else if (Settings.overlap == OverlapPolicy::Priority)
-  {
-    std::uint32_t best = Covering[0];
-    for (std::uint32_t g : Covering)
-      if (outranks(g, best))
-        best = g;
-    gridEnds(best, f, ua, ub, s0, s1);
-  }
-
+  coveringEnds(f, ua, ub, s0, s1);
   if (method == IntegrationMethod::Subdivided)
   {
     const int n = std::max(1, Settings.subdivisions);
     for (int k = 0; k < n; ++k)
     {
       const double t = (k + 0.5) / n;
-      homogeneous(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
-                                                         : Tf.lookup(s0 + (s1 - s0) * t),
-        L / n);
+      compositeHomogeneous(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
+                                                                  : Tf.lookup(s0 + (s1 - s0) * t),
+        L / n, C, A);
     }
     return A >= Settings.earlyTerminationOpacity;
   }
-
-  // Pre-integrated: split where the transfer table's slope changes; on each
-  // piece extinction and colour are linear along the ray, and
-  // C = c_f (1 - psi) + c_b (psi - zeta) with zeta = exp(-(tau_f + tau_b)/2).
-  const auto& br = Pre->breakpoints();
-  const double lo = std::min(s0, s1), hi = std::max(s0, s1);
-  auto first = std::upper_bound(br.begin(), br.end(), lo,
-    [](double s, const PreIntegrationTable::Breakpoint& b) { return s < b.s; });
-  auto last = std::lower_bound(br.begin(), br.end(), hi,
-    [](const PreIntegrationTable::Breakpoint& b, double s) { return b.s < s; });
-  Cuts.clear();
-  Cuts.push_back(s0);
-  if (s1 >= s0)
-    for (auto it = first; it < last; ++it)
-      Cuts.push_back(it->s);
-  else
-    for (auto it = last; it-- > first;)
-      Cuts.push_back(it->s);
-  Cuts.push_back(s1);
-  const double span = s1 - s0;
-  for (std::size_t k = 0; k + 1 < Cuts.size(); ++k)
-  {
-    const double D = Cuts.size() == 2 ? L : L * (Cuts[k + 1] - Cuts[k]) / span;
-    if (!(D > 0))
-      continue;
-    const TransferTable::Entry ef = Tf.lookup(Cuts[k]), eb = Tf.lookup(Cuts[k + 1]);
-    const double tf = double(ef.sigma) * D, tb = double(eb.sigma) * D;
-    const double zeta = std::exp(-0.5 * (tf + tb));
-    const double psi = Pre->psi(tf, tb);
-    const double w = 1 - A;
-    C[0] += w * (ef.r * (1 - psi) + eb.r * (psi - zeta));
-    C[1] += w * (ef.g * (1 - psi) + eb.g * (psi - zeta));
-    C[2] += w * (ef.b * (1 - psi) + eb.b * (psi - zeta));
-    A += w * (1 - zeta);
-  }
+  compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A);
   return A >= Settings.earlyTerminationOpacity;
+}
+
+void Compositor::coveringEnds(const Fragment* f, double ua, double ub, double& s0, double& s1) const
+{
+  s0 = s1 = 0;
+  if (Settings.overlap == OverlapPolicy::Priority)
+  {
+    std::uint32_t best = Covering[0];
+    for (std::uint32_t g : Covering)
+      if (outranks(g, best))
+        best = g;
+    gridEnds(best, f, ua, ub, s0, s1);
+    return;
+  }
+  // Average (and Sum, whose callers use each grid's ends instead).
+  for (std::uint32_t g : Covering)
+  {
+    double va, vb;
+    gridEnds(g, f, ua, ub, va, vb);
+    s0 += va;
+    s1 += vb;
+  }
+  s0 /= Covering.size();
+  s1 /= Covering.size();
 }
 
 bool Compositor::outranks(std::uint32_t g, std::uint32_t h) const
@@ -281,8 +239,14 @@ unsigned Compositor::shade(
   {
     if (Covering.empty() || !(ub - ua > 0))
       return false;
+    if (Settings.blend != BlendMode::Composite)
+    {
+      accumulate(f, ua, ub);
+      return false;
+    }
     return integrate(f, ua, ub, C, A);
   };
+  Blend = BlendState{};
   const auto enter = [&](std::uint32_t g)
   {
     State[g].slot = static_cast<std::int32_t>(Covering.size());
@@ -361,11 +325,99 @@ unsigned Compositor::shade(
       break;
     done = composite(std::max(U[k], uBegin), std::min(U[k + 1], uLimit));
   }
+  if (Settings.blend != BlendMode::Composite)
+  {
+    finishBlend(rgba);
+    return errors;
+  }
   rgba[0] = float(C[0]);
   rgba[1] = float(C[1]);
   rgba[2] = float(C[2]);
   rgba[3] = float(A);
   return errors;
+}
+
+void Compositor::accumulate(const Fragment* f, double ua, double ub)
+{
+  const BlendMode mode = Settings.blend;
+  if (mode == BlendMode::MaximumIntensity || mode == BlendMode::MinimumIntensity)
+  {
+    // Each covering grid's field is linear over [ua, ub]: its extremum is at an end.
+    const bool max = mode == BlendMode::MaximumIntensity;
+    for (std::uint32_t g : Covering)
+    {
+      double va, vb;
+      gridEnds(g, f, ua, ub, va, vb);
+      for (double v : { va, vb })
+        if (!Blend.any || (max ? v > Blend.extremum : v < Blend.extremum))
+        {
+          Blend.extremum = v;
+          Blend.any = true;
+        }
+    }
+    return;
+  }
+  // Additive and AverageIntensity: the integral of s * opacity(s) over the
+  // interval, by the midpoint rule on `subdivisions` steps; Sum adds the
+  // grids' terms, the other policies take the covering field.
+  const int n = std::max(1, Settings.subdivisions);
+  const double dl = (ub - ua) / n;
+  const bool average = mode == BlendMode::AverageIntensity;
+  const auto inRange = [&](double v)
+  { return !average || (Settings.averageRange[0] <= v && v <= Settings.averageRange[1]); };
+  const auto term = [&](double v) { return inRange(v) ? v * opacityOf(Tf, Tf.lookup(v)) : 0.0; };
+  double s0 = 0, s1 = 0;
+  if (Settings.overlap != OverlapPolicy::Sum)
+    coveringEnds(f, ua, ub, s0, s1);
+  for (int k = 0; k < n; ++k)
+  {
+    const double t = (k + 0.5) / n;
+    double value = 0;
+    bool counted = false;
+    if (Settings.overlap == OverlapPolicy::Sum)
+      for (std::uint32_t g : Covering)
+      {
+        double va, vb;
+        gridEnds(g, f, ua, ub, va, vb);
+        const double v = va + (vb - va) * t;
+        value += term(v);
+        counted = counted || inRange(v);
+      }
+    else
+    {
+      const double v = s0 + (s1 - s0) * t;
+      value = term(v);
+      counted = inRange(v);
+    }
+    Blend.sum += value * dl;
+    if (counted)
+      Blend.length += dl;
+  }
+}
+
+void Compositor::finishBlend(float rgba[4]) const
+{
+  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
+  if (Settings.blend == BlendMode::MaximumIntensity ||
+      Settings.blend == BlendMode::MinimumIntensity)
+  {
+    if (!Blend.any)
+      return;
+    const TransferTable::Entry e = Tf.lookup(Blend.extremum);
+    const double a = opacityOf(Tf, e);
+    rgba[0] = float(e.r * a);
+    rgba[1] = float(e.g * a);
+    rgba[2] = float(e.b * a);
+    rgba[3] = float(a);
+    return;
+  }
+  // Grey, as VTK has these two modes: the value is derived, not a scalar the
+  // colour function could map.
+  double v = Settings.blend == BlendMode::Additive
+               ? Blend.sum / Tf.unitDistance
+               : (Blend.length > 0 ? Blend.sum / Blend.length : 0.0);
+  v = std::clamp(v, 0.0, 1.0);
+  rgba[0] = rgba[1] = rgba[2] = rgba[3] = float(v);
 }
 
 } // namespace slv

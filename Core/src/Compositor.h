@@ -1,6 +1,8 @@
 // Per-pixel traversal and front-to-back compositing (thesis 3.1.5, 3.1.6).
 #pragma once
 
+#include "Fragment.h"
+
 #include "slv/Grid.h"
 #include "slv/PreIntegration.h"
 #include "slv/Renderer.h"
@@ -13,24 +15,21 @@
 namespace slv
 {
 
-/// One face crossing on a pixel ray, in depth order.
-struct Fragment
-{
-  double z; ///< screen depth
-  double s; ///< the grid's scalar at the crossing (point scalars)
-  std::uint32_t grid;
-  std::int32_t cellAfter;  ///< cell the ray is in behind the face, -1 = outside
-  std::int32_t cellBefore; ///< cell in front of the face, -1 = outside
-};
-
 /// Walks a pixel's sorted fragments, tracking per grid whether the ray is
 /// inside it (no limit on the number of grids), and integrates every depth
 /// interval covered by at least one grid. A grid's own field is interpolated
 /// between that grid's consecutive crossings only, never across other grids'
 /// faces. One instance per thread: it owns scratch state.
+/// This is the generic kernel (Kernels.h): it checks every effect (overlap,
+/// cell scalars, the ray interval, blend modes, integration methods) at run
+/// time, and renders every scene.
 class Compositor
 {
 public:
+  static constexpr bool kSorted = true;
+  static constexpr bool kInterval = true;
+  static constexpr bool kPerspective = true; ///< s = q / omega (omega is 1 in parallel)
+
   Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
     const TransferTable& tf, const RenderSettings& settings);
 
@@ -58,12 +57,26 @@ private:
   /// Composites [ua, ub] into (C, A) by Settings.integration; true once the
   /// ray is opaque enough to stop.
   bool integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const;
+  /// The covering field at ua and ub: the mean of the covering grids' own
+  /// fields (Average), or the winner's (Priority).
+  void coveringEnds(const Fragment* f, double ua, double ub, double& s0, double& s1) const;
   /// Grid g's own field at ua and at ub (linear between its crossings).
   void gridEnds(
     std::uint32_t g, const Fragment* f, double ua, double ub, double& va, double& vb) const;
   /// Under Sum: extinction-weighted colour and summed extinction of the
   /// covering grids at fraction t of [ua, ub].
   TransferTable::Entry sumAt(const Fragment* f, double ua, double ub, double t) const;
+  /// The blend modes other than Composite: accumulate [ua, ub], then write
+  /// the pixel.
+  void accumulate(const Fragment* f, double ua, double ub);
+  void finishBlend(float rgba[4]) const;
+  struct BlendState
+  {
+    bool any = false;
+    double extremum = 0;
+    double sum = 0, length = 0;
+  };
+  BlendState Blend;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?
   bool outranks(std::uint32_t g, std::uint32_t h) const;
   double gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const;
@@ -80,9 +93,7 @@ private:
   std::vector<double> U;            ///< world distance of each crossing from the first
   const PreIntegrationTable* Pre;   ///< for IntegrationMethod::PreIntegrated
   mutable std::vector<double> Cuts; ///< scratch: a segment's pieces
-  /// Settings.integration after its fallbacks, decided once, not per segment.
-  static IntegrationMethod resolvedMethod(const RenderSettings& s);
-  IntegrationMethod Method;
+  IntegrationMethod Method;         ///< after its fallbacks (resolvedIntegration)
 };
 
 } // namespace slv

@@ -77,6 +77,8 @@ Grid buildPreviewGrid(const KdTree& tree, const KdApproximation& approx,
     for (std::int32_t i : chosen)
       info->maxError = std::max(info->maxError, double(approx.error(i)));
   }
+  for (const Vec3& p : g.points)
+    g.bounds.add(p);
   return g;
 }
 

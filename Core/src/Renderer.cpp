@@ -2,8 +2,12 @@
 
 #include "ActiveTriangleList.h"
 #include "Compositor.h"
+#include "ExtremumKernel.h"
 #include "FrameData.h"
+#include "Kernels.h"
+#include "MinimalKernel.h"
 #include "NearClip.h"
+#include "RayInterval.h"
 #include "SpanList.h"
 #include "YBuckets.h"
 
@@ -22,6 +26,11 @@ namespace slv
 namespace
 {
 using Clock = std::chrono::steady_clock;
+template<class T>
+struct Tag
+{
+  using type = T;
+};
 double seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
@@ -29,6 +38,7 @@ double seconds(Clock::time_point a, Clock::time_point b)
 
 /// Everything one scan-line worker owns. Kept per thread so that the
 /// OpenMP scan-line queue (3.2) needs no locks around it.
+template<class Kernel>
 struct ScanState
 {
   ActiveTriangleList activeY;
@@ -36,13 +46,13 @@ struct ScanState
   XBuckets xBuckets;
   SpanList activeX;
   std::vector<Fragment> fragments;
-  Compositor compositor;
+  Kernel kernel;
   std::uint64_t fragmentCount = 0;
   std::uint64_t stateErrors = 0;
 
   ScanState(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
     const TransferTable& tf, const RenderSettings& settings)
-    : compositor(grids, xf, tf, settings)
+    : kernel(grids, xf, tf, settings)
   {
   }
 };
@@ -82,10 +92,13 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
   }
 }
 
-/// One scan-line: X-buckets, then pixel by pixel the depth-sorted list and
-/// the compositor (Figures 3.4-3.6).
-void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const double* depthLimit,
-  const RenderSettings& settings, ScanState& st, Image& out)
+/// One scan-line: X-buckets, then pixel by pixel the active list and the
+/// kernel (Figures 3.4-3.6). The kernel's flags remove what it does not
+/// need at compile time: the depth sort, the ray interval, the division by
+/// omega.
+template<class Kernel>
+void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
+  const RayInterval& interval, const double* depthLimit, ScanState<Kernel>& st, Image& out)
 {
   const int width = xf.width();
   st.spans.clear();
@@ -98,38 +111,93 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line, const
   for (int i = 0; i < width; ++i)
   {
     const std::uint32_t* order = st.xBuckets.order.data();
-    st.activeX.advance(
-      i, st.spans, order + st.xBuckets.offsets[i], order + st.xBuckets.offsets[i + 1]);
+    const std::uint32_t* first = order + st.xBuckets.offsets[i];
+    const std::uint32_t* last = order + st.xBuckets.offsets[i + 1];
+    if constexpr (Kernel::kSorted)
+      st.activeX.advance(i, st.spans, first, last);
+    else
+      st.activeX.advanceUnsorted(i, st.spans, first, last);
     const auto& list = st.activeX.entries();
     if (list.empty())
       continue;
     const double px = i + 0.5, py = line + 0.5;
     double zBegin = -inf, zEnd = inf;
-    if (settings.crop && !xf.boxDepthRange(px, py, settings.cropBox, zBegin, zEnd))
-      continue; // the ray misses the restrict box
+    if constexpr (Kernel::kInterval)
+    {
+      if (!interval.range(px, py, zBegin, zEnd))
+        continue; // the ray is clipped away
+      if (depthLimit)
+      {
+        const double ze = depthLimit[static_cast<std::size_t>(line) * width + i];
+        if (ze < inf)
+          zEnd = std::min(zEnd, xf.screenDepthOfViewDepth(ze));
+      }
+    }
     st.fragments.resize(list.size());
     for (std::size_t k = 0; k < list.size(); ++k)
     {
       const Span& s = st.spans[list[k].span];
       Fragment& fr = st.fragments[k];
       fr.z = list[k].z;
-      fr.s = (s.q0 + s.dq * (px - s.x0)) / xf.omega(fr.z);
+      fr.s = s.q0 + s.dq * (px - s.x0);
+      if constexpr (Kernel::kPerspective)
+        fr.s /= xf.omega(fr.z);
       fr.grid = s.grid;
       fr.cellAfter = s.cellAfter;
       fr.cellBefore = s.cellBefore;
     }
     st.fragmentCount += list.size();
-    if (depthLimit)
-    {
-      const double ze = depthLimit[static_cast<std::size_t>(line) * width + i];
-      if (ze < inf)
-        zEnd = std::min(zEnd, xf.screenDepthOfViewDepth(ze));
-    }
     float* px4 = &out.rgba[4 * (static_cast<std::size_t>(line) * width + i)];
     st.stateErrors +=
-      st.compositor.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4);
+      st.kernel.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4);
   }
 }
+
+/// The shared queue of scan-line bands (3.2), run with one kernel.
+template<class Kernel>
+void scanBands(const FrameData& frame, const YBuckets& buckets,
+  const std::vector<std::pair<std::size_t, int>>& order, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& settings, const double* depthLimit,
+  [[maybe_unused]] int threads, Image& out, RenderStats& stats)
+{
+  const RayInterval interval(xf, settings);
+  const int bands = buckets.bands();
+  std::uint64_t fragments = 0, stateErrors = 0;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
+#endif
+  {
+    ScanState<Kernel> st(frame.grids, xf, tf, settings);
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 1)
+#endif
+    for (int next = 0; next < bands; ++next)
+    {
+      const int band = order[next].second;
+      const auto bandStart = Clock::now();
+      st.activeY.clear();
+      st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],
+        buckets.carryIds.data() + buckets.carryOffsets[band + 1]);
+      const int first = band * YBuckets::kBandLines;
+      const int last = std::min(out.height, first + YBuckets::kBandLines);
+      for (int line = first; line < last; ++line)
+      {
+        // Update the active Y list: retire, then add this line's Y-bucket.
+        st.activeY.retire(line);
+        st.activeY.add(
+          frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
+        if (!st.activeY.empty())
+          scanLine(frame, xf, line, interval, depthLimit, st, out);
+      }
+      stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
+    }
+    fragments += st.fragmentCount;
+    stateErrors += st.stateErrors;
+  }
+  stats.fragments = fragments;
+  stats.stateErrors = stateErrors;
+}
+
 /// The view-frustum test of a node's element bounds against the image.
 KdTree::Overlap viewTest(const KdNode& n, const ScreenTransform& xf)
 {
@@ -323,40 +391,37 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   std::stable_sort(order.begin(), order.end(),
     [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b)
     { return a.first > b.first; });
-  std::uint64_t fragments = 0, stateErrors = 0;
-#ifdef _OPENMP
-#pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
-#endif
+  const KernelKind kernel = chooseKernel(Effects::of(grids, xf, settings, depthLimit), settings);
+  stats.kernel = kernelName(kernel);
+  const auto run = [&](auto tag)
   {
-    ScanState st(grids, xf, tf, settings);
-#ifdef _OPENMP
-#pragma omp for schedule(dynamic, 1)
-#endif
-    for (int next = 0; next < bands; ++next)
-    {
-      const int band = order[next].second;
-      const auto bandStart = Clock::now();
-      st.activeY.clear();
-      st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],
-        buckets.carryIds.data() + buckets.carryOffsets[band + 1]);
-      const int first = band * YBuckets::kBandLines;
-      const int last = std::min(out.height, first + YBuckets::kBandLines);
-      for (int line = first; line < last; ++line)
-      {
-        // Update the active Y list: retire, then add this line's Y-bucket.
-        st.activeY.retire(line);
-        st.activeY.add(
-          frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
-        if (!st.activeY.empty())
-          scanLine(frame, xf, line, depthLimit, settings, st, out);
-      }
-      stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
-    }
-    fragments += st.fragmentCount;
-    stateErrors += st.stateErrors;
+    using Kernel = typename decltype(tag)::type;
+    scanBands<Kernel>(frame, buckets, order, xf, tf, settings, depthLimit, threads, out, stats);
+  };
+  switch (kernel)
+  {
+    case KernelKind::MinimalPerspectiveHomogeneous:
+      run(Tag<MinimalKernel<true, IntegrationMethod::Homogeneous>>{});
+      break;
+    case KernelKind::MinimalPerspectivePreIntegrated:
+      run(Tag<MinimalKernel<true, IntegrationMethod::PreIntegrated>>{});
+      break;
+    case KernelKind::MinimalParallelHomogeneous:
+      run(Tag<MinimalKernel<false, IntegrationMethod::Homogeneous>>{});
+      break;
+    case KernelKind::MinimalParallelPreIntegrated:
+      run(Tag<MinimalKernel<false, IntegrationMethod::PreIntegrated>>{});
+      break;
+    case KernelKind::MaximumIntensity:
+      run(Tag<ExtremumKernel<true>>{});
+      break;
+    case KernelKind::MinimumIntensity:
+      run(Tag<ExtremumKernel<false>>{});
+      break;
+    case KernelKind::Generic:
+      run(Tag<Compositor>{});
+      break;
   }
-  stats.fragments = fragments;
-  stats.stateErrors = stateErrors;
   const auto t3 = Clock::now();
   stats.transformSeconds = seconds(t0, t1);
   stats.cullSeconds = seconds(t1, tc);

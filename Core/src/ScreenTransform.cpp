@@ -116,40 +116,15 @@ double ScreenTransform::viewDistance(double z1, double z2) const
   return K * Zc * (z2 - z1) / ((K - z2) * (K - z1));
 }
 
-bool ScreenTransform::boxDepthRange(
-  double px, double py, const Box& b, double& z0, double& z1) const
+void ScreenTransform::pixelRay(double px, double py, Vec3& o, Vec3& d) const
 {
-  // Ray o + t d with t the view depth z_e: d . Dir = 1 in both projections.
   const double sx = (px - Cx) / Ex, sy = (py - Cy) / Ey;
-  Vec3 o = Eye, d = Dir;
+  o = Eye;
+  d = Dir;
   if (Parallel)
     o = Eye + sx * Right + sy * Up;
   else
     d = Dir + sx * Right + sy * Up;
-  const double oc[3] = { o.x, o.y, o.z }, dc[3] = { d.x, d.y, d.z };
-  double t0 = -std::numeric_limits<double>::infinity();
-  double t1 = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a)
-  {
-    if (dc[a] == 0)
-    {
-      if (!(b.lo[a] <= oc[a] && oc[a] <= b.hi[a]))
-        return false;
-      continue;
-    }
-    double ta = (b.lo[a] - oc[a]) / dc[a], tb = (b.hi[a] - oc[a]) / dc[a];
-    if (ta > tb)
-      std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  const double start = Near;
-  if (!(t0 <= t1) || t1 <= start)
-    return false;
-  z0 = t0 <= start ? -std::numeric_limits<double>::infinity() : screenDepthOfViewDepth(t0);
-  z1 = t1 < std::numeric_limits<double>::infinity() ? screenDepthOfViewDepth(t1)
-                                                    : std::numeric_limits<double>::infinity();
-  return true;
 }
 
 double ScreenTransform::rayFactor(double px, double py) const

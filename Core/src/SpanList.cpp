@@ -56,8 +56,7 @@ inline void sinkIntoPlace(
   list[k] = e;
 }
 
-void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
-  const std::uint32_t* startLast)
+void SpanList::update(int i, const std::vector<Span>& spans)
 {
   const double px = i + 0.5;
   std::size_t n = 0;
@@ -71,16 +70,32 @@ void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_
     ++n;
   }
   List.resize(n);
+}
+
+void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
+  const std::uint32_t* startLast)
+{
+  update(i, spans);
   // Insertion sort: the order only changes where faces cross, so the list is
   // nearly sorted and this is linear in practice.
-  for (std::size_t k = 1; k < n; ++k)
+  for (std::size_t k = 1; k < List.size(); ++k)
     sinkIntoPlace(List, k, spans);
+  const double px = i + 0.5;
   for (const std::uint32_t* it = startFirst; it != startLast; ++it)
   {
     const Span& s = spans[*it];
     List.push_back({ s.z0 + s.dz * (px - s.x0), *it });
     sinkIntoPlace(List, List.size() - 1, spans);
   }
+}
+
+void SpanList::advanceUnsorted(int i, const std::vector<Span>& spans,
+  const std::uint32_t* startFirst, const std::uint32_t* startLast)
+{
+  update(i, spans);
+  const double px = i + 0.5;
+  for (const std::uint32_t* it = startFirst; it != startLast; ++it)
+    List.push_back({ spans[*it].z0 + spans[*it].dz * (px - spans[*it].x0), *it });
 }
 
 } // namespace slv

@@ -39,10 +39,16 @@ public:
   /// pixel centre, restore the order, then insert the spans starting here.
   void advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
     const std::uint32_t* startLast);
+  /// The same without restoring the depth order, for kernels that do not
+  /// need it (maximum and minimum intensity).
+  void advanceUnsorted(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
+    const std::uint32_t* startLast);
   const std::vector<Entry>& entries() const { return List; }
   bool empty() const { return List.empty(); }
 
 private:
+  /// Drops the spans that ended before pixel i and re-evaluates the depths.
+  void update(int i, const std::vector<Span>& spans);
   std::vector<Entry> List;
 };
 

@@ -104,6 +104,8 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
   g.scalars = std::move(in.scalars);
   g.cellScalars = in.cellScalars;
   g.faces = std::move(faces);
+  for (const Vec3& p : g.points)
+    g.bounds.add(p);
   return g;
 }
 

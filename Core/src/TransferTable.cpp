@@ -13,6 +13,7 @@ TransferTable TransferTable::fromSamples(
   t.hi = hi;
   t.entries.resize(n < 1 ? 1 : n);
   const double u = unitDistance > 0 ? unitDistance : 1.0;
+  t.unitDistance = u;
   for (int k = 0; k < n; ++k)
   {
     // alpha = 1 would be an infinite extinction; 1 - 1e-7 is opaque to well

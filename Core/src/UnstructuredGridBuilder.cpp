@@ -219,6 +219,8 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   g.scalars.insert(g.scalars.end(), centreValues.begin(), centreValues.end());
   g.cellScalars = in.cellScalars;
   g.faces = std::make_unique<ExplicitFaceSet>(std::move(faces));
+  for (const Vec3& p : g.points)
+    g.bounds.add(p);
   return g;
 }
 

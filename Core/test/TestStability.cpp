@@ -17,6 +17,10 @@
 using namespace slv;
 using slvtest::alphaAt;
 using slvtest::boxGrid;
+using slvtest::chordDepth;
+using slvtest::kuhnTets;
+using slvtest::linearExtinction;
+using slvtest::LinearMedium;
 
 namespace
 {
@@ -604,52 +608,6 @@ TEST(Stability, DegenerateCellsKeepTheSlabExact)
 
 namespace
 {
-/// The box [lo, hi] as an m x m x m lattice of cubes, each cut into the six
-/// Kuhn tetrahedra around its main diagonal (conforming across cubes), with
-/// interior points moved by `jitter` (a fixed-seed random sub-pixel offset);
-/// scalar `field` (constant 0.5 when none).
-Grid kuhnTets(Vec3 lo, Vec3 hi, int m, double jitter, unsigned seed,
-  const std::function<double(const Vec3&)>& field = nullptr)
-{
-  UnstructuredInput in;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-jitter, jitter);
-  auto id = [m](int i, int j, int k) { return std::int64_t((k * (m + 1) + j) * (m + 1) + i); };
-  for (int k = 0; k <= m; ++k)
-    for (int j = 0; j <= m; ++j)
-      for (int i = 0; i <= m; ++i)
-      {
-        Vec3 p{ lo.x + (hi.x - lo.x) * i / m, lo.y + (hi.y - lo.y) * j / m,
-          lo.z + (hi.z - lo.z) * k / m };
-        const bool interior = i > 0 && i < m && j > 0 && j < m && k > 0 && k < m;
-        if (interior && jitter > 0)
-          p = p + Vec3{ u(rng), u(rng), u(rng) };
-        in.points.push_back(p);
-        in.scalars.push_back(field ? static_cast<float>(field(p)) : 0.5f);
-      }
-  in.offsets.push_back(0);
-  static const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
-    { 2, 1, 0 } };
-  for (int k = 0; k < m; ++k)
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i)
-        for (const auto& p : perms)
-        {
-          int c[3] = { i, j, k };
-          in.shapes.push_back(CellShape::Tetra);
-          in.connectivity.push_back(id(c[0], c[1], c[2]));
-          for (int s = 0; s < 2; ++s)
-          {
-            ++c[p[s]];
-            in.connectivity.push_back(id(c[0], c[1], c[2]));
-          }
-          in.connectivity.push_back(id(i + 1, j + 1, k + 1));
-          in.offsets.push_back(static_cast<std::int64_t>(in.connectivity.size()));
-        }
-  BuildReport report;
-  return buildUnstructuredGrid(std::move(in), report);
-}
-
 /// Renders g (a box [lo, hi] of one medium, sigma per unit) orthographically
 /// from `position` towards the box centre, 40 x 40 pixels over [-1, 1]^2,
 /// and compares every pixel with 1 - exp(-sigma L), L the exact chord of the
@@ -958,105 +916,16 @@ TEST(Stability, CameraExtremelyFarAway)
 
 namespace
 {
-/// A box of one grid whose scalar is linear, s(p) = s0 + g.p, in a transfer
-/// function whose extinction is linear in s, sigma(s) = a + b s. Along any
-/// chord s is linear, so the optical depth is the chord's length times
-/// sigma at its midpoint: a closed form for any ray start.
-struct LinearMedium
-{
-  Vec3 lo, hi;
-  double s0;
-  Vec3 g;
-  double s(const Vec3& p) const { return s0 + dot(g, p); }
-};
-constexpr double kSigmaA = 0.3, kSigmaB = 1.2; // sigma(s) = a + b s on [0, 1]
-
-TransferTable linearExtinction()
-{
-  const float rgb[6] = { 1, 1, 1, 1, 1, 1 };
-  const float a[2] = { static_cast<float>(-std::expm1(-kSigmaA)),
-    static_cast<float>(-std::expm1(-(kSigmaA + kSigmaB))) };
-  return TransferTable::fromSamples(0.0, 1.0, rgb, a, 2, 1.0);
-}
-
-/// Optical depth of ray o + t d (t the view depth, d . view = 1) through the
-/// medium's box for t >= tStart.
-double chordDepth(const LinearMedium& m, const Vec3& o, const Vec3& d, double tStart)
-{
-  const double o3[3] = { o.x, o.y, o.z }, d3[3] = { d.x, d.y, d.z };
-  const double l3[3] = { m.lo.x, m.lo.y, m.lo.z }, h3[3] = { m.hi.x, m.hi.y, m.hi.z };
-  double t0 = tStart, t1 = 1e300;
-  for (int k = 0; k < 3; ++k)
-  {
-    if (d3[k] == 0)
-    {
-      if (o3[k] < l3[k] || o3[k] > h3[k])
-        return 0;
-      continue;
-    }
-    double ta = (l3[k] - o3[k]) / d3[k], tb = (h3[k] - o3[k]) / d3[k];
-    if (ta > tb)
-      std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  if (!(t1 > t0))
-    return 0;
-  const Vec3 mid = o + (0.5 * (t0 + t1)) * d;
-  return std::sqrt(dot(d, d)) * (t1 - t0) * (kSigmaA + kSigmaB * m.s(mid));
-}
-
-struct ClipResult
-{
-  double worst = 0;
-  RenderStats stats;
-  Image image;
-};
+using ClipResult = slvtest::ChordComparison;
 
 /// Renders `grids` (the media of `media`, one per grid) under Sum from
-/// camera c on an n x n image and compares every pixel with
-/// 1 - exp(-sum of optical depths from the near plane on).
+/// camera c and compares every pixel with the closed form.
 ClipResult compareWithChords(const std::vector<const Grid*>& grids,
   const std::vector<LinearMedium>& media, const Camera& c, int threads = 0)
 {
-  const int n = 48;
   RenderSettings rs;
-  rs.overlap = OverlapPolicy::Sum;
-  rs.integration = IntegrationMethod::Homogeneous; // exact here: sigma linear along segments
-  rs.earlyTerminationOpacity = 1.0;
   rs.threads = threads;
-  ClipResult r;
-  r.image = slvtest::renderGrids(grids, c, n, n, TransferTable(linearExtinction()), rs, &r.stats);
-  // The camera frame and rays as ScreenTransform builds them (scene centre 0).
-  const Vec3 eye = c.position;
-  Vec3 dir = c.focalPoint - eye;
-  dir = (1.0 / std::sqrt(dot(dir, dir))) * dir;
-  Vec3 right = cross(dir, c.viewUp);
-  right = (1.0 / std::sqrt(dot(right, right))) * right;
-  const Vec3 up = cross(right, dir);
-  const double scale = std::sqrt(dot(eye, eye));
-  const double nearT = c.parallel ? std::max(0.0, c.nearClip) : std::max(1e-9 * scale, c.nearClip);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-    {
-      Vec3 o = eye, d = dir;
-      if (c.parallel)
-      {
-        const double ppu = 0.5 * n / c.parallelScale;
-        o = eye + ((i + 0.5 - 0.5 * n) / ppu) * right + ((j + 0.5 - 0.5 * n) / ppu) * up;
-      }
-      else
-      {
-        double sx, sy;
-        pixelSlope(i + 0.5, j + 0.5, n, c.viewAngle, sx, sy);
-        d = dir + sx * right + sy * up;
-      }
-      double tau = 0;
-      for (const LinearMedium& m : media)
-        tau += chordDepth(m, o, d, nearT);
-      r.worst = std::max(r.worst, std::abs(double(alphaAt(r.image, i, j)) + std::expm1(-tau)));
-    }
-  return r;
+  return slvtest::compareWithChords(grids, media, c, rs);
 }
 
 const LinearMedium kCube{ { -1, -1, -1 }, { 1, 1, 1 }, 0.5, { 0.2, 0.15, -0.1 } };

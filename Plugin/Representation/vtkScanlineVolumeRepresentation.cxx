@@ -297,6 +297,7 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetEarlyTerminationOpacity(this->EarlyTerminationOpacity);
   this->Mapper->SetNumberOfThreads(this->NumberOfThreads);
   this->Mapper->SetIntegrationMethod(this->IntegrationMethod);
+  this->Mapper->SetBlendMode(this->BlendMode);
   this->Mapper->SetSubdivisions(this->Subdivisions);
   this->Mapper->SetPreIntegrationTableSize(this->PreIntegrationTableSize);
   this->Mapper->SetQuadSplit(this->QuadSplit);
@@ -703,6 +704,7 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "IntegrationMethod: " << this->IntegrationMethod << "\n";
+  os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
   os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
   os << indent << "QuadSplit: " << this->QuadSplit << "\n";

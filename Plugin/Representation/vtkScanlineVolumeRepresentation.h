@@ -140,6 +140,16 @@ public:
 
   ///@{
   /**
+   * How samples along a ray combine (vtkVolumeMapper's blend modes):
+   * 0 Composite (default), 1 Maximum intensity, 2 Minimum intensity,
+   * 3 Average intensity, 4 Additive; clamped to 0..4.
+   */
+  vtkSetClampMacro(BlendMode, int, 0, 4);
+  vtkGetMacro(BlendMode, int);
+  ///@}
+
+  ///@{
+  /**
    * Triangles per quadrilateral face (see vtkScanlineVolumeMapper): 2
    * (default) or 4; below 3 means 2, above means 4.
    */
@@ -271,6 +281,7 @@ protected:
   double EarlyTerminationOpacity = 0.99;
   int NumberOfThreads = 0;
   int IntegrationMethod = 1; // PRE_INTEGRATED, the mapper's default
+  int BlendMode = 0;         // vtkVolumeMapper::COMPOSITE_BLEND
   int Subdivisions = 8;
   int PreIntegrationTableSize = 256;
   int QuadSplit = 2;

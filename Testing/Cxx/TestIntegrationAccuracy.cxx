@@ -9,6 +9,8 @@
 #include <vtkDataSetTriangleFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkMultiBlockDataSet.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
@@ -196,6 +198,54 @@ TEST(IntegrationAccuracy, CameraInsideOverlappingGridsMatchesTheGroundTruth)
       EXPECT_GT(r.mapper->GetLastNearClippedCount(), 0u);
       EXPECT_EQ(r.mapper->GetLastStateErrors(), 0u);
     }
+}
+
+// Issue 7: clipping planes against the clipped ground truth (its rays cut
+// by the same planes), on the warped tetrahedral mesh where pre-integration
+// is exact for the linear model: one plane, then a wedge of two, under
+// perspective. Bound 5e-4 as for CameraInsideOverlappingGridsMatchesTheGroundTruth.
+TEST(IntegrationAccuracy, ClippingPlanesMatchTheClippedGroundTruth)
+{
+  auto mesh = tetMesh(7);
+  auto prop = sharpProperty();
+  const int n = 16;
+  vtkNew<vtkCamera> cam;
+  cam->SetPosition(1.6, 1.1, 2.4);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetViewAngle(35);
+  vtkNew<vtkPlane> first, second;
+  first->SetOrigin(0.1, 0, 0);
+  first->SetNormal(-1, 0.3, 0.2);
+  second->SetOrigin(0, -0.2, 0.1);
+  second->SetNormal(0.1, 1, -0.4);
+  vtkNew<vtkPlaneCollection> planes;
+  for (vtkPlane* p : { first.Get(), second.Get() })
+  {
+    planes->AddItem(p);
+    slvgt::Options gt;
+    gt.earlyTermination = 1.0;
+    gt.step = 2e-3;
+    gt.clipPlanes = planes;
+    const std::vector<double> truth = slvgt::Render(mesh, prop, cam, n, n, gt);
+    Render r;
+    r.renderer->GetActiveCamera()->DeepCopy(cam);
+    r.mapper->SetIntegrationMethod(vtkScanlineVolumeMapper::PRE_INTEGRATED);
+    r.mapper->SetPreIntegrationTableSize(512);
+    r.mapper->SetTransferFunctionSamples(8192);
+    r.mapper->SetClippingPlanes(planes);
+    const auto& img = r.run(mesh, prop, n, n);
+    ASSERT_FALSE(img.empty());
+    const double worst = maxDiff(img, truth);
+    std::printf("%d clipping plane(s): rms %.3g max %.3g (%s kernel)\n", planes->GetNumberOfItems(),
+      rmsAgainst(img, truth), worst, r.mapper->GetLastKernel());
+    EXPECT_LT(worst, 5e-4);
+    EXPECT_STREQ(r.mapper->GetLastKernel(), "generic");
+    // The unclipped view differs: the planes cut what the camera sees.
+    slvgt::Options whole = gt;
+    whole.clipPlanes = nullptr;
+    EXPECT_GT(maxDiff(img, slvgt::Render(mesh, prop, cam, n, n, whole)), 0.05);
+  }
 }
 
 namespace

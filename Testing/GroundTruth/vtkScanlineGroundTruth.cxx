@@ -14,6 +14,8 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSMPTools.h>
@@ -816,7 +818,27 @@ bool RayExtent(const Ray& ray, const Vec3& lo, const Vec3& hi, const Options& op
     t1 = depthLimit / ray.depthPerT;
   if (!ClipToBox(ray, bounds, t0, t1))
     return false;
-  return !opt.clipBox || ClipToBox(ray, opt.clipBox, t0, t1);
+  if (opt.clipBox && !ClipToBox(ray, opt.clipBox, t0, t1))
+    return false;
+  const int planes = opt.clipPlanes ? opt.clipPlanes->GetNumberOfItems() : 0;
+  for (int i = 0; i < planes; ++i)
+  {
+    vtkPlane* p = opt.clipPlanes->GetItem(i);
+    const Vec3 o = ToVec(p->GetOrigin()), n = ToVec(p->GetNormal());
+    // n . (origin + t dir - o) >= 0
+    const double a = Dot(ray.dir, n), b = Dot(Sub(ray.origin, o), n);
+    if (a == 0)
+    {
+      if (b < 0)
+        return false;
+      continue;
+    }
+    if (a > 0)
+      t0 = std::max(t0, -b / a);
+    else
+      t1 = std::min(t1, -b / a);
+  }
+  return t0 < t1;
 }
 } // namespace
 

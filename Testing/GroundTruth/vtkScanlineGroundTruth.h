@@ -63,6 +63,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkPlaneCollection;
 class vtkDataObject;
 class vtkVolumeProperty;
 
@@ -100,6 +101,9 @@ struct Options
   // Optional restrict box (xmin, xmax, ymin, ymax, zmin, zmax): only the parts
   // of rays inside it are integrated. nullptr = none.
   const double* clipBox = nullptr;
+  // Optional clipping planes: only the parts of rays on the side each normal
+  // points to are integrated (VTK's convention). nullptr = none.
+  vtkPlaneCollection* clipPlanes = nullptr;
 };
 
 // Returns width*height*4 premultiplied RGBA doubles, row 0 at the bottom; pixel

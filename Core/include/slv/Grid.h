@@ -1,6 +1,7 @@
 // One grid (block) of the scene, in world space, ready for the renderer.
 #pragma once
 
+#include "slv/Box.h"
 #include "slv/FaceSet.h"
 #include "slv/Types.h"
 
@@ -22,6 +23,9 @@ struct Grid
   bool cellScalars = false;
   std::vector<float> cellSize; ///< per cell: bounding-box diagonal, for Priority
   std::unique_ptr<FaceSet> faces;
+  /// Bounds of the points (the builders set them; empty = not known). They
+  /// decide whether grids can overlap at all (Kernels.h).
+  Box bounds;
 
   std::size_t numberOfCells() const { return cellSize.size(); }
 };

@@ -29,6 +29,16 @@ struct RenderSettings
   /// parts of rays inside it are composited, partial segments included.
   bool crop = false;
   Box cropBox;
+  /// Clipping planes (vtkAbstractMapper::AddClippingPlane): like the box,
+  /// each ray is composited only where it is on every plane's kept side.
+  std::vector<Plane> clipPlanes;
+  BlendMode blend = BlendMode::Composite;
+  /// Under AverageIntensity only scalars in [lo, hi] count (VTK's
+  /// AverageIPScalarRange; the default counts all).
+  double averageRange[2] = { -1e300, 1e300 };
+  /// Use the generic kernel, with run-time checks for every effect, even
+  /// where a specialised one applies (Kernels.h): for tests and benchmarks.
+  bool genericKernel = false;
   /// Optional k-d tree over the global triangle IDs of exactly these grids
   /// (KdTree built from sceneTriangleBoxes): subtrees outside the restrict
   /// box or the view are skipped before the Y-buckets (3.4.2).
@@ -46,6 +56,7 @@ struct RenderStats
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
   bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
   bool treeMismatch = false;         ///< the tree's ID space is not these grids': not used
+  const char* kernel = "";           ///< the per-pixel kernel that ran (Core/src/Kernels.h)
   double transformSeconds = 0, cullSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
   /// The part of bucketSeconds no thread shares (combining the per-thread
   /// counts, Figure 3.7), and each scan-line band's own seconds: what a

@@ -60,9 +60,9 @@ public:
   /// 3.4-3.5): rayFactor(px, py) * viewDistance(z1, z2).
   double viewDistance(double z1, double z2) const;
   double rayFactor(double px, double py) const;
-  /// Screen depths where the ray through pixel point (px, py) enters and
-  /// leaves box b (z0 = -inf when it starts inside). False when it misses.
-  bool boxDepthRange(double px, double py, const Box& b, double& z0, double& z1) const;
+  /// The ray through pixel point (px, py) as o + t d with t its view depth
+  /// (d . view direction = 1; for parallel projection d is the direction).
+  void pixelRay(double px, double py, Vec3& o, Vec3& d) const;
   /// The near plane's view depth: a vertex must lie beyond it to project.
   double nearLimit() const { return Near; }
   bool isParallel() const { return Parallel; }

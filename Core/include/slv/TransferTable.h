@@ -18,6 +18,7 @@ struct TransferTable
     float r, g, b, sigma;
   };
   double lo = 0, hi = 1;
+  double unitDistance = 1;    ///< the opacities' unit distance (for blend modes that use opacity)
   std::vector<Entry> entries; ///< samples at lo + k (hi - lo) / (n - 1)
 
   /// Build from n samples of colour (rgb interleaved) and opacity per unit distance.

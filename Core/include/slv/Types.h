@@ -60,6 +60,23 @@ enum class IntegrationMethod : int
   Subdivided = 2     ///< N homogeneous sub-steps (RenderSettings::subdivisions)
 };
 
+/// How a ray's samples combine into its pixel (vtkVolumeMapper's blend modes).
+enum class BlendMode : int
+{
+  Composite = 0,        ///< emission and absorption, front to back (3.1.6)
+  MaximumIntensity = 1, ///< the largest scalar along the ray, through the transfer function
+  MinimumIntensity = 2, ///< the smallest scalar along the ray
+  AverageIntensity = 3, ///< mean of s * opacity(s) over the length whose s is in a range; grey
+  Additive = 4          ///< integral of s * opacity(s) per unit distance; grey
+};
+
+/// A clipping plane: the half-space dot(p - origin, normal) >= 0 is kept
+/// (the side the normal points to, as VTK's clipping planes).
+struct Plane
+{
+  Vec3 origin, normal;
+};
+
 /// One triangle of a cell face, as the data module hands it to the renderer.
 /// The normal n = (v1 - v0) x (v2 - v0) decides the sides: cellPos lies on the
 /// side n points to, cellNeg on the other. -1 means "outside the grid", so a

@@ -141,6 +141,24 @@ rep.QuadSplit = 2
 Render(view)
 check(info(rep, "QuadSplitInfo") == 2, "QuadSplit back to 2")
 
+u.log("BlendMode: clamped, and each mode renders its own image")
+composite = u.check_volume_image(u.screenshot(view, "blend_before.png"), "before BlendMode")
+rep.BlendMode = 9
+Render(view)
+check(info(rep, "BlendModeInfo") == 4, "BlendMode 9 clamped to 4 (Additive)")
+for mode in (1, 2, 3, 4):
+    rep.BlendMode = mode
+    Render(view)
+    check(info(rep, "BlendModeInfo") == mode, "BlendMode %d in effect" % mode)
+    img = u.check_volume_image(u.screenshot(view, "blend_%d.png" % mode), "BlendMode %d" % mode,
+                               min_colours=2, min_std=0.5)
+    check(img.max_difference(composite) > 8, "BlendMode %d is not the composite image (%d levels)"
+          % (mode, img.max_difference(composite)))
+rep.BlendMode = 0
+Render(view)
+check(u.check_volume_image(u.screenshot(view, "blend_0.png"), "BlendMode 0")
+      .max_difference(composite) == 0, "back to Composite: the same image")
+
 u.log("a block without the array")
 other = ScanlineOverlapDemo()
 other.Mode = "Single"

@@ -7,6 +7,7 @@
 #include <vtkMultiBlockDataSet.h>
 #include <vtkPartitionedDataSet.h>
 #include <vtkPartitionedDataSetCollection.h>
+#include <vtkPlane.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkSphereSource.h>
@@ -397,4 +398,96 @@ TEST(vtkScanlineVolumeMapper, NumberOfThreadsNeverChangesTheImage)
   EXPECT_EQ(m->GetNumberOfThreads(), 0);
   m->SetNumberOfThreads(-4);
   EXPECT_EQ(m->GetNumberOfThreads(), 0);
+}
+
+// Issue 7: the kernel follows the effects the scene uses, through the VTK
+// API: blend modes, clipping planes, the cropping box and opaque props.
+TEST(vtkScanlineVolumeMapper, KernelFollowsBlendModeClippingAndOpaqueProps)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + x * y - z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  WindowScene s(im, prop, 32, 32);
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "minimal, perspective, pre-integrated")
+    << "no opaque prop: the depth buffer is not even read";
+  vtkNew<vtkImageData> plain;
+  ASSERT_TRUE(s.mapper->GetLastImage(plain));
+
+  // A plane with the whole box on its kept side: inactive, same bits.
+  vtkNew<vtkPlane> outside;
+  outside->SetOrigin(-2, 0, 0);
+  outside->SetNormal(1, 0, 0);
+  s.mapper->AddClippingPlane(outside);
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "minimal, perspective, pre-integrated");
+  vtkNew<vtkImageData> same;
+  ASSERT_TRUE(s.mapper->GetLastImage(same));
+  const auto pixels = [](vtkImageData* d)
+  {
+    auto* a = vtkFloatArray::SafeDownCast(d->GetPointData()->GetScalars());
+    return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+  };
+  EXPECT_EQ(pixels(same), pixels(plain));
+
+  // A plane through the box: the generic kernel, and half the box gone.
+  vtkNew<vtkPlane> through;
+  through->SetOrigin(0, 0, 0);
+  through->SetNormal(-1, 0, 0);
+  s.mapper->AddClippingPlane(through);
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "generic");
+  vtkNew<vtkImageData> cut;
+  ASSERT_TRUE(s.mapper->GetLastImage(cut));
+  EXPECT_GT(maxDiff(pixels(cut), pixels(plain)), 0.1);
+  s.mapper->RemoveAllClippingPlanes();
+
+  s.mapper->SetBlendModeToMaximumIntensity();
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "maximum intensity");
+  s.mapper->SetBlendModeToAdditive();
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "generic");
+  s.mapper->SetBlendModeToComposite();
+
+  // An opaque actor: its depth ends rays, the generic kernel applies it.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(0.2);
+  vtkNew<vtkPolyDataMapper> pm;
+  pm->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(pm);
+  s.renderer->AddActor(actor);
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "generic");
+  actor->VisibilityOff();
+  s.window->Render();
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "minimal, perspective, pre-integrated");
+}
+
+TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
+{
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  auto im = box(lo, hi, 3);
+  auto prop = constantProperty(0.5);
+  for (int which = 0; which < 2; ++which)
+  {
+    Render r;
+    vtkNew<MessageCounter> messages;
+    r.mapper->AddObserver(vtkCommand::ErrorEvent, messages);
+    r.mapper->AddObserver(vtkCommand::WarningEvent, messages);
+    vtkNew<vtkPlane> bad;
+    if (which == 0)
+      r.mapper->SetBlendModeToIsoSurface();
+    else
+    {
+      bad->SetNormal(0, 0, 0);
+      r.mapper->AddClippingPlane(bad);
+    }
+    r.renderer->GetActiveCamera()->SetPosition(1, 2, 3);
+    EXPECT_TRUE(r.run(im, prop, 8, 8).empty());
+    EXPECT_GE(messages->errors, 1);
+    EXPECT_NE(messages->text.find(which == 0 ? "BlendMode" : "Clipping plane"), std::string::npos)
+      << messages->text;
+  }
 }

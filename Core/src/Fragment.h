@@ -1,0 +1,20 @@
+// One face crossing on a pixel ray: what the kernels (Kernels.h) work on.
+#pragma once
+
+#include <cstdint>
+
+namespace slv
+{
+
+/// One face crossing on a pixel ray, in depth order (unordered for the
+/// extremum kernel).
+struct Fragment
+{
+  double z; ///< screen depth
+  double s; ///< the grid's scalar at the crossing (point scalars)
+  std::uint32_t grid;
+  std::int32_t cellAfter;  ///< cell the ray is in behind the face, -1 = outside
+  std::int32_t cellBefore; ///< cell in front of the face, -1 = outside
+};
+
+} // namespace slv

@@ -1,0 +1,104 @@
+#include "Kernels.h"
+
+#include <algorithm>
+
+namespace slv
+{
+namespace
+{
+Box boundsOf(const Grid& g)
+{
+  if (!g.bounds.empty() || g.points.empty())
+    return g.bounds;
+  Box b; // a grid not made by the builders
+  for (const Vec3& p : g.points)
+    b.add(p);
+  return b;
+}
+
+/// Is some point of box b on the clipped side of plane p?
+bool cuts(const Plane& p, const Box& b)
+{
+  for (int k = 0; k < 8; ++k)
+    if (!(dot(b.corner(k) - p.origin, p.normal) >= 0))
+      return true;
+  return false;
+}
+} // namespace
+
+Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const RenderSettings& settings, const double* depthLimit)
+{
+  Effects e;
+  e.perspective = !xf.isParallel();
+  e.blend = settings.blend;
+  std::vector<Box> bounds;
+  Box all;
+  for (const Grid* g : grids)
+  {
+    e.cellScalars = e.cellScalars || g->cellScalars;
+    bounds.push_back(boundsOf(*g));
+    all.add(bounds.back());
+  }
+  // Grids whose closed bounds touch may share faces: they take the generic
+  // kernel, whose per-grid state orders coincident crossings safely.
+  for (std::size_t a = 0; a < bounds.size() && !e.overlap; ++a)
+    for (std::size_t b = a + 1; b < bounds.size() && !e.overlap; ++b)
+      e.overlap = bounds[a].overlaps(bounds[b]);
+  e.rayInterval = depthLimit != nullptr || (settings.crop && !settings.cropBox.contains(all));
+  for (const Plane& p : settings.clipPlanes)
+    e.rayInterval = e.rayInterval || cuts(p, all);
+  e.method = resolvedIntegration(settings);
+  return e;
+}
+
+IntegrationMethod resolvedIntegration(const RenderSettings& s)
+{
+  if (s.integration != IntegrationMethod::PreIntegrated)
+    return s.integration;
+  if (s.overlap == OverlapPolicy::Sum)
+    return IntegrationMethod::Subdivided;
+  return s.preIntegration ? IntegrationMethod::PreIntegrated : IntegrationMethod::Homogeneous;
+}
+
+KernelKind chooseKernel(const Effects& e, const RenderSettings& settings)
+{
+  if (settings.genericKernel || e.rayInterval)
+    return KernelKind::Generic;
+  if (e.blend == BlendMode::MaximumIntensity)
+    return KernelKind::MaximumIntensity;
+  if (e.blend == BlendMode::MinimumIntensity)
+    return KernelKind::MinimumIntensity;
+  if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars ||
+      e.method == IntegrationMethod::Subdivided)
+    return KernelKind::Generic;
+  const bool pre = e.method == IntegrationMethod::PreIntegrated;
+  if (e.perspective)
+    return pre ? KernelKind::MinimalPerspectivePreIntegrated
+               : KernelKind::MinimalPerspectiveHomogeneous;
+  return pre ? KernelKind::MinimalParallelPreIntegrated : KernelKind::MinimalParallelHomogeneous;
+}
+
+const char* kernelName(KernelKind k)
+{
+  switch (k)
+  {
+    case KernelKind::MinimalPerspectiveHomogeneous:
+      return "minimal, perspective, homogeneous";
+    case KernelKind::MinimalPerspectivePreIntegrated:
+      return "minimal, perspective, pre-integrated";
+    case KernelKind::MinimalParallelHomogeneous:
+      return "minimal, parallel, homogeneous";
+    case KernelKind::MinimalParallelPreIntegrated:
+      return "minimal, parallel, pre-integrated";
+    case KernelKind::MaximumIntensity:
+      return "maximum intensity";
+    case KernelKind::MinimumIntensity:
+      return "minimum intensity";
+    case KernelKind::Generic:
+    default:
+      return "generic";
+  }
+}
+
+} // namespace slv

@@ -1,0 +1,58 @@
+// Which per-pixel kernel a frame runs: only the effects its scene calls for.
+#pragma once
+
+#include "slv/Grid.h"
+#include "slv/Renderer.h"
+#include "slv/ScreenTransform.h"
+
+#include <vector>
+
+namespace slv
+{
+
+/// What one frame's scene and settings call for, derived once per render.
+/// An effect that is present but cannot change the image is not active: a
+/// restrict box containing every grid, a clipping plane with every grid on
+/// its kept side.
+struct Effects
+{
+  bool overlap = false;     ///< two grids' bounds intersect: per-grid inside/outside tracking
+  bool cellScalars = false; ///< some grid has cell scalars
+  bool perspective = true;
+  bool rayInterval = false; ///< a restrict box, clipping plane or depth buffer may cut rays
+  BlendMode blend = BlendMode::Composite;
+  IntegrationMethod method = IntegrationMethod::Homogeneous; ///< after its fallbacks
+
+  static Effects of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const RenderSettings& settings, const double* depthLimit);
+};
+
+/// The kernels there are, each a template instance of the scan-line driver
+/// (Renderer.cpp), seven in all:
+/// - MinimalKernel<Perspective, Method>, Perspective in {true, false} and
+///   Method in {Homogeneous, PreIntegrated}: Composite, no overlap, point
+///   scalars, no ray interval. Nothing is checked per fragment.
+/// - ExtremumKernel<Max>, Max in {true, false}: maximum and minimum
+///   intensity with no ray interval; no depth sort.
+/// - Compositor, the generic kernel: every other combination, each effect
+///   checked at run time (also forced by RenderSettings::genericKernel).
+enum class KernelKind : int
+{
+  MinimalPerspectiveHomogeneous,
+  MinimalPerspectivePreIntegrated,
+  MinimalParallelHomogeneous,
+  MinimalParallelPreIntegrated,
+  MaximumIntensity,
+  MinimumIntensity,
+  Generic
+};
+
+/// settings.integration after its fallbacks: under Sum, pre-integration
+/// becomes Subdivided (a sum of media is not linear in one scalar); without
+/// a table, Homogeneous.
+IntegrationMethod resolvedIntegration(const RenderSettings& settings);
+
+KernelKind chooseKernel(const Effects& e, const RenderSettings& settings);
+const char* kernelName(KernelKind k);
+
+} // namespace slv
