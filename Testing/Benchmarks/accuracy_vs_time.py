@@ -178,6 +178,10 @@ def report(rows, command, out_md, extra=()):
     w(command)
     w("```")
     w("")
+    note = os.environ.get("ACCURACY_NOTE")
+    if note:
+        w(note)
+        w("")
     w(f"Measured on {machine()}; every time is the median of the stated number of still "
       "renders through an offscreen `vtkRenderWindow` of the image size (Mesa, under Xvfb), "
       "the rows taking turns round after round so that machine noise hits them alike. "
@@ -268,10 +272,12 @@ def report(rows, command, out_md, extra=()):
         w(line)
     w("## Every case")
     w("")
-    w("★ marks the case's Pareto front. 'refused': the mapper reported an error for this input. "
-      "ZSweep is not run on scenes of more than 300,000 tetrahedra (`--zsweep-max-tets`): on the "
-      "LOX post one ZSweep frame took 59 to 75 s at 64x64 in a trial run here (the blunt fin: "
-      "11 s).")
+    skipped = any(r["status"] == "skipped" for r in rows)
+    w("★ marks the case's Pareto front. 'refused': the mapper reported an error for this input."
+      + (" 'not run': ZSweep is skipped on scenes of more tetrahedra than `--zsweep-max-tets`."
+         if skipped else "")
+      + " Rows whose first, untimed frame took longer than `--slow` seconds (2 s: ZSweep's) "
+      "are timed on one more frame (runs = 1).")
     w("")
     for key, rs in cs.items():
         scene, size, tf = key
