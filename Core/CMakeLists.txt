@@ -8,6 +8,7 @@ set(core_sources
   src/NearClip.cpp
   src/RayInterval.cpp
   src/Kernels.cpp
+  src/Gradients.cpp
   src/ActiveTriangleList.cpp
   src/SpanList.cpp
   src/Compositor.cpp

@@ -52,6 +52,8 @@ public:
   std::size_t Build(vtkDataObject* input, const Selection& sel, vtkObject* owner);
 
   const std::vector<slv::Grid>& GetGrids() const { return this->Grids; }
+  /// For what the mapper adds to the built grids later (shading gradients).
+  std::vector<slv::Grid>& GetGrids() { return this->Grids; }
   const double* GetBounds() const { return this->Bounds; }
   /// The scalar array the first grid was built from (empty: none), and
   /// whether it is cell data.

@@ -12,6 +12,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
@@ -32,6 +34,7 @@
 #include "vtkScanlineKdTreeArrays.h"
 #include "vtkScanlineSceneBuilder.h"
 
+#include "slv/Gradients.h"
 #include "slv/PreviewGrid.h"
 #include "slv/Renderer.h"
 #include "slv/SceneIndex.h"
@@ -54,6 +57,7 @@ struct vtkScanlineVolumeMapper::Internals
   int BuiltUseTree = -1;
   bool Built = false;
   std::vector<const slv::Grid*> GridPointers;
+  bool GradientsDone = false; ///< Grid::gradients filled for this build (shading)
 
   // The attached k-d tree, read and checked once per scene build.
   vtkScanlineKdTreeArrays::Contents Tree;
@@ -204,6 +208,7 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   d.BuiltSelection = sel;
   d.BuiltUseTree = this->UseKdTree;
   d.Built = true;
+  d.GradientsDone = false;
   ++this->SceneBuildCount;
   d.GridPointers.clear();
   for (const slv::Grid& g : d.Scene->GetGrids())
@@ -390,6 +395,9 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     return false;
   }
   rs.blend = static_cast<slv::BlendMode>(this->BlendMode);
+  if (prop->GetShade(0))
+    this->SetUpShading(ren, prop, rs.shading);
+  rs.genericKernel = this->ForceGenericKernel != 0;
   rs.averageRange[0] = this->AverageIPScalarRange[0];
   rs.averageRange[1] = this->AverageIPScalarRange[1];
   if (this->ClippingPlanes)
@@ -484,6 +492,68 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     return false;
   }
   return true;
+}
+
+void vtkScanlineVolumeMapper::SetUpShading(
+  vtkRenderer* ren, vtkVolumeProperty* prop, slv::Shading& shading)
+{
+  Internals& d = *this->Impl;
+  if (!d.GradientsDone)
+  {
+    // Once per scene build (dataset and array), never per frame.
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    for (slv::Grid& g : d.Scene->GetGrids())
+    {
+      g.gradients = slv::pointGradients(g);
+      if (g.cellScalars)
+        vtkWarningMacro(<< g.name
+                        << ": shading needs point scalars; its cells (cell scalars, "
+                           "constant in each cell) are not shaded.");
+    }
+    timer->StopTimer();
+    this->LastGradientTime = timer->GetElapsedTime();
+    ++this->GradientBuildCount;
+    d.GradientsDone = true;
+  }
+  shading.enabled = true;
+  shading.ambient = prop->GetAmbient(0);
+  shading.diffuse = prop->GetDiffuse(0);
+  shading.specular = prop->GetSpecular(0);
+  shading.specularPower = prop->GetSpecularPower(0);
+  // The renderer's lights, as directions towards them; before the first
+  // render there are none yet: a headlight, as VTK creates by default.
+  vtkCamera* cam = ren->GetActiveCamera();
+  const auto direction = [](const double* from, const double* to)
+  {
+    slv::Vec3 v{ from[0] - to[0], from[1] - to[1], from[2] - to[2] };
+    const double n = std::sqrt(slv::dot(v, v));
+    return n > 0 ? (1.0 / n) * v : slv::Vec3{ 0, 0, 1 };
+  };
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* l = lights->GetNextLight(it))
+  {
+    if (!l->GetSwitch() || !(l->GetIntensity() > 0))
+      continue;
+    slv::Light out;
+    if (l->LightTypeIsHeadlight())
+      out.direction = direction(cam->GetPosition(), cam->GetFocalPoint());
+    else
+    {
+      double p[3], f[3];
+      l->GetTransformedPosition(p);
+      l->GetTransformedFocalPoint(f);
+      out.direction = direction(p, f);
+    }
+    const double* c = l->GetDiffuseColor();
+    const double k = l->GetIntensity();
+    out.colour = { k * c[0], k * c[1], k * c[2] };
+    shading.lights.push_back(out);
+  }
+  if (lights->GetNumberOfItems() == 0)
+    shading.lights.push_back({ direction(cam->GetPosition(), cam->GetFocalPoint()), { 1, 1, 1 } });
 }
 
 void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -606,5 +676,7 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastFragmentCount: " << this->LastFragmentCount << "\n";
   os << indent << "LastStateErrors: " << this->LastStateErrors << "\n";
   os << indent << "LastKernel: " << this->LastKernel << "\n";
+  os << indent << "GradientBuildCount: " << this->GradientBuildCount << "\n";
+  os << indent << "ForceGenericKernel: " << (this->ForceGenericKernel ? "on" : "off") << "\n";
   os << indent << "SceneBuildCount: " << this->SceneBuildCount << "\n";
 }

@@ -75,7 +75,13 @@ class vtkDoubleArray;
 class vtkImageData;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeProperty;
 class vtkWindow;
+
+namespace slv
+{
+struct Shading;
+}
 
 class SCANLINEVOLUMERENDERING_EXPORT vtkScanlineVolumeMapper : public vtkVolumeMapper
 {
@@ -174,7 +180,7 @@ public:
    * homogeneous sub-steps, for convergence studies. Range 0..2.
    * The default follows Testing/Benchmarks/AccuracyVsTime.md: over its 24
    * cases pre-integration cut the RMSE against the ground truth to 0.30 of
-   * the homogeneous method's (0.16 with sharp transfer functions) for 1.86
+   * the homogeneous method's (0.16 with sharp transfer functions) for 1.85
    * times its frame time (geometric means).
    */
   vtkSetClampMacro(IntegrationMethod, int, HOMOGENEOUS, SUBDIVIDED);
@@ -287,6 +293,29 @@ public:
   vtkGetMacro(LastFragmentCount, vtkTypeUInt64);
   vtkGetMacro(LastNearClippedCount, vtkTypeUInt64);
   vtkGetMacro(LastStateErrors, vtkTypeUInt64);
+  ///@{
+  /**
+   * Run the generic kernel, which checks every effect at run time, even
+   * where a kernel specialised for the scene's effects applies. The image is
+   * the same; only benchmarks and tests need this. Default off.
+   */
+  vtkSetMacro(ForceGenericKernel, vtkTypeBool);
+  vtkGetMacro(ForceGenericKernel, vtkTypeBool);
+  vtkBooleanMacro(ForceGenericKernel, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Volume shading (vtkVolumeProperty::SetShade, with its Ambient, Diffuse,
+   * Specular and SpecularPower, against the renderer's lights): per-point
+   * gradients are computed once per dataset and array, the first time a
+   * shaded frame needs them. How many times that happened, and the seconds
+   * it took the last time.
+   */
+  vtkGetMacro(GradientBuildCount, int);
+  vtkGetMacro(LastGradientTime, double);
+  ///@}
+
   /// The per-pixel kernel of the last render ("minimal, perspective,
   /// pre-integrated", "generic", ...): only the effects the scene uses.
   const char* GetLastKernel() const { return this->LastKernel; }
@@ -364,6 +393,9 @@ protected:
   vtkTypeUInt64 LastNearClippedCount = 0;
   vtkTypeUInt64 LastStateErrors = 0;
   const char* LastKernel = "";
+  vtkTypeBool ForceGenericKernel = 0;
+  int GradientBuildCount = 0;
+  double LastGradientTime = 0;
   double LastTransformTime = 0;
   double LastBucketTime = 0;
   double LastScanTime = 0;
@@ -385,6 +417,8 @@ private:
     int imageH, const double* depthLimit);
   bool UpdateScene();
   void UpdateTree(vtkDataObject* input);
+  /// Gradients (once per build) and the lighting of a shaded frame.
+  void SetUpShading(vtkRenderer* ren, vtkVolumeProperty* prop, slv::Shading& shading);
 };
 
 #endif

@@ -17,6 +17,14 @@ target_link_libraries(accuracy-vs-time PRIVATE ScanlineGroundTruth ScanlineRepor
   VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS accuracy-vs-time MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
+# The effect-costs report's tool (issue 7; Benchmarks/effect_costs.sh). It
+# includes valgrind's client-request header for callgrind counts of one frame.
+add_executable(effect-costs Benchmarks/effect-costs.cxx)
+target_link_libraries(effect-costs PRIVATE ScanlineReportScenes ScanlineVolume::Rendering
+  ScanlineVolumeCore VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersSources
+  VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS effect-costs MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
 
 # Tests that open a render window need an X server: .ci/run wraps ctest in xvfb-run.
 function(scanline_add_gtest name)

@@ -85,8 +85,8 @@ void ActiveTriangleList::retire(int line)
     List.end());
 }
 
-void ActiveTriangleList::spans(
-  const FrameData& frame, int line, int width, std::vector<Span>& out) const
+void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std::vector<Span>& out,
+  std::vector<SpanGradient>* gradients) const
 {
   const double y = line + 0.5;
   for (const ActiveTriangle& t : List)
@@ -122,6 +122,12 @@ void ActiveTriangleList::spans(
     s.dzdy = t.dzdy;
     s.key = t.key;
     out.push_back(s);
+    if (gradients)
+    {
+      const Vec3 gl = interpolateEdgeGradient(frame, l0, l1, y);
+      const Vec3 gr = interpolateEdgeGradient(frame, r0, r1, y);
+      gradients->push_back({ gl, (1.0 / w) * (gr - gl) });
+    }
   }
 }
 

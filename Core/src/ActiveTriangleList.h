@@ -30,6 +30,13 @@ struct Span
   std::uint64_t key;
 };
 
+/// A span's shading gradient (times omega), linear in x like q: only for
+/// frames that shade, kept apart so that other frames' spans stay small.
+struct SpanGradient
+{
+  Vec3 g0, dg; ///< at x0, and per pixel
+};
+
 /// Thesis Table 3.1: bottom/left/right vertices and the intermediate Y at
 /// which the third edge replaces one of the two active edges (Figure 3.3).
 struct ActiveTriangle
@@ -52,8 +59,10 @@ public:
   /// Drop triangles whose last scan-line is before `line`.
   void retire(int line);
   /// Intersect every active triangle with scan-line `line` (at y = line + 0.5)
-  /// and append the spans that cover a pixel centre in [0, width).
-  void spans(const FrameData& frame, int line, int width, std::vector<Span>& out) const;
+  /// and append the spans that cover a pixel centre in [0, width); with
+  /// `gradients`, also each span's shading gradient (FrameData::gq).
+  void spans(const FrameData& frame, int line, int width, std::vector<Span>& out,
+    std::vector<SpanGradient>* gradients = nullptr) const;
   bool empty() const { return List.empty(); }
   void clear() { List.clear(); }
 

@@ -100,6 +100,8 @@ bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3],
 {
   const double L = ub - ua;
   const IntegrationMethod method = Method;
+  if (Grads)
+    return integrateShaded(f, ua, ub, C, A);
   if (method == IntegrationMethod::Homogeneous)
   {
     compositeHomogeneous(segmentSample(f, ua, ub), L, C, A);
@@ -123,6 +125,95 @@ bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3],
   }
   compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A);
   return A >= Settings.earlyTerminationOpacity;
+}
+
+bool Compositor::integrateShaded(
+  const Fragment* f, double ua, double ub, double C[3], double& A) const
+{
+  // As integrate(), with every sample's colour shaded by the interval's
+  // normal (Tint).
+  const double L = ub - ua;
+  const Tint tint = tintOf(f, ua, ub);
+  if (Method == IntegrationMethod::Homogeneous)
+    compositeHomogeneous(tint(segmentSample(f, ua, ub)), L, C, A);
+  else
+  {
+    double s0 = 0, s1 = 0;
+    coveringEnds(f, ua, ub, s0, s1);
+    if (Method == IntegrationMethod::Subdivided)
+    {
+      const int n = std::max(1, Settings.subdivisions);
+      for (int k = 0; k < n; ++k)
+      {
+        const double t = (k + 0.5) / n;
+        compositeHomogeneous(
+          tint(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
+                                                      : Tf.lookup(s0 + (s1 - s0) * t)),
+          L / n, C, A);
+      }
+    }
+    else
+      compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A, tint);
+  }
+  return A >= Settings.earlyTerminationOpacity;
+}
+
+Vec3 Compositor::gridGradient(std::uint32_t g, double u) const
+{
+  const std::int32_t p = State[g].prev;
+  const std::int32_t nx = State[g].ahead ? -1 : Next[p];
+  if (nx < 0 || !(U[nx] > U[p]))
+    return Grads[p];
+  const double t = (u - U[p]) / (U[nx] - U[p]);
+  return Grads[p] + t * (Grads[nx] - Grads[p]);
+}
+
+Compositor::Tint Compositor::tintOf(const Fragment*, double ua, double ub) const
+{
+  Tint tint;
+  const double um = 0.5 * (ua + ub);
+  Vec3 g{ 0, 0, 0 };
+  if (Settings.overlap == OverlapPolicy::Priority)
+  {
+    std::uint32_t best = Covering[0];
+    for (std::uint32_t h : Covering)
+      if (outranks(h, best))
+        best = h;
+    g = gridGradient(best, um);
+  }
+  else
+    for (std::uint32_t h : Covering)
+      g = g + gridGradient(h, um);
+  const double len = std::sqrt(dot(g, g));
+  if (!(len > 0) || !std::isfinite(len))
+    return tint; // no normal: the colour stays as it is
+  Vec3 n = (1.0 / len) * g;
+  if (dot(n, View) < 0)
+    n = -1.0 * n; // two-sided: the side facing the eye
+  const Shading& sh = Settings.shading;
+  double diffuse[3] = { 0, 0, 0 }, specular[3] = { 0, 0, 0 };
+  for (const Light& l : sh.lights)
+  {
+    const double nl = dot(n, l.direction);
+    if (!(nl > 0))
+      continue;
+    const double c[3] = { l.colour.x, l.colour.y, l.colour.z };
+    Vec3 h = l.direction + View;
+    const double hl = std::sqrt(dot(h, h));
+    const double nh = hl > 0 ? dot(n, (1.0 / hl) * h) : 0.0;
+    const double spec = nh > 0 ? std::pow(nh, sh.specularPower) : 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      diffuse[k] += c[k] * nl;
+      specular[k] += c[k] * spec;
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    tint.gain[k] = sh.ambient + sh.diffuse * diffuse[k];
+    tint.spec[k] = sh.specular * specular[k];
+  }
+  return tint;
 }
 
 void Compositor::coveringEnds(const Fragment* f, double ua, double ub, double& s0, double& s1) const
@@ -185,12 +276,19 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
   }
 }
 
-unsigned Compositor::shade(
-  const Fragment* f, std::size_t n, double px, double py, double zBegin, double zEnd, float rgba[4])
+unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double py, double zBegin,
+  double zEnd, float rgba[4], const Vec3* gradients)
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
   if (n == 0)
     return 0;
+  Grads = Settings.blend == BlendMode::Composite ? gradients : nullptr;
+  if (Grads)
+  {
+    Vec3 o, d;
+    Xf.pixelRay(px, py, o, d);
+    View = (-1.0 / std::sqrt(dot(d, d))) * d;
+  }
   if (++Stamp == 0) // wrapped: invalidate every stamp once
   {
     for (GridState& s : State)

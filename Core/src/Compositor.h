@@ -9,6 +9,7 @@
 #include "slv/ScreenTransform.h"
 #include "slv/TransferTable.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,7 @@ class Compositor
 public:
   static constexpr bool kSorted = true;
   static constexpr bool kInterval = true;
+  static constexpr bool kShading = true;
   static constexpr bool kPerspective = true; ///< s = q / omega (omega is 1 in parallel)
 
   Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
@@ -37,8 +39,10 @@ public:
   /// depths zBegin (the restrict box's entry; -inf when none) and zEnd (its
   /// exit or opaque geometry; +inf when none). Writes premultiplied RGBA and
   /// returns the inside/outside contradictions met.
+  /// `gradients`: the field's gradient at each fragment, when the frame
+  /// shades (RenderSettings::shading); nullptr = no shading.
   unsigned shade(const Fragment* frags, std::size_t n, double px, double py, double zBegin,
-    double zEnd, float rgba[4]);
+    double zEnd, float rgba[4], const Vec3* gradients = nullptr);
 
 private:
   struct GridState
@@ -57,6 +61,7 @@ private:
   /// Composites [ua, ub] into (C, A) by Settings.integration; true once the
   /// ray is opaque enough to stop.
   bool integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const;
+  bool integrateShaded(const Fragment* f, double ua, double ub, double C[3], double& A) const;
   /// The covering field at ua and ub: the mean of the covering grids' own
   /// fields (Average), or the winner's (Priority).
   void coveringEnds(const Fragment* f, double ua, double ub, double& s0, double& s1) const;
@@ -66,6 +71,23 @@ private:
   /// Under Sum: extinction-weighted colour and summed extinction of the
   /// covering grids at fraction t of [ua, ub].
   TransferTable::Entry sumAt(const Fragment* f, double ua, double ub, double t) const;
+  /// Shading of the interval [ua, ub] (RenderSettings::shading): emitted
+  /// colour c becomes min(1, c gain + spec), constant over the interval.
+  struct Tint
+  {
+    double gain[3] = { 1, 1, 1 }, spec[3] = { 0, 0, 0 };
+    TransferTable::Entry operator()(const TransferTable::Entry& e) const
+    {
+      return { float(std::min(1.0, e.r * gain[0] + spec[0])),
+        float(std::min(1.0, e.g * gain[1] + spec[1])),
+        float(std::min(1.0, e.b * gain[2] + spec[2])), e.sigma };
+    }
+  };
+  Tint tintOf(const Fragment* f, double ua, double ub) const;
+  /// Grid g's gradient at u, linear between its crossings.
+  Vec3 gridGradient(std::uint32_t g, double u) const;
+  const Vec3* Grads = nullptr; ///< this pixel's fragment gradients, or none
+  Vec3 View{ 0, 0, 1 };        ///< unit vector from the samples towards the eye
   /// The blend modes other than Composite: accumulate [ua, ub], then write
   /// the pixel.
   void accumulate(const Fragment* f, double ua, double ub);

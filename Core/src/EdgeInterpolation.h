@@ -13,13 +13,21 @@ struct EdgePoint
   double x, z, q;
 };
 
-/// Values of x, z and q at height y on edge (a, b). The endpoints are put in
-/// canonical (y, x, index) order first, so every triangle sharing the edge
-/// computes bit-identical values; the parameter is measured from the nearer
+/// Where height y falls on edge (a, b). The endpoints are put in canonical
+/// (y, x, index) order first, so every triangle sharing the edge computes
+/// bit-identical values; the parameter is measured from the nearer
 /// endpoint, so both endpoints are reproduced exactly and the result never
 /// overshoots them (the thesis' requirement, met without its rounding-prone
 /// X1/(Y1-Y0) form).
-inline EdgePoint interpolateEdge(const FrameData& fr, std::uint32_t a, std::uint32_t b, double y)
+struct EdgeParam
+{
+  std::uint32_t a, b; ///< canonical order
+  double t;           ///< from a (fromB false) or from b (fromB true)
+  bool fromB;
+  bool flat; ///< dy = 0: the value is a's
+};
+
+inline EdgeParam edgeParam(const FrameData& fr, std::uint32_t a, std::uint32_t b, double y)
 {
   const ScreenVertex* A = &fr.screen[a];
   const ScreenVertex* B = &fr.screen[b];
@@ -29,22 +37,39 @@ inline EdgePoint interpolateEdge(const FrameData& fr, std::uint32_t a, std::uint
     std::swap(a, b);
   }
   const double dy = B->y - A->y;
-  const double qa = fr.q[a], qb = fr.q[b];
-  EdgePoint p;
   if (!(dy > 0))
-    return { A->x, A->z, qa };
+    return { a, b, 0, false, true };
   const double t = (y - A->y) / dy;
   if (t <= 0.5)
-  {
-    p = { A->x + (B->x - A->x) * t, A->z + (B->z - A->z) * t, qa + (qb - qa) * t };
-  }
-  else
-  {
-    const double u = (B->y - y) / dy;
-    p = { B->x - (B->x - A->x) * u, B->z - (B->z - A->z) * u, qb - (qb - qa) * u };
-  }
-  p.x = std::clamp(p.x, std::min(A->x, B->x), std::max(A->x, B->x));
+    return { a, b, t, false, false };
+  return { a, b, (B->y - y) / dy, true, false };
+}
+
+/// va + (vb - va) t from the nearer end, for any value type.
+template<class T>
+inline T alongEdge(const EdgeParam& e, const T& va, const T& vb)
+{
+  if (e.flat)
+    return va;
+  return e.fromB ? vb - e.t * (vb - va) : va + e.t * (vb - va);
+}
+
+/// Values of x, z and q at height y on edge (a, b) (edgeParam).
+inline EdgePoint interpolateEdge(const FrameData& fr, std::uint32_t a, std::uint32_t b, double y)
+{
+  const EdgeParam e = edgeParam(fr, a, b, y);
+  const ScreenVertex& A = fr.screen[e.a];
+  const ScreenVertex& B = fr.screen[e.b];
+  EdgePoint p{ alongEdge(e, A.x, B.x), alongEdge(e, A.z, B.z), alongEdge(e, fr.q[e.a], fr.q[e.b]) };
+  p.x = std::clamp(p.x, std::min(A.x, B.x), std::max(A.x, B.x));
   return p;
+}
+
+/// The shading gradient (times omega) at height y on edge (a, b).
+inline Vec3 interpolateEdgeGradient(const FrameData& fr, std::uint32_t a, std::uint32_t b, double y)
+{
+  const EdgeParam e = edgeParam(fr, a, b, y);
+  return alongEdge(e, fr.gq[e.a], fr.gq[e.b]);
 }
 
 } // namespace slv

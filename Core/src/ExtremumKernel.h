@@ -21,12 +21,13 @@ namespace slv
 /// buffer cuts the ray). Every covering grid's own field counts, whatever
 /// the overlap policy. The extremum goes through the transfer function:
 /// colour and opacity per unit distance, premultiplied.
-template <bool Max>
+template<bool Max>
 class ExtremumKernel
 {
 public:
   static constexpr bool kSorted = false;
   static constexpr bool kInterval = false;
+  static constexpr bool kShading = false;
   static constexpr bool kPerspective = true; ///< s = q / omega (omega is 1 in parallel)
 
   ExtremumKernel(const std::vector<const Grid*>& grids, const ScreenTransform&,

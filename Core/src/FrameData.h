@@ -32,7 +32,10 @@ struct FrameData
   std::unique_ptr<ScreenVertex[]> screen;
   std::unique_ptr<double[]> q;                ///< s * omega(z) (point scalars; else 0)
   std::unique_ptr<unsigned char[]> projected; ///< 0: vertex at or behind the near limit
-  std::vector<unsigned char> selected;        ///< per grid triangle, 0 = culled; empty = all
+  /// The gradient times omega(z) per vertex, affine on screen like q; only
+  /// when the frame shades (Kernels.h), else null.
+  std::unique_ptr<Vec3[]> gq;
+  std::vector<unsigned char> selected; ///< per grid triangle, 0 = culled; empty = all
   /// Triangles made by NearClip, with IDs from triangleOffset.back() on and
   /// vertices from vertexOffset.back() on; empty unless a face crosses the
   /// near plane.

@@ -49,6 +49,12 @@ Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform
   for (const Plane& p : settings.clipPlanes)
     e.rayInterval = e.rayInterval || cuts(p, all);
   e.method = resolvedIntegration(settings);
+  const Shading& sh = settings.shading;
+  const bool neutral = sh.ambient == 1 && sh.diffuse == 0 && sh.specular == 0;
+  bool gradients = false;
+  for (const Grid* g : grids)
+    gradients = gradients || (!g->cellScalars && g->gradients.size() == g->points.size());
+  e.shade = sh.enabled && !neutral && e.blend == BlendMode::Composite && gradients;
   return e;
 }
 
@@ -69,7 +75,7 @@ KernelKind chooseKernel(const Effects& e, const RenderSettings& settings)
     return KernelKind::MaximumIntensity;
   if (e.blend == BlendMode::MinimumIntensity)
     return KernelKind::MinimumIntensity;
-  if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars ||
+  if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars || e.shade ||
       e.method == IntegrationMethod::Subdivided)
     return KernelKind::Generic;
   const bool pre = e.method == IntegrationMethod::PreIntegrated;

@@ -21,6 +21,9 @@ struct Effects
   bool perspective = true;
   bool rayInterval = false; ///< a restrict box, clipping plane or depth buffer may cut rays
   BlendMode blend = BlendMode::Composite;
+  /// Shading on, not neutral (ambient 1, diffuse and specular 0 change
+  /// nothing), composite blending, and some grid has gradients.
+  bool shade = false;
   IntegrationMethod method = IntegrationMethod::Homogeneous; ///< after its fallbacks
 
   static Effects of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
@@ -35,7 +38,8 @@ struct Effects
 /// - ExtremumKernel<Max>, Max in {true, false}: maximum and minimum
 ///   intensity with no ray interval; no depth sort.
 /// - Compositor, the generic kernel: every other combination, each effect
-///   checked at run time (also forced by RenderSettings::genericKernel).
+///   checked at run time (also forced by RenderSettings::genericKernel);
+///   the only one that shades.
 enum class KernelKind : int
 {
   MinimalPerspectiveHomogeneous,

@@ -23,19 +23,20 @@ namespace slv
 /// Perspective and the integration method are template parameters, so
 /// nothing is decided per fragment. Its arithmetic is the generic
 /// Compositor's, term for term: both give bit-identical pixels.
-template <bool Perspective, IntegrationMethod Method>
+template<bool Perspective, IntegrationMethod Method>
 class MinimalKernel
 {
   static_assert(
     Method == IntegrationMethod::Homogeneous || Method == IntegrationMethod::PreIntegrated);
 
 public:
-  static constexpr bool kSorted = true;       ///< needs the depth-sorted active list
-  static constexpr bool kInterval = false;    ///< never cut by a box, plane or depth buffer
+  static constexpr bool kSorted = true;    ///< needs the depth-sorted active list
+  static constexpr bool kInterval = false; ///< never cut by a box, plane or depth buffer
+  static constexpr bool kShading = false;
   static constexpr bool kPerspective = Perspective;
 
-  MinimalKernel(const std::vector<const Grid*>&, const ScreenTransform& xf,
-    const TransferTable& tf, const RenderSettings& settings)
+  MinimalKernel(const std::vector<const Grid*>&, const ScreenTransform& xf, const TransferTable& tf,
+    const RenderSettings& settings)
     : Xf(xf)
     , Tf(tf)
     , Pre(settings.preIntegration)
@@ -43,8 +44,8 @@ public:
   {
   }
 
-  unsigned shade(const Fragment* f, std::size_t n, double px, double py, double, double,
-    float rgba[4])
+  unsigned shade(
+    const Fragment* f, std::size_t n, double px, double py, double, double, float rgba[4])
   {
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
     const double factor = Perspective ? Xf.rayFactor(px, py) : 1.0;

@@ -52,18 +52,23 @@ public:
     double s = 0;
     if (!grid.cellScalars)
       s = grid.scalars[la] + t * (double(grid.scalars[lb]) - grid.scalars[la]);
-    return add(p, s, key);
+    Vec3 grad{ 0, 0, 0 };
+    if (grid.gradients.size() == grid.points.size())
+      grad = grid.gradients[la] + t * (grid.gradients[lb] - grid.gradients[la]);
+    return add(p, s, grad, key);
   }
 
   /// A vertex on the plane; key 0 = not shared (a cap centre).
-  std::uint32_t add(const Vec3& p, double s, std::uint64_t key = 0)
+  std::uint32_t add(const Vec3& p, double s, const Vec3& grad, std::uint64_t key = 0)
   {
     const std::uint32_t index = Base + static_cast<std::uint32_t>(Screen.size());
     const ScreenVertex sv = Xf.projectOnNearPlane(p);
     Screen.push_back(sv);
     Q.push_back(s * Xf.omega(sv.z));
+    G.push_back(Xf.omega(sv.z) * grad);
     World.push_back(p);
     Scalar.push_back(s);
+    Gradient.push_back(grad);
     if (key)
       Cuts.emplace(key, index);
     return index;
@@ -75,9 +80,11 @@ public:
   }
   const Vec3& world(std::uint32_t v) const { return World[v - Base]; }
   double scalar(std::uint32_t v) const { return Scalar[v - Base]; }
+  const Vec3& gradient(std::uint32_t v) const { return Gradient[v - Base]; }
 
   std::vector<ScreenVertex> Screen;
   std::vector<double> Q;
+  std::vector<Vec3> G; ///< gradient times omega, as FrameData::gq
 
 private:
   const ScreenTransform& Xf;
@@ -85,6 +92,7 @@ private:
   const std::uint32_t Base;
   std::vector<Vec3> World;
   std::vector<double> Scalar;
+  std::vector<Vec3> Gradient;
   std::unordered_map<std::uint64_t, std::uint32_t> Cuts;
 };
 
@@ -166,16 +174,17 @@ std::uint64_t clipAtNearPlane(const ScreenTransform& xf, int threads, FrameData&
   for (std::size_t i = 0; i < sides.size();)
   {
     std::size_t j = i;
-    Vec3 sum{ 0, 0, 0 };
+    Vec3 sum{ 0, 0, 0 }, sumG{ 0, 0, 0 };
     double sumS = 0;
     for (; j < sides.size() && sides[j].grid == sides[i].grid && sides[j].cell == sides[i].cell;
          ++j)
     {
       sum = sum + clip.world(sides[j].a) + clip.world(sides[j].b);
       sumS += clip.scalar(sides[j].a) + clip.scalar(sides[j].b);
+      sumG = sumG + clip.gradient(sides[j].a) + clip.gradient(sides[j].b);
     }
     const double w = 1.0 / (2.0 * double(j - i));
-    const std::uint32_t centre = clip.add(w * sum, w * sumS);
+    const std::uint32_t centre = clip.add(w * sum, w * sumS, w * sumG);
     for (; i < j; ++i)
     {
       std::uint32_t a = sides[i].a, b = sides[i].b;
@@ -201,6 +210,13 @@ std::uint64_t clipAtNearPlane(const ScreenTransform& xf, int threads, FrameData&
   std::copy(clip.Screen.begin(), clip.Screen.end(), screen.get() + nv);
   std::copy(clip.Q.begin(), clip.Q.end(), q.get() + nv);
   std::fill(projected.get() + nv, projected.get() + nv + added, 1);
+  if (frame.gq)
+  {
+    std::unique_ptr<Vec3[]> gq(new Vec3[nv + added]);
+    std::copy(frame.gq.get(), frame.gq.get() + nv, gq.get());
+    std::copy(clip.G.begin(), clip.G.end(), gq.get() + nv);
+    frame.gq = std::move(gq);
+  }
   frame.screen = std::move(screen);
   frame.q = std::move(q);
   frame.projected = std::move(projected);

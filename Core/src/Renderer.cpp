@@ -46,6 +46,8 @@ struct ScanState
   XBuckets xBuckets;
   SpanList activeX;
   std::vector<Fragment> fragments;
+  std::vector<SpanGradient> spanGradients; ///< shading only
+  std::vector<Vec3> gradients;             ///< per fragment, shading only
   Kernel kernel;
   std::uint64_t fragmentCount = 0;
   std::uint64_t stateErrors = 0;
@@ -58,7 +60,7 @@ struct ScanState
 };
 
 void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  [[maybe_unused]] int threads, FrameData& frame)
+  [[maybe_unused]] int threads, bool shade, FrameData& frame)
 {
   frame.grids = grids;
   frame.vertexOffset.assign(grids.size() + 1, 0);
@@ -72,6 +74,8 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
   frame.screen.reset(new ScreenVertex[nv]);
   frame.q.reset(new double[nv]);
   frame.projected.reset(new unsigned char[nv]);
+  if (shade)
+    frame.gq.reset(new Vec3[nv]);
   // One loop over all grids' vertices, so that many small grids still split
   // evenly over the threads.
   const std::int64_t count = static_cast<std::int64_t>(nv);
@@ -89,6 +93,10 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
     frame.projected[v] = xf.project(grid.points[local], sv) ? 1 : 0;
     // s * omega(z) is affine on screen, so scalars stay perspective-correct.
     frame.q[v] = grid.cellScalars ? 0.0 : grid.scalars[local] * xf.omega(sv.z);
+    if (shade)
+      frame.gq[v] = grid.gradients.size() == grid.points.size()
+                      ? xf.omega(sv.z) * grid.gradients[local]
+                      : Vec3{ 0, 0, 0 };
   }
 }
 
@@ -102,7 +110,12 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
 {
   const int width = xf.width();
   st.spans.clear();
-  st.activeY.spans(frame, line, width, st.spans);
+  // Only the generic kernel shades, and only when the frame does (gq set).
+  bool shade = false;
+  if constexpr (Kernel::kShading)
+    shade = frame.gq != nullptr;
+  st.spanGradients.clear();
+  st.activeY.spans(frame, line, width, st.spans, shade ? &st.spanGradients : nullptr);
   if (st.spans.empty())
     return;
   st.xBuckets.build(st.spans, width);
@@ -148,8 +161,26 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
     }
     st.fragmentCount += list.size();
     float* px4 = &out.rgba[4 * (static_cast<std::size_t>(line) * width + i)];
-    st.stateErrors +=
-      st.kernel.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4);
+    if constexpr (Kernel::kShading)
+    {
+      const Vec3* grads = nullptr;
+      if (shade)
+      {
+        st.gradients.resize(list.size());
+        for (std::size_t k = 0; k < list.size(); ++k)
+        {
+          const SpanGradient& g = st.spanGradients[list[k].span];
+          const double x = px - st.spans[list[k].span].x0;
+          st.gradients[k] = (1.0 / xf.omega(st.fragments[k].z)) * (g.g0 + x * g.dg);
+        }
+        grads = st.gradients.data();
+      }
+      st.stateErrors +=
+        st.kernel.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4, grads);
+    }
+    else
+      st.stateErrors +=
+        st.kernel.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4);
   }
 }
 
@@ -331,7 +362,8 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
 #else
   const int threads = 1;
 #endif
-  transformVertices(grids, xf, threads, frame);
+  const Effects effects = Effects::of(grids, xf, settings, depthLimit);
+  transformVertices(grids, xf, threads, effects.shade, frame);
   stats.triangles = frame.triangleOffset.back();
   if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit
   {
@@ -391,7 +423,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   std::stable_sort(order.begin(), order.end(),
     [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b)
     { return a.first > b.first; });
-  const KernelKind kernel = chooseKernel(Effects::of(grids, xf, settings, depthLimit), settings);
+  const KernelKind kernel = chooseKernel(effects, settings);
   stats.kernel = kernelName(kernel);
   const auto run = [&](auto tag)
   {

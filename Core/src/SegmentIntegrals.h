@@ -31,9 +31,17 @@ inline void compositeHomogeneous(
 /// to s1 (Moreland-Angel partial pre-integration): split where the transfer
 /// table's slope changes; on each piece extinction and colour are linear
 /// along the ray and C = c_f (1 - psi) + c_b (psi - zeta) with
-/// zeta = exp(-(tau_f + tau_b) / 2). `cuts` is scratch.
+/// zeta = exp(-(tau_f + tau_b) / 2). `cuts` is scratch. `tint` maps each
+/// piece's end colours (shading, constant over the interval); the default
+/// leaves them, at no cost.
+struct NoTint
+{
+  const TransferTable::Entry& operator()(const TransferTable::Entry& e) const { return e; }
+};
+template<class Tint = NoTint>
 inline void compositePreIntegrated(const TransferTable& tf, const PreIntegrationTable& pre,
-  double s0, double s1, double L, std::vector<double>& cuts, double C[3], double& A)
+  double s0, double s1, double L, std::vector<double>& cuts, double C[3], double& A,
+  const Tint& tint = Tint{})
 {
   const auto& br = pre.breakpoints();
   const double lo = std::min(s0, s1), hi = std::max(s0, s1);
@@ -56,7 +64,9 @@ inline void compositePreIntegrated(const TransferTable& tf, const PreIntegration
     const double D = cuts.size() == 2 ? L : L * (cuts[k + 1] - cuts[k]) / span;
     if (!(D > 0))
       continue;
-    const TransferTable::Entry ef = tf.lookup(cuts[k]), eb = tf.lookup(cuts[k + 1]);
+    const TransferTable::Entry lf = tf.lookup(cuts[k]), lb = tf.lookup(cuts[k + 1]);
+    const TransferTable::Entry& ef = tint(lf);
+    const TransferTable::Entry& eb = tint(lb);
     const double tf0 = double(ef.sigma) * D, tb = double(eb.sigma) * D;
     const double zeta = std::exp(-0.5 * (tf0 + tb));
     const double psi = pre.psi(tf0, tb);

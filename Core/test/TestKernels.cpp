@@ -106,7 +106,8 @@ TEST(Kernels, MinimalKernelsMatchTheGenericKernelBitForBit)
     { "tetrahedra", { &tets } }, { "two disjoint grids", { &warped, &apart } } };
   for (const Scene& sc : scenes)
     for (bool parallel : { false, true })
-      for (IntegrationMethod m : { IntegrationMethod::Homogeneous, IntegrationMethod::PreIntegrated })
+      for (IntegrationMethod m :
+        { IntegrationMethod::Homogeneous, IntegrationMethod::PreIntegrated })
         for (double nearClip : { 0.0, 2.6 })
         {
           Camera c = perspectiveCamera();
@@ -119,15 +120,16 @@ TEST(Kernels, MinimalKernelsMatchTheGenericKernelBitForBit)
           const Frame fast = render(sc.grids, c, rs, tf);
           rs.genericKernel = true;
           const Frame generic = render(sc.grids, c, rs, tf);
-          SCOPED_TRACE(std::string(sc.name) + (parallel ? ", parallel" : ", perspective") +
+          SCOPED_TRACE(
+            std::string(sc.name) + (parallel ? ", parallel" : ", perspective") +
             (m == IntegrationMethod::Homogeneous ? ", homogeneous" : ", pre-integrated") +
             (nearClip > 0 ? ", near plane through it" : ""));
           EXPECT_TRUE(startsWith(fast.stats.kernel, "minimal")) << fast.stats.kernel;
           EXPECT_STREQ(generic.stats.kernel, "generic");
           EXPECT_EQ(fast.image.rgba, generic.image.rgba);
           EXPECT_EQ(fast.stats.stateErrors, generic.stats.stateErrors);
-          EXPECT_GT(slvtest::maxAbsDiff(fast.image, Image{ 40, 40,
-                      std::vector<float>(fast.image.rgba.size(), 0.0f) }),
+          EXPECT_GT(slvtest::maxAbsDiff(fast.image,
+                      Image{ 40, 40, std::vector<float>(fast.image.rgba.size(), 0.0f) }),
             0.05)
             << "the view must see the volume";
         }
@@ -222,7 +224,8 @@ TEST(Kernels, PresentButInactiveEffectsChangeNothing)
 TEST(Kernels, ClippingPlanesMatchTheClippedChord)
 {
   const Grid hexes = boxGrid(kCube.lo, kCube.hi, 5, [](const Vec3& p) { return kCube.s(p); });
-  const Grid tets = kuhnTets(kCube.lo, kCube.hi, 3, 0.0, 1, [](const Vec3& p) { return kCube.s(p); });
+  const Grid tets =
+    kuhnTets(kCube.lo, kCube.hi, 3, 0.0, 1, [](const Vec3& p) { return kCube.s(p); });
   for (const Grid* g : { &hexes, &tets })
     for (bool parallel : { false, true })
       for (int planes = 1; planes <= 2; ++planes)
@@ -247,8 +250,8 @@ TEST(Kernels, ClippingPlanesMatchTheClippedChord)
         // The planes must cut what the camera sees.
         RenderSettings fewer = rs;
         fewer.clipPlanes.pop_back();
-        const double cut =
-          slvtest::maxAbsDiff(slvtest::compareWithChords({ g }, { kCube }, c, fewer).image, r.image);
+        const double cut = slvtest::maxAbsDiff(
+          slvtest::compareWithChords({ g }, { kCube }, c, fewer).image, r.image);
         EXPECT_GT(cut, 0.05) << "the last plane changes the image";
       }
 }
@@ -282,8 +285,8 @@ bool bruteExtremum(
       const double v = dot(d, q) / det, tt = dot(e2, q) / det;
       if (u < 0 || v < 0 || u + v > 1 || tt <= 0)
         continue;
-      const double s = (1 - u - v) * g->scalars[f.v[0]] + u * g->scalars[f.v[1]] +
-        v * g->scalars[f.v[2]];
+      const double s =
+        (1 - u - v) * g->scalars[f.v[0]] + u * g->scalars[f.v[1]] + v * g->scalars[f.v[2]];
       if (!any || (max ? s > best : s < best))
         best = s;
       any = true;
@@ -336,11 +339,11 @@ TEST(Kernels, MaximumAndMinimumIntensityMatchBruteForceExtrema)
           ++seen;
         }
         for (int k = 0; k < 4; ++k)
-          worst = std::max(worst,
-            double(std::abs(r.image.rgba[4 * (std::size_t(j) * n + i) + k] - want[k])));
+          worst = std::max(
+            worst, double(std::abs(r.image.rgba[4 * (std::size_t(j) * n + i) + k] - want[k])));
       }
-    std::printf("%s: worst %.2e over %d pixels that see the grids\n", max ? "MIP" : "MinIP",
-      worst, seen);
+    std::printf(
+      "%s: worst %.2e over %d pixels that see the grids\n", max ? "MIP" : "MinIP", worst, seen);
     EXPECT_GT(seen, 300);
     EXPECT_LT(worst, 1e-5);
     // The generic kernel, forced, agrees (it takes the extrema at interval ends).
@@ -355,8 +358,8 @@ TEST(Kernels, MaximumAndMinimumIntensityMatchBruteForceExtrema)
 TEST(Kernels, AdditiveAndAverageIntensityMatchClosedForms)
 {
   const double value = 0.4;
-  const Grid box = boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 3,
-    [&](const Vec3&) { return value; });
+  const Grid box =
+    boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 3, [&](const Vec3&) { return value; });
   const float rgb[6] = { 1, 1, 1, 1, 1, 1 }, al[2] = { 0.3f, 0.3f };
   const double u = 2.0;
   const TransferTable tf = TransferTable::fromSamples(0.0, 1.0, rgb, al, 2, u);

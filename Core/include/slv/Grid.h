@@ -26,6 +26,9 @@ struct Grid
   /// Bounds of the points (the builders set them; empty = not known). They
   /// decide whether grids can overlap at all (Kernels.h).
   Box bounds;
+  /// Per point: the scalar's gradient (pointGradients), for volume shading;
+  /// empty unless shading asked for it.
+  std::vector<Vec3> gradients;
 
   std::size_t numberOfCells() const { return cellSize.size(); }
 };

@@ -14,6 +14,27 @@
 namespace slv
 {
 
+/// A directional light (VTK's lights; a positional one is taken along its
+/// axis).
+struct Light
+{
+  Vec3 direction; ///< unit vector from the scene towards the light
+  Vec3 colour;    ///< colour times intensity
+};
+
+/// Gradient-based Phong shading of the volume (vtkVolumeProperty's Shade,
+/// Ambient, Diffuse, Specular, SpecularPower). Each sample's emitted colour
+/// c becomes c (ambient + diffuse sum_l colour_l (n . l)+) + specular sum_l
+/// colour_l ((n . h_l)+)^power, n the unit gradient turned towards the eye (two
+/// sided), clamped to [0, 1]; where the gradient is zero the colour is left
+/// as it is. Needs Grid::gradients.
+struct Shading
+{
+  bool enabled = false;
+  double ambient = 1, diffuse = 0, specular = 0, specularPower = 1;
+  std::vector<Light> lights;
+};
+
 struct RenderSettings
 {
   OverlapPolicy overlap = OverlapPolicy::Average;
@@ -39,6 +60,7 @@ struct RenderSettings
   /// Use the generic kernel, with run-time checks for every effect, even
   /// where a specialised one applies (Kernels.h): for tests and benchmarks.
   bool genericKernel = false;
+  Shading shading;
   /// Optional k-d tree over the global triangle IDs of exactly these grids
   /// (KdTree built from sceneTriangleBoxes): subtrees outside the restrict
   /// box or the view are skipped before the Y-buckets (3.4.2).

@@ -491,3 +491,41 @@ TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
       << messages->text;
   }
 }
+
+// Issue 7: volume shading through vtkVolumeProperty. Neutral shading
+// (ambient 1, diffuse and specular 0) is the unshaded image bit for bit;
+// VTK's default lighting coefficients change it; gradients are computed once
+// per dataset and array, not per frame or camera.
+TEST(vtkScanlineVolumeMapper, ShadingFollowsTheVolumePropertyAndComputesGradientsOnce)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + 0.5 * x - 0.3 * y + z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  Render r;
+  r.renderer->GetActiveCamera()->SetPosition(1.5, 1.0, 2.5);
+  const std::vector<float> plain = r.run(im, prop, 24, 24);
+  ASSERT_FALSE(plain.empty());
+  prop->ShadeOn();
+  prop->SetAmbient(1);
+  prop->SetDiffuse(0);
+  prop->SetSpecular(0);
+  EXPECT_EQ(r.run(im, prop, 24, 24), plain) << "neutral shading";
+  prop->SetAmbient(0.2);
+  prop->SetDiffuse(0.7);
+  prop->SetSpecular(0.4);
+  prop->SetSpecularPower(20);
+  const std::vector<float> lit = r.run(im, prop, 24, 24);
+  EXPECT_STREQ(r.mapper->GetLastKernel(), "generic");
+  EXPECT_GT(maxDiff(lit, plain), 0.02);
+  for (std::size_t k = 0; k < lit.size(); k += 4)
+  {
+    ASSERT_LE(lit[k], lit[k + 3] + 1e-6) << "premultiplied: colour <= alpha";
+    ASSERT_GE(lit[k], 0.0f);
+  }
+  r.renderer->GetActiveCamera()->Azimuth(25);
+  r.run(im, prop, 24, 24);
+  EXPECT_EQ(r.mapper->GetGradientBuildCount(), 1) << "a camera change keeps the gradients";
+  r.mapper->SetQuadSplit(4); // a new build: new gradients
+  r.run(im, prop, 24, 24);
+  EXPECT_EQ(r.mapper->GetGradientBuildCount(), 2);
+}

@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# Regenerates Testing/Benchmarks/EffectCosts.md (issue 7): the frame time of
+# the plain volume, of each effect alone and of all together, side by side
+# in one run (medians of interleaved window frames), with fragment counts
+# and the kernel each row ran; and callgrind instruction counts of one
+# frame: the mapper's plain frame against the core renderer called directly
+# on the same triangles, and against the generic kernel forced on the same
+# scene. Not a test: nothing here decides pass or fail.
+# Usage: Testing/Benchmarks/effect_costs.sh [RUNS]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+runs=${1:-7}
+command -v valgrind >/dev/null || {
+  sudo_=""; [ "$(id -u)" = 0 ] || sudo_=sudo
+  $sudo_ apt-get install -y valgrind
+}
+cmake --preset vtk-only >/dev/null
+cmake --build --preset vtk-only --target effect-costs
+tool=build/vtk-only/bin/effect-costs
+out=Testing/Benchmarks/EffectCosts.md
+export SCANLINE_DATA_DIR=${SCANLINE_DATA_DIR:-$(cd ../shared/data && pwd)}
+export OMP_WAIT_POLICY=passive
+x() { xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+start=$SECONDS
+x "$tool" --time --runs "$runs" --size 256 > "$tmp/times.csv"
+count() { # scene row -> instructions of one frame
+  x valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file=/dev/null \
+    "$tool" --count "$2" --scene "$1" --size 256 > "$tmp/count.out" 2> "$tmp/count.err" || {
+    cat "$tmp/count.out" "$tmp/count.err" >&2; exit 1; }
+  grep -o 'Collected : [0-9]*' "$tmp/count.err" | grep -o '[0-9]*$'
+}
+for scene in bluntfin overlap; do
+  for row in plain "generic kernel" core; do
+    echo "$scene,$row,$(count "$scene" "$row")" >> "$tmp/counts.csv"
+  done
+done
+took=$((SECONDS - start))
+{
+  echo "# What each effect costs"
+  echo
+  echo "Made by \`Testing/Benchmarks/effect_costs.sh $runs\` on $(date -u '+%Y-%m-%d %H:%M UTC')"
+  echo "($((took / 60)) minutes), on this project's shared 2-core machine, Debian's"
+  echo "ParaView 5.11 VTK, the \`vtk-only\` preset (Release), 256x256 offscreen windows"
+  echo "(Mesa llvmpipe), the smooth transfer function and camera of the accuracy report."
+  echo
+  echo "## Frame time of each effect, side by side"
+  echo
+  echo "Each row renders in its own window; run k renders every row in turn, in"
+  echo "reverse order every other run, $runs runs. Median seconds of a whole window"
+  echo "frame (the volume image's drawing included), the ratio to the same scene's"
+  echo "plain row, the fragments (pixel-face crossings) of the last frame, and the"
+  echo "kernel the frame ran (\`GetLastKernel\`)."
+  echo
+  for scene in bluntfin overlap; do
+    echo "### $scene"
+    echo
+    echo "| row | median ms | ratio to plain | fragments | kernel |"
+    echo "|---|---|---|---|---|"
+    grep "^$scene," "$tmp/times.csv" | while IFS=, read -r sc row med ratio frags rest; do
+      kernel=${rest%,*}
+      awk -v r="$row" -v m="$med" -v q="$ratio" -v f="$frags" -v k="$kernel" \
+        'BEGIN { printf "| %s | %.2f | %s | %s | %s |\n", r, 1000 * m, q, f, k }'
+    done
+    echo
+  done
+  echo "Rows: *plain*, the volume alone; *generic kernel*, the same scene with"
+  echo "\`ForceGenericKernel\` (one kernel checking every effect at run time); *restrict"
+  echo "box*, a cropping box over the lower three quarters of the longest axis;"
+  echo "*clipping plane*, one oblique plane through the centre; *opaque geometry*, a"
+  echo "sphere actor at the centre whose depth ends the rays; *shading*, gradient"
+  echo "Phong shading (ambient 0.2, diffuse 0.7, specular 0.3, power 20, the renderer's"
+  echo "headlight; the per-point gradients are computed before the timed frames, once);"
+  echo "the four blend modes; *all together*, box, plane, sphere and shading at once."
+  echo "The overlap scene's three grids overlap, so even its plain row needs the"
+  echo "per-grid bookkeeping of the generic kernel. Embedded surfaces are not"
+  echo "implemented yet and have no row."
+  echo
+  echo "## Instructions per frame (callgrind)"
+  echo
+  echo "\`valgrind --tool=callgrind --instr-atstart=no\` running \`effect-costs --count ROW"
+  echo "--scene S --size 256\`, one thread: two warm-up frames, then instructions"
+  echo "collected for exactly one frame. The mapper's frame is \`RenderToImage\` (its"
+  echo "whole per-frame work without drawing the image, which is the display's cost);"
+  echo "*core* is \`slv::Renderer::render\` called directly on grids built by the core"
+  echo "builders from the same blocks, with the same sampled transfer function,"
+  echo "pre-integration table and camera; the tool checks that its image equals the"
+  echo "mapper's bit for bit. Counts repeat from run to run."
+  echo
+  echo "| scene | mapper, plain | core called directly | mapper / core | generic kernel forced | generic / plain |"
+  echo "|---|---|---|---|---|---|"
+  for scene in bluntfin overlap; do
+    p=$(grep "^$scene,plain," "$tmp/counts.csv" | cut -d, -f3)
+    g=$(grep "^$scene,generic kernel," "$tmp/counts.csv" | cut -d, -f3)
+    c=$(grep "^$scene,core," "$tmp/counts.csv" | cut -d, -f3)
+    awk -v s="$scene" -v p="$p" -v c="$c" -v g="$g" \
+      'BEGIN { printf "| %s | %.0f | %.0f | %.4f | %.0f | %.4f |\n", s, p, c, p / c, g, g / p }'
+  done
+  echo
+  echo "The target of issue 7 is a plain frame through the mapper within 3% of the"
+  echo "core's minimal kernel called directly: see the *mapper / core* column."
+} > "$out"
+echo "wrote $out"
