@@ -86,7 +86,8 @@ took=$((SECONDS - start))
   echo "*core* is \`slv::Renderer::render\` called directly on grids built by the core"
   echo "builders from the same blocks, with the same sampled transfer function,"
   echo "pre-integration table and camera; the tool checks that its image equals the"
-  echo "mapper's bit for bit. Counts repeat from run to run."
+  echo "mapper's bit for bit. Counts repeat from run to run (checked on the blunt"
+  echo "fin's plain row: the same count in two further runs)."
   echo
   echo "| scene | mapper, plain | core called directly | mapper / core | generic kernel forced | generic / plain |"
   echo "|---|---|---|---|---|---|"
