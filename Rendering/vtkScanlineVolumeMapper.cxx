@@ -395,6 +395,23 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     return false;
   }
   rs.blend = static_cast<slv::BlendMode>(this->BlendMode);
+  if (!prop->GetDisableGradientOpacity(0))
+  {
+    // VTK's default function is 1 everywhere: then the core finds it
+    // inactive and nothing is computed.
+    vtkPiecewiseFunction* go = prop->GetGradientOpacity(0);
+    double range[2];
+    go->GetRange(range);
+    rs.gradientOpacity.lo = range[0];
+    rs.gradientOpacity.hi = range[1] > range[0] ? range[1] : range[0] + 1;
+    rs.gradientOpacity.factors.resize(256);
+    go->GetTable(
+      rs.gradientOpacity.lo, rs.gradientOpacity.hi, 256, rs.gradientOpacity.factors.data());
+  }
+  const bool gradientOpacity = std::any_of(rs.gradientOpacity.factors.begin(),
+    rs.gradientOpacity.factors.end(), [](float f) { return f != 1.0f; });
+  if (prop->GetShade(0) || gradientOpacity)
+    this->UpdateGradients();
   if (prop->GetShade(0))
     this->SetUpShading(ren, prop, rs.shading);
   rs.genericKernel = this->ForceGenericKernel != 0;
@@ -494,28 +511,31 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   return true;
 }
 
+void vtkScanlineVolumeMapper::UpdateGradients()
+{
+  Internals& d = *this->Impl;
+  if (d.GradientsDone)
+    return;
+  // Once per scene build (dataset and array), never per frame.
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  for (slv::Grid& g : d.Scene->GetGrids())
+  {
+    g.gradients = slv::pointGradients(g);
+    if (g.cellScalars)
+      vtkWarningMacro(<< g.name
+                      << ": shading and gradient opacity need point scalars; its cells (cell "
+                         "scalars, constant in each cell) are left as they are.");
+  }
+  timer->StopTimer();
+  this->LastGradientTime = timer->GetElapsedTime();
+  ++this->GradientBuildCount;
+  d.GradientsDone = true;
+}
+
 void vtkScanlineVolumeMapper::SetUpShading(
   vtkRenderer* ren, vtkVolumeProperty* prop, slv::Shading& shading)
 {
-  Internals& d = *this->Impl;
-  if (!d.GradientsDone)
-  {
-    // Once per scene build (dataset and array), never per frame.
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    for (slv::Grid& g : d.Scene->GetGrids())
-    {
-      g.gradients = slv::pointGradients(g);
-      if (g.cellScalars)
-        vtkWarningMacro(<< g.name
-                        << ": shading needs point scalars; its cells (cell scalars, "
-                           "constant in each cell) are not shaded.");
-    }
-    timer->StopTimer();
-    this->LastGradientTime = timer->GetElapsedTime();
-    ++this->GradientBuildCount;
-    d.GradientsDone = true;
-  }
   shading.enabled = true;
   shading.ambient = prop->GetAmbient(0);
   shading.diffuse = prop->GetDiffuse(0);

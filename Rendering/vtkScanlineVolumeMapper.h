@@ -307,10 +307,11 @@ public:
   ///@{
   /**
    * Volume shading (vtkVolumeProperty::SetShade, with its Ambient, Diffuse,
-   * Specular and SpecularPower, against the renderer's lights): per-point
-   * gradients are computed once per dataset and array, the first time a
-   * shaded frame needs them. How many times that happened, and the seconds
-   * it took the last time.
+   * Specular and SpecularPower, against the renderer's lights) and gradient
+   * opacity (its gradient opacity function, unless disabled; VTK's default,
+   * 1 everywhere, costs nothing): per-point gradients are computed once per
+   * dataset and array, the first time a frame needs them. How many times that happened, and the
+   * seconds it took the last time.
    */
   vtkGetMacro(GradientBuildCount, int);
   vtkGetMacro(LastGradientTime, double);
@@ -417,7 +418,9 @@ private:
     int imageH, const double* depthLimit);
   bool UpdateScene();
   void UpdateTree(vtkDataObject* input);
-  /// Gradients (once per build) and the lighting of a shaded frame.
+  /// Grid gradients, once per scene build (shading, gradient opacity).
+  void UpdateGradients();
+  /// The lighting of a shaded frame.
   void SetUpShading(vtkRenderer* ren, vtkVolumeProperty* prop, slv::Shading& shading);
 };
 

@@ -19,6 +19,8 @@ Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransf
   , State(grids.size())
   , Pre(settings.preIntegration)
   , Method(resolvedIntegration(settings))
+  , ShadeOn(Effects::shadingActive(settings))
+  , GradientOpacityOn(Effects::gradientOpacityActive(settings))
 {
 }
 
@@ -98,13 +100,22 @@ TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, 
 
 bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const
 {
+  // With gradients (shading, gradient opacity) every sample is tinted by the
+  // interval's normal; without, the same arithmetic untouched (NoTint).
+  if (Grads)
+    return integrateWith(f, ua, ub, C, A, tintOf(f, ua, ub));
+  return integrateWith(f, ua, ub, C, A, NoTint{});
+}
+
+template<class TintT>
+bool Compositor::integrateWith(
+  const Fragment* f, double ua, double ub, double C[3], double& A, const TintT& tint) const
+{
   const double L = ub - ua;
   const IntegrationMethod method = Method;
-  if (Grads)
-    return integrateShaded(f, ua, ub, C, A);
   if (method == IntegrationMethod::Homogeneous)
   {
-    compositeHomogeneous(segmentSample(f, ua, ub), L, C, A);
+    compositeHomogeneous(tint(segmentSample(f, ua, ub)), L, C, A);
     return A >= Settings.earlyTerminationOpacity;
   }
 
@@ -117,44 +128,14 @@ bool Compositor::integrate(const Fragment* f, double ua, double ub, double C[3],
     for (int k = 0; k < n; ++k)
     {
       const double t = (k + 0.5) / n;
-      compositeHomogeneous(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
-                                                                  : Tf.lookup(s0 + (s1 - s0) * t),
+      compositeHomogeneous(
+        tint(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
+                                                    : Tf.lookup(s0 + (s1 - s0) * t)),
         L / n, C, A);
     }
     return A >= Settings.earlyTerminationOpacity;
   }
-  compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A);
-  return A >= Settings.earlyTerminationOpacity;
-}
-
-bool Compositor::integrateShaded(
-  const Fragment* f, double ua, double ub, double C[3], double& A) const
-{
-  // As integrate(), with every sample's colour shaded by the interval's
-  // normal (Tint).
-  const double L = ub - ua;
-  const Tint tint = tintOf(f, ua, ub);
-  if (Method == IntegrationMethod::Homogeneous)
-    compositeHomogeneous(tint(segmentSample(f, ua, ub)), L, C, A);
-  else
-  {
-    double s0 = 0, s1 = 0;
-    coveringEnds(f, ua, ub, s0, s1);
-    if (Method == IntegrationMethod::Subdivided)
-    {
-      const int n = std::max(1, Settings.subdivisions);
-      for (int k = 0; k < n; ++k)
-      {
-        const double t = (k + 0.5) / n;
-        compositeHomogeneous(
-          tint(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
-                                                      : Tf.lookup(s0 + (s1 - s0) * t)),
-          L / n, C, A);
-      }
-    }
-    else
-      compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A, tint);
-  }
+  compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A, tint);
   return A >= Settings.earlyTerminationOpacity;
 }
 
@@ -185,7 +166,12 @@ Compositor::Tint Compositor::tintOf(const Fragment*, double ua, double ub) const
     for (std::uint32_t h : Covering)
       g = g + gridGradient(h, um);
   const double len = std::sqrt(dot(g, g));
-  if (!(len > 0) || !std::isfinite(len))
+  if (GradientOpacityOn && std::isfinite(len))
+  {
+    tint.factor = std::clamp(Settings.gradientOpacity.at(len), 0.0, 1.0);
+    tint.unit = Tf.unitDistance;
+  }
+  if (!ShadeOn || !(len > 0) || !std::isfinite(len))
     return tint; // no normal: the colour stays as it is
   Vec3 n = (1.0 / len) * g;
   if (dot(n, View) < 0)

@@ -10,6 +10,7 @@
 #include "slv/TransferTable.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -61,7 +62,10 @@ private:
   /// Composites [ua, ub] into (C, A) by Settings.integration; true once the
   /// ray is opaque enough to stop.
   bool integrate(const Fragment* f, double ua, double ub, double C[3], double& A) const;
-  bool integrateShaded(const Fragment* f, double ua, double ub, double C[3], double& A) const;
+  /// integrate() with each sample's colour and opacity mapped by `tint`.
+  template<class TintT>
+  bool integrateWith(
+    const Fragment* f, double ua, double ub, double C[3], double& A, const TintT& tint) const;
   /// The covering field at ua and ub: the mean of the covering grids' own
   /// fields (Average), or the winner's (Priority).
   void coveringEnds(const Fragment* f, double ua, double ub, double& s0, double& s1) const;
@@ -73,14 +77,20 @@ private:
   TransferTable::Entry sumAt(const Fragment* f, double ua, double ub, double t) const;
   /// Shading of the interval [ua, ub] (RenderSettings::shading): emitted
   /// colour c becomes min(1, c gain + spec), constant over the interval.
+  /// With gradient opacity, the opacity per unit distance u is scaled too:
+  /// sigma' = -ln(1 - opacity(sigma) * factor) / u.
   struct Tint
   {
     double gain[3] = { 1, 1, 1 }, spec[3] = { 0, 0, 0 };
+    double factor = 1, unit = 1;
     TransferTable::Entry operator()(const TransferTable::Entry& e) const
     {
+      float sigma = e.sigma;
+      if (factor != 1)
+        sigma = float(-std::log1p(std::expm1(-double(e.sigma) * unit) * factor) / unit);
       return { float(std::min(1.0, e.r * gain[0] + spec[0])),
         float(std::min(1.0, e.g * gain[1] + spec[1])),
-        float(std::min(1.0, e.b * gain[2] + spec[2])), e.sigma };
+        float(std::min(1.0, e.b * gain[2] + spec[2])), sigma };
     }
   };
   Tint tintOf(const Fragment* f, double ua, double ub) const;
@@ -116,6 +126,7 @@ private:
   const PreIntegrationTable* Pre;   ///< for IntegrationMethod::PreIntegrated
   mutable std::vector<double> Cuts; ///< scratch: a segment's pieces
   IntegrationMethod Method;         ///< after its fallbacks (resolvedIntegration)
+  bool ShadeOn = false, GradientOpacityOn = false; ///< the settings can change the image
 };
 
 } // namespace slv

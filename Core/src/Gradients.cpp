@@ -27,8 +27,7 @@ std::vector<Vec3> pointGradients(const Grid& g)
                c = g.points[f.v[2]] - origin;
     // Area vector along n = (v1 - v0) x (v2 - v0): outward for cellNeg.
     const Vec3 area = 0.5 * cross(b - a, c - a);
-    const double mean =
-      (double(g.scalars[f.v[0]]) + g.scalars[f.v[1]] + g.scalars[f.v[2]]) / 3.0;
+    const double mean = (double(g.scalars[f.v[0]]) + g.scalars[f.v[1]] + g.scalars[f.v[2]]) / 3.0;
     const double v = dot((1.0 / 3.0) * (a + b + c), area) / 3.0;
     if (valid(f.cellNeg))
     {

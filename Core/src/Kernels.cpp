@@ -49,13 +49,25 @@ Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform
   for (const Plane& p : settings.clipPlanes)
     e.rayInterval = e.rayInterval || cuts(p, all);
   e.method = resolvedIntegration(settings);
-  const Shading& sh = settings.shading;
-  const bool neutral = sh.ambient == 1 && sh.diffuse == 0 && sh.specular == 0;
   bool gradients = false;
   for (const Grid* g : grids)
     gradients = gradients || (!g->cellScalars && g->gradients.size() == g->points.size());
-  e.shade = sh.enabled && !neutral && e.blend == BlendMode::Composite && gradients;
+  const bool composite = e.blend == BlendMode::Composite;
+  e.shade = composite && gradients && shadingActive(settings);
+  e.gradientOpacity = composite && gradients && gradientOpacityActive(settings);
   return e;
+}
+
+bool Effects::shadingActive(const RenderSettings& s)
+{
+  const Shading& sh = s.shading;
+  return sh.enabled && !(sh.ambient == 1 && sh.diffuse == 0 && sh.specular == 0);
+}
+
+bool Effects::gradientOpacityActive(const RenderSettings& s)
+{
+  const auto& go = s.gradientOpacity.factors;
+  return std::any_of(go.begin(), go.end(), [](float f) { return f != 1.0f; });
 }
 
 IntegrationMethod resolvedIntegration(const RenderSettings& s)
@@ -75,7 +87,7 @@ KernelKind chooseKernel(const Effects& e, const RenderSettings& settings)
     return KernelKind::MaximumIntensity;
   if (e.blend == BlendMode::MinimumIntensity)
     return KernelKind::MinimumIntensity;
-  if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars || e.shade ||
+  if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars || e.gradients() ||
       e.method == IntegrationMethod::Subdivided)
     return KernelKind::Generic;
   const bool pre = e.method == IntegrationMethod::PreIntegrated;

@@ -24,8 +24,16 @@ struct Effects
   /// Shading on, not neutral (ambient 1, diffuse and specular 0 change
   /// nothing), composite blending, and some grid has gradients.
   bool shade = false;
+  /// A gradient opacity function that is not 1 everywhere, composite
+  /// blending, and some grid has gradients.
+  bool gradientOpacity = false;
+  bool gradients() const { return shade || gradientOpacity; }
   IntegrationMethod method = IntegrationMethod::Homogeneous; ///< after its fallbacks
 
+  /// The settings' shading and gradient opacity can change the image (the
+  /// scene must also have gradients).
+  static bool shadingActive(const RenderSettings& s);
+  static bool gradientOpacityActive(const RenderSettings& s);
   static Effects of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
     const RenderSettings& settings, const double* depthLimit);
 };

@@ -60,7 +60,7 @@ struct ScanState
 };
 
 void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  [[maybe_unused]] int threads, bool shade, FrameData& frame)
+  [[maybe_unused]] int threads, bool gradients, FrameData& frame)
 {
   frame.grids = grids;
   frame.vertexOffset.assign(grids.size() + 1, 0);
@@ -74,7 +74,7 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
   frame.screen.reset(new ScreenVertex[nv]);
   frame.q.reset(new double[nv]);
   frame.projected.reset(new unsigned char[nv]);
-  if (shade)
+  if (gradients)
     frame.gq.reset(new Vec3[nv]);
   // One loop over all grids' vertices, so that many small grids still split
   // evenly over the threads.
@@ -93,7 +93,7 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
     frame.projected[v] = xf.project(grid.points[local], sv) ? 1 : 0;
     // s * omega(z) is affine on screen, so scalars stay perspective-correct.
     frame.q[v] = grid.cellScalars ? 0.0 : grid.scalars[local] * xf.omega(sv.z);
-    if (shade)
+    if (gradients)
       frame.gq[v] = grid.gradients.size() == grid.points.size()
                       ? xf.omega(sv.z) * grid.gradients[local]
                       : Vec3{ 0, 0, 0 };
@@ -110,7 +110,8 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
 {
   const int width = xf.width();
   st.spans.clear();
-  // Only the generic kernel shades, and only when the frame does (gq set).
+  // Only the generic kernel uses gradients (shading, gradient opacity), and
+  // only when the frame does (gq set).
   bool shade = false;
   if constexpr (Kernel::kShading)
     shade = frame.gq != nullptr;
@@ -363,7 +364,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   const int threads = 1;
 #endif
   const Effects effects = Effects::of(grids, xf, settings, depthLimit);
-  transformVertices(grids, xf, threads, effects.shade, frame);
+  transformVertices(grids, xf, threads, effects.gradients(), frame);
   stats.triangles = frame.triangleOffset.back();
   if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit
   {

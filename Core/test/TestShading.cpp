@@ -195,8 +195,8 @@ TEST(Shading, MatchesThePhongFormula)
           {
             const double colour =
               std::min(1.0, base[k] * (0.2 + 0.7 * lc[k] * nl) + 0.5 * lc[k] * std::pow(nh, 12));
-            worst = std::max(worst,
-              std::abs(im.rgba[4 * (std::size_t(j) * n + i) + k] - colour * alpha));
+            worst =
+              std::max(worst, std::abs(im.rgba[4 * (std::size_t(j) * n + i) + k] - colour * alpha));
           }
         }
       std::printf("%s, %s: worst %.2e over %d pixels\n", parallel ? "parallel" : "perspective",
@@ -204,4 +204,50 @@ TEST(Shading, MatchesThePhongFormula)
       EXPECT_GT(inside, 200);
       EXPECT_LT(worst, 1e-6);
     }
+}
+
+// Gradient opacity: every sample's opacity per unit distance a is scaled by
+// f(|grad s|). A box of one linear field (|grad s| = 0.34 everywhere) of
+// opacity 0.4 per unit: alpha = 1 - (1 - 0.4 f)^L. f = 0.5 for the
+// magnitude here (a ramp from 1 at 0 to 0 at 0.68); f = 1 everywhere is
+// inactive and changes nothing, bit for bit. Homogeneous and pre-integrated;
+// bound 1e-6 (float compositing).
+TEST(Shading, GradientOpacityScalesTheOpacity)
+{
+  ShadedScene sc;
+  const PreIntegrationTable pre(sc.tf, 64);
+  const Camera c = slvtest::orthoCamera();
+  const double m = std::sqrt(dot(kGrad, kGrad));
+  RenderSettings plain;
+  plain.earlyTerminationOpacity = 1.0;
+  const Image base = slvtest::renderGrids({ &sc.grid }, c, 32, 32, sc.tf, plain);
+  RenderSettings ones = plain;
+  ones.gradientOpacity.factors.assign(8, 1.0f);
+  RenderStats stats;
+  EXPECT_EQ(slvtest::renderGrids({ &sc.grid }, c, 32, 32, sc.tf, ones, &stats).rgba, base.rgba);
+  EXPECT_STRNE(stats.kernel, "generic") << "f = 1 is not active";
+  for (IntegrationMethod method :
+    { IntegrationMethod::Homogeneous, IntegrationMethod::PreIntegrated })
+  {
+    RenderSettings rs = plain;
+    rs.integration = method;
+    rs.preIntegration = &pre;
+    rs.gradientOpacity.lo = 0;
+    rs.gradientOpacity.hi = 2 * m;
+    rs.gradientOpacity.factors = { 1.0f, 0.0f };
+    const Image im = slvtest::renderGrids({ &sc.grid }, c, 32, 32, sc.tf, rs, &stats);
+    EXPECT_STREQ(stats.kernel, "generic");
+    double worst = 0;
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i)
+      {
+        const double x = -1 + (i + 0.5) / 16, y = -1 + (j + 0.5) / 16;
+        const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
+        const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
+        if (in || out)
+          worst = std::max(worst,
+            std::abs(slvtest::alphaAt(im, i, j) - (in ? 1 - std::pow(1 - 0.4 * 0.5, 1.0) : 0.0)));
+      }
+    EXPECT_LT(worst, 1e-6) << int(method);
+  }
 }

@@ -73,8 +73,8 @@ struct Frame
 
 /// One scene and row in its own window, so that rows do not disturb each
 /// other's caches (tables, scene) when interleaved.
-void configure(Frame& f, slvscenes::Scene& s, vtkVolumeProperty* prop, const std::string& row,
-  int size)
+void configure(
+  Frame& f, slvscenes::Scene& s, vtkVolumeProperty* prop, const std::string& row, int size)
 {
   f.mapper->SetInputDataObject(s.data);
   f.mapper->SelectScalarArray(s.array.c_str());
@@ -307,8 +307,8 @@ int countOneFrame(const std::string& row, const std::string& name, int size)
   c.viewUp = { up[0], up[1], up[2] };
   c.viewAngle = cam->GetViewAngle();
   c.nearClip = cam->GetClippingRange()[0];
-  const slv::Vec3 centre{ 0.5 * (bounds.lo[0] + bounds.hi[0]),
-    0.5 * (bounds.lo[1] + bounds.hi[1]), 0.5 * (bounds.lo[2] + bounds.hi[2]) };
+  const slv::Vec3 centre{ 0.5 * (bounds.lo[0] + bounds.hi[0]), 0.5 * (bounds.lo[1] + bounds.hi[1]),
+    0.5 * (bounds.lo[2] + bounds.hi[2]) };
   const slv::ScreenTransform xf(c, size, size, size, size, centre);
   slv::RenderSettings rs;
   rs.integration = slv::IntegrationMethod::PreIntegrated; // the mapper's default
@@ -324,7 +324,7 @@ int countOneFrame(const std::string& row, const std::string& name, int size)
   CALLGRIND_STOP_INSTRUMENTATION;
   auto* a = vtkFloatArray::SafeDownCast(mapperImage->GetPointData()->GetScalars());
   const bool same = a && a->GetNumberOfValues() == vtkIdType(img.rgba.size()) &&
-    std::equal(img.rgba.begin(), img.rgba.end(), a->GetPointer(0));
+                    std::equal(img.rgba.begin(), img.rgba.end(), a->GetPointer(0));
   std::printf("%s,core,%s,%s\n", name.c_str(), stats.kernel,
     same ? "image equal to the mapper's" : "IMAGE DIFFERS FROM THE MAPPER'S");
   return same ? 0 : 1;

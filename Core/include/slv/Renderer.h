@@ -35,6 +35,29 @@ struct Shading
   std::vector<Light> lights;
 };
 
+/// Gradient opacity (vtkVolumeProperty's gradient opacity function): the
+/// opacity per unit distance of every sample is multiplied by f(|grad s|),
+/// sampled here at `factors.size()` points over [lo, hi] and clamped
+/// outside. Needs Grid::gradients. Empty factors: off.
+struct GradientOpacity
+{
+  double lo = 0, hi = 1;
+  std::vector<float> factors;
+  double at(double magnitude) const
+  {
+    const int n = static_cast<int>(factors.size());
+    if (n == 1 || !(hi > lo))
+      return factors.front();
+    const double t = (magnitude - lo) / (hi - lo) * (n - 1);
+    if (!(t > 0))
+      return factors.front();
+    if (t >= n - 1)
+      return factors.back();
+    const int i = static_cast<int>(t);
+    return factors[i] + (t - i) * (factors[i + 1] - factors[i]);
+  }
+};
+
 struct RenderSettings
 {
   OverlapPolicy overlap = OverlapPolicy::Average;
@@ -61,6 +84,7 @@ struct RenderSettings
   /// where a specialised one applies (Kernels.h): for tests and benchmarks.
   bool genericKernel = false;
   Shading shading;
+  GradientOpacity gradientOpacity;
   /// Optional k-d tree over the global triangle IDs of exactly these grids
   /// (KdTree built from sceneTriangleBoxes): subtrees outside the restrict
   /// box or the view are skipped before the Y-buckets (3.4.2).

@@ -529,3 +529,35 @@ TEST(vtkScanlineVolumeMapper, ShadingFollowsTheVolumePropertyAndComputesGradient
   r.run(im, prop, 24, 24);
   EXPECT_EQ(r.mapper->GetGradientBuildCount(), 2);
 }
+
+// Gradient opacity through vtkVolumeProperty: VTK's default function (1
+// everywhere) is inactive and computes nothing; a function of 0.5 at the
+// box's gradient magnitude halves the opacity per unit distance; disabling
+// it restores the image bit for bit.
+TEST(vtkScanlineVolumeMapper, GradientOpacityFollowsTheVolumeProperty)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + 0.5 * x - 0.3 * y + z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  Render r;
+  r.renderer->GetActiveCamera()->SetPosition(1.5, 1.0, 2.5);
+  const std::vector<float> plain = r.run(im, prop, 24, 24);
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(r.mapper->GetGradientBuildCount(), 0) << "the default function costs nothing";
+  vtkNew<vtkPiecewiseFunction> go;
+  go->AddPoint(0, 1);
+  go->AddPoint(2 * std::sqrt(0.25 + 0.09 + 1.0), 0); // 0.5 at |grad s|
+  prop->SetGradientOpacity(go);
+  const std::vector<float> half = r.run(im, prop, 24, 24);
+  EXPECT_STREQ(r.mapper->GetLastKernel(), "generic");
+  EXPECT_EQ(r.mapper->GetGradientBuildCount(), 1);
+  double lower = 0;
+  for (std::size_t k = 3; k < half.size(); k += 4)
+  {
+    ASSERT_LE(half[k], plain[k] + 1e-6);
+    lower = std::max(lower, double(plain[k] - half[k]));
+  }
+  EXPECT_GT(lower, 0.05);
+  prop->DisableGradientOpacityOn();
+  EXPECT_EQ(r.run(im, prop, 24, 24), plain);
+}
