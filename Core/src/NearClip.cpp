@@ -1,6 +1,7 @@
 #include "NearClip.h"
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 #include <vector>
 
@@ -63,6 +64,9 @@ public:
   {
     const std::uint32_t index = Base + static_cast<std::uint32_t>(Screen.size());
     const ScreenVertex sv = Xf.projectOnNearPlane(p);
+    // A near plane absurdly close to the eye can put a cut point beyond
+    // double range; the pieces using it are dropped.
+    Finite.push_back(std::isfinite(sv.x) && std::isfinite(sv.y) && std::isfinite(sv.z));
     Screen.push_back(sv);
     Q.push_back(s * Xf.omega(sv.z));
     G.push_back(Xf.omega(sv.z) * grad);
@@ -81,6 +85,14 @@ public:
   const Vec3& world(std::uint32_t v) const { return World[v - Base]; }
   double scalar(std::uint32_t v) const { return Scalar[v - Base]; }
   const Vec3& gradient(std::uint32_t v) const { return Gradient[v - Base]; }
+  /// Are the screen coordinates of all three finite?
+  bool finite(const std::uint32_t v[3]) const
+  {
+    for (int k = 0; k < 3; ++k)
+      if (v[k] >= Base && !Finite[v[k] - Base])
+        return false;
+    return true;
+  }
 
   std::vector<ScreenVertex> Screen;
   std::vector<double> Q;
@@ -93,6 +105,7 @@ private:
   std::vector<Vec3> World;
   std::vector<double> Scalar;
   std::vector<Vec3> Gradient;
+  std::vector<bool> Finite;
   std::unordered_map<std::uint64_t, std::uint32_t> Cuts;
 };
 
@@ -160,8 +173,12 @@ std::uint64_t clipAtNearPlane(const ScreenTransform& xf, int threads, FrameData&
     }
     const bool kept = frame.selected.empty() || frame.selected[id];
     for (int k = 1; kept && k + 1 < n; ++k)
-      frame.clipped.push_back({ { poly[0], poly[k], poly[k + 1] }, g, f.cellPos, f.cellNeg,
-        clipKey(g, frame.clipped.size()) });
+    {
+      const std::uint32_t tri[3] = { poly[0], poly[k], poly[k + 1] };
+      if (clip.finite(tri))
+        frame.clipped.push_back({ { tri[0], tri[1], tri[2] }, g, f.cellPos, f.cellNeg,
+          clipKey(g, frame.clipped.size()) });
+    }
     for (std::int32_t cell : { f.cellPos, f.cellNeg })
       if (cell >= 0)
         sides.push_back({ g, cell, cuts[0], cuts[1] });
@@ -188,6 +205,9 @@ std::uint64_t clipAtNearPlane(const ScreenTransform& xf, int threads, FrameData&
     for (; i < j; ++i)
     {
       std::uint32_t a = sides[i].a, b = sides[i].b;
+      const std::uint32_t tri[3] = { centre, a, b };
+      if (!clip.finite(tri))
+        continue;
       const double area = cross2(clip.screen(centre), clip.screen(a), clip.screen(b));
       if (area == 0)
         continue;

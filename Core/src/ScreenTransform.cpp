@@ -48,7 +48,10 @@ ScreenTransform::ScreenTransform(const Camera& cam, double viewportWidth, double
     // z_c: the view depth mapped to screen depth 0 (eq. 3.2). Any positive
     // value is valid; the scene centre keeps the depths of the volume small.
     const double zc = dot(Center - Eye, Dir);
-    const double scale = std::max(1e-300, std::sqrt(dot(Center - Eye, Center - Eye)));
+    // The scene's distance from the eye, or the focal distance where the eye
+    // is at the scene centre: what "near" and "ahead" are measured against.
+    const double scale = std::max({ 1e-300, std::sqrt(dot(Center - Eye, Center - Eye)),
+      std::sqrt(dot(cam.focalPoint - Eye, cam.focalPoint - Eye)) });
     Zc = zc;
     if (!(zc > 1e-3 * scale))
     {

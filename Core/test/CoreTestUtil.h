@@ -240,7 +240,11 @@ inline ChordComparison compareWithChords(const std::vector<const slv::Grid*>& gr
   rs.earlyTerminationOpacity = 1.0;
   ChordComparison r;
   r.image = renderGrids(grids, c, n, n, linearExtinction(), rs, &r.stats);
-  const double scale = std::sqrt(dot(c.position, c.position)); // scene centre at 0
+  // ScreenTransform's default near plane: 1e-9 of the larger of the distances
+  // to the scene centre (0 here) and to the focal point.
+  const slv::Vec3 toFocal = c.focalPoint - c.position;
+  const double scale =
+    std::max(std::sqrt(dot(c.position, c.position)), std::sqrt(dot(toFocal, toFocal)));
   const double nearT = c.parallel ? std::max(0.0, c.nearClip) : std::max(1e-9 * scale, c.nearClip);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)

@@ -45,6 +45,7 @@
 #include <valgrind/callgrind.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -58,8 +59,8 @@ namespace
 /// The rows: the plain volume, the generic kernel on it, each effect alone,
 /// all together.
 const std::vector<std::string> kRows = { "plain", "generic kernel", "restrict box",
-  "clipping plane", "opaque geometry", "shading", "maximum intensity", "minimum intensity",
-  "average intensity", "additive", "all together" };
+  "clipping plane", "opaque geometry", "shading", "gradient opacity", "maximum intensity",
+  "minimum intensity", "average intensity", "additive", "all together" };
 
 struct Frame
 {
@@ -84,17 +85,33 @@ void configure(
     f.mapper->SetScalarModeToUsePointFieldData();
   f.volume->SetMapper(f.mapper);
   const bool all = row == "all together";
-  if (row == "shading" || all)
+  const bool shading = row == "shading" || all, gradient = row == "gradient opacity" || all;
+  if (shading || gradient)
   {
-    // Its own property: the others' stays unshaded.
-    vtkNew<vtkVolumeProperty> lit;
-    lit->DeepCopy(prop);
-    lit->ShadeOn();
-    lit->SetAmbient(0.2);
-    lit->SetDiffuse(0.7);
-    lit->SetSpecular(0.3);
-    lit->SetSpecularPower(20);
-    f.volume->SetProperty(lit);
+    // Its own property: the other rows' stays as it is.
+    vtkNew<vtkVolumeProperty> own;
+    own->DeepCopy(prop);
+    if (shading)
+    {
+      own->ShadeOn();
+      own->SetAmbient(0.2);
+      own->SetDiffuse(0.7);
+      own->SetSpecular(0.3);
+      own->SetSpecularPower(20);
+    }
+    if (gradient)
+    {
+      // From 0.2 where the field is flat to 1 where it changes by its whole
+      // range over a twentieth of the scene's diagonal.
+      const double* b = s.bounds;
+      const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                                    (b[5] - b[4]) * (b[5] - b[4]));
+      vtkNew<vtkPiecewiseFunction> go;
+      go->AddPoint(0, 0.2);
+      go->AddPoint((s.range[1] - s.range[0]) / (0.05 * diag), 1.0);
+      own->SetGradientOpacity(go);
+    }
+    f.volume->SetProperty(own);
   }
   else
     f.volume->SetProperty(prop);
