@@ -843,13 +843,14 @@ TEST(BadInput, CameraInsideTheVolume)
 
 TEST(BadInput, VertexJustInFrontOfTheEye)
 {
-  // A tetra with one vertex 2e-9 in front of the eye (just beyond the
-  // engine's near limit of 1e-9 x the distance to the scene centre) and 0.5
-  // to the side: it projects some 1e10 pixels off screen, beyond int range.
+  // A tetra with one vertex 4e-9 in front of the eye (just beyond the
+  // engine's near limit of 1e-9 x the larger of the distances to the scene
+  // centre and to the focal point, 2 here) and 0.5 to the side: it projects
+  // some 1e10 pixels off screen, beyond int range.
   // The rest of the tetra is in view and must render as the reference has it.
   // The near clipping plane is put below that limit, or it would cut the
   // vertex off.
-  const std::vector<std::array<double, 3>> pts = { { { 0.5, 0.0, 2.0 - 2e-9 } },
+  const std::vector<std::array<double, 3>> pts = { { { 0.5, 0.0, 2.0 - 4e-9 } },
     { { -0.5, -0.5, -0.5 } }, { { 0.5, -0.5, -0.3 } }, { { 0.0, 0.5, -0.4 } } };
   auto tet = cells(pts, { { VTK_TETRA, { 0, 1, 2, 3 } } });
   Case c;
