@@ -947,7 +947,7 @@ Grid tetsOf(const LinearMedium& m, int cubes)
 // the right cells with the right values. The answer is the closed form from
 // the near plane on (linear field, extinction linear in the scalar: exact
 // for the engine's model), for hexahedra and tetrahedra, near planes from
-// the engine's own limit (1.3e-9 here, caps some 1e9 pixels wide) to 0.3,
+// the engine's own limit (1.3e-9 here: caps far wider than the image) to 0.3,
 // and any thread count (bitwise), looking towards the cube's centre and away
 // from it. Bound 5e-7: the float image (measured 4e-8 to 6e-8). Before the
 // near-plane clip the engine skipped every face with a vertex in front of
