@@ -500,7 +500,8 @@ void Compositor::finishBlend(float rgba[4]) const
   double v = Settings.blend == BlendMode::Additive
                ? Blend.sum / Tf.unitDistance
                : (Blend.length > 0 ? Blend.sum / Blend.length : 0.0);
-  v = std::clamp(v, 0.0, 1.0);
+  // Scalars near the double range can sum to inf - inf: NaN is no grey.
+  v = std::isnan(v) ? 0.0 : std::clamp(v, 0.0, 1.0);
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = float(v);
 }
 
