@@ -194,6 +194,26 @@ inline float alphaAt(const slv::Image& im, int i, int j)
   return im.rgba[4 * (static_cast<std::size_t>(j) * im.width + i) + 3];
 }
 
+/// Largest |alpha - expected| over an n x n image covering [-1, 1]^2 of a
+/// box whose projection is the square |x|, |y| < 0.5: `inside` within it,
+/// 0 outside; pixels within 0.01 of the square's edge (in or out by the
+/// fill rule) are not counted.
+inline double squareAlphaError(const slv::Image& im, double inside)
+{
+  const int n = im.width;
+  double worst = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -1 + 2.0 * (i + 0.5) / n, y = -1 + 2.0 * (j + 0.5) / n;
+      const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
+      const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
+      if (in || out)
+        worst = std::max(worst, std::abs(alphaAt(im, i, j) - (in ? inside : 0.0)));
+    }
+  return worst;
+}
+
 /// The ray of pixel (i, j) of an n x n image as o + t d, t the view depth,
 /// built as ScreenTransform builds its camera frame.
 inline void pixelRay(const slv::Camera& c, int n, int i, int j, slv::Vec3& o, slv::Vec3& d)

@@ -378,16 +378,7 @@ TEST(Kernels, AdditiveAndAverageIntensityMatchClosedForms)
       double expected = mode == BlendMode::Additive ? value * 0.3 * 1.0 / u : value * 0.3;
       if (mode == BlendMode::AverageIntensity && !inRange)
         expected = 0;
-      double worst = 0;
-      for (int j = 0; j < 40; ++j)
-        for (int i = 0; i < 40; ++i)
-        {
-          const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
-          const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
-          const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
-          if (in || out)
-            worst = std::max(worst, std::abs(alphaAt(r.image, i, j) - (in ? expected : 0.0)));
-        }
+      const double worst = slvtest::squareAlphaError(r.image, expected);
       EXPECT_LT(worst, 1e-6) << int(mode) << " " << inRange;
       if (mode == BlendMode::Additive)
         break; // the range is the average's only

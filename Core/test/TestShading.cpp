@@ -237,17 +237,7 @@ TEST(Shading, GradientOpacityScalesTheOpacity)
     rs.gradientOpacity.factors = { 1.0f, 0.0f };
     const Image im = slvtest::renderGrids({ &sc.grid }, c, 32, 32, sc.tf, rs, &stats);
     EXPECT_STREQ(stats.kernel, "generic");
-    double worst = 0;
-    for (int j = 0; j < 32; ++j)
-      for (int i = 0; i < 32; ++i)
-      {
-        const double x = -1 + (i + 0.5) / 16, y = -1 + (j + 0.5) / 16;
-        const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
-        const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
-        if (in || out)
-          worst = std::max(worst,
-            std::abs(slvtest::alphaAt(im, i, j) - (in ? 1 - std::pow(1 - 0.4 * 0.5, 1.0) : 0.0)));
-      }
+    const double worst = slvtest::squareAlphaError(im, 0.4 * 0.5); // L = 1
     EXPECT_LT(worst, 1e-6) << int(method);
   }
 }

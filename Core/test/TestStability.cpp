@@ -896,17 +896,7 @@ TEST(Stability, CameraExtremelyFarAway)
     c.viewAngle = 2 * std::atan(1.0 / D) * 180 / M_PI; // [-1, 1] at the box
     RenderStats stats;
     Image im = slvtest::renderGrids({ &g }, c, 40, 40, tf, rs, &stats);
-    double worst = 0;
-    for (int j = 0; j < 40; ++j)
-      for (int i = 0; i < 40; ++i)
-      {
-        const double x = -1 + (i + 0.5) / 20, y = -1 + (j + 0.5) / 20;
-        const bool in = std::abs(x) < 0.49 && std::abs(y) < 0.49;
-        const bool out = std::abs(x) > 0.51 || std::abs(y) > 0.51;
-        if (in || out)
-          worst =
-            std::max(worst, std::abs(alphaAt(im, i, j) - (in ? -std::expm1(-sigma * 0.6) : 0)));
-      }
+    const double worst = slvtest::squareAlphaError(im, -std::expm1(-sigma * 0.6));
     std::printf("camera %g away: worst error %.2e, state errors %llu\n", D, worst,
       static_cast<unsigned long long>(stats.stateErrors));
     EXPECT_LT(worst, 1e-5) << D;
