@@ -86,7 +86,7 @@ void ActiveTriangleList::retire(int line)
 }
 
 void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std::vector<Span>& out,
-  std::vector<SpanGradient>* gradients) const
+  std::vector<SpanGradient>* gradients, std::vector<SpanColour>* colours) const
 {
   const double y = line + 0.5;
   for (const ActiveTriangle& t : List)
@@ -127,6 +127,17 @@ void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std:
       const Vec3 gl = interpolateEdgeGradient(frame, l0, l1, y);
       const Vec3 gr = interpolateEdgeGradient(frame, r0, r1, y);
       gradients->push_back({ gl, (1.0 / w) * (gr - gl) });
+    }
+    if (colours)
+    {
+      SpanColour c{};
+      if (frame.grids[t.grid]->surface)
+      {
+        const Rgba cl = interpolateEdgeColour(frame, l0, l1, y);
+        const Rgba cr = interpolateEdgeColour(frame, r0, r1, y);
+        c = { cl, (1.0 / w) * (cr - cl) };
+      }
+      colours->push_back(c);
     }
   }
 }

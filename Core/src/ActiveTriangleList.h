@@ -37,6 +37,13 @@ struct SpanGradient
   Vec3 g0, dg; ///< at x0, and per pixel
 };
 
+/// A span's surface colour (times omega), linear in x like q: only for
+/// frames that draw embedded surfaces; zero for volume grids' spans.
+struct SpanColour
+{
+  Rgba c0, dc; ///< at x0, and per pixel
+};
+
 /// Thesis Table 3.1: bottom/left/right vertices and the intermediate Y at
 /// which the third edge replaces one of the two active edges (Figure 3.3).
 struct ActiveTriangle
@@ -60,9 +67,11 @@ public:
   void retire(int line);
   /// Intersect every active triangle with scan-line `line` (at y = line + 0.5)
   /// and append the spans that cover a pixel centre in [0, width); with
-  /// `gradients`, also each span's shading gradient (FrameData::gq).
+  /// `gradients`, also each span's shading gradient (FrameData::gq); with
+  /// `colours`, each span's surface colour (FrameData::cq).
   void spans(const FrameData& frame, int line, int width, std::vector<Span>& out,
-    std::vector<SpanGradient>* gradients = nullptr) const;
+    std::vector<SpanGradient>* gradients = nullptr,
+    std::vector<SpanColour>* colours = nullptr) const;
   bool empty() const { return List.empty(); }
   void clear() { List.clear(); }
 

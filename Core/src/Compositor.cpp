@@ -1,6 +1,7 @@
 #include "Compositor.h"
 
 #include "Kernels.h"
+#include "Phong.h"
 #include "SegmentIntegrals.h"
 
 #include <algorithm>
@@ -22,6 +23,8 @@ Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransf
   , ShadeOn(Effects::shadingActive(settings))
   , GradientOpacityOn(Effects::gradientOpacityActive(settings))
 {
+  for (const Grid* g : grids)
+    IsSurface.push_back(g->surface ? 1 : 0);
 }
 
 double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const
@@ -177,23 +180,8 @@ Compositor::Tint Compositor::tintOf(const Fragment*, double ua, double ub) const
   if (dot(n, View) < 0)
     n = -1.0 * n; // two-sided: the side facing the eye
   const Shading& sh = Settings.shading;
-  double diffuse[3] = { 0, 0, 0 }, specular[3] = { 0, 0, 0 };
-  for (const Light& l : sh.lights)
-  {
-    const double nl = dot(n, l.direction);
-    if (!(nl > 0))
-      continue;
-    const double c[3] = { l.colour.x, l.colour.y, l.colour.z };
-    Vec3 h = l.direction + View;
-    const double hl = std::sqrt(dot(h, h));
-    const double nh = hl > 0 ? dot(n, (1.0 / hl) * h) : 0.0;
-    const double spec = nh > 0 ? std::pow(nh, sh.specularPower) : 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      diffuse[k] += c[k] * nl;
-      specular[k] += c[k] * spec;
-    }
-  }
+  double diffuse[3], specular[3];
+  phongSums(n, View, Settings.lights, sh.specularPower, diffuse, specular);
   for (int k = 0; k < 3; ++k)
   {
     tint.gain[k] = sh.ambient + sh.diffuse * diffuse[k];
@@ -263,12 +251,14 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
 }
 
 unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double py, double zBegin,
-  double zEnd, float rgba[4], const Vec3* gradients)
+  double zEnd, float rgba[4], const FragmentAttributes& attributes)
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
   if (n == 0)
     return 0;
-  Grads = Settings.blend == BlendMode::Composite ? gradients : nullptr;
+  const bool compositing = Settings.blend == BlendMode::Composite;
+  Grads = compositing ? attributes.gradients : nullptr;
+  const Rgba* colours = compositing ? attributes.colours : nullptr;
   if (Grads)
   {
     Vec3 o, d;
@@ -375,9 +365,22 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
 
   for (std::size_t k = kb; k < n && !done; ++k)
   {
+    const std::uint32_t g = f[k].grid;
+    if (IsSurface[g])
+    {
+      // An embedded surface (3.1.7) changes no grid's state: it composites
+      // its colour between the segments in front and behind, in depth
+      // order; an opaque one ends the ray. Outside the ray interval it is
+      // clipped like the volume.
+      if (colours && U[k] >= uBegin && U[k] < uLimit)
+        done = compositeSurface(colours[k], C, A);
+      if (done || k + 1 == n || U[k] >= uLimit)
+        break;
+      done = composite(std::max(U[k], uBegin), std::min(U[k + 1], uLimit));
+      continue;
+    }
     // 3.1.5 with a nesting count instead of the in_out bit: a grid that
     // folds onto itself (a crushed shell) is entered twice before it is left.
-    const std::uint32_t g = f[k].grid;
     GridState& s = State[g];
     const bool wasInside = s.depth > 0;
     const bool before = f[k].cellBefore >= 0, after = f[k].cellAfter >= 0;
@@ -419,6 +422,18 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   rgba[2] = float(C[2]);
   rgba[3] = float(A);
   return errors;
+}
+
+bool Compositor::compositeSurface(const Rgba& c, double C[3], double& A) const
+{
+  // Interpolation keeps the vertices' [0, 1], up to rounding; NaN is 0.
+  const auto unit = [](double v) { return v > 0 ? std::min(v, 1.0) : 0.0; };
+  const double w = (1 - A) * unit(c.a);
+  C[0] += w * unit(c.r);
+  C[1] += w * unit(c.g);
+  C[2] += w * unit(c.b);
+  A += w;
+  return A >= Settings.earlyTerminationOpacity;
 }
 
 void Compositor::accumulate(const Fragment* f, double ua, double ub)

@@ -23,14 +23,14 @@ namespace slv
 /// between that grid's consecutive crossings only, never across other grids'
 /// faces. One instance per thread: it owns scratch state.
 /// This is the generic kernel (Kernels.h): it checks every effect (overlap,
-/// cell scalars, the ray interval, blend modes, integration methods) at run
-/// time, and renders every scene.
+/// cell scalars, the ray interval, blend modes, integration methods,
+/// shading, embedded surfaces) at run time, and renders every scene.
 class Compositor
 {
 public:
   static constexpr bool kSorted = true;
   static constexpr bool kInterval = true;
-  static constexpr bool kShading = true;
+  static constexpr bool kAttributes = true;
   static constexpr bool kPerspective = true; ///< s = q / omega (omega is 1 in parallel)
 
   Compositor(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
@@ -40,10 +40,13 @@ public:
   /// depths zBegin (the restrict box's entry; -inf when none) and zEnd (its
   /// exit or opaque geometry; +inf when none). Writes premultiplied RGBA and
   /// returns the inside/outside contradictions met.
-  /// `gradients`: the field's gradient at each fragment, when the frame
-  /// shades (RenderSettings::shading); nullptr = no shading.
+  /// `attributes.gradients`: the field's gradient at each fragment, when the
+  /// frame shades (RenderSettings::shading). `attributes.colours`: the lit
+  /// colour at each fragment of an embedded surface (thesis 3.1.7), which is
+  /// composited where the ray crosses it, between the volume segments in
+  /// front of and behind it; null when the frame draws no surfaces.
   unsigned shade(const Fragment* frags, std::size_t n, double px, double py, double zBegin,
-    double zEnd, float rgba[4], const Vec3* gradients = nullptr);
+    double zEnd, float rgba[4], const FragmentAttributes& attributes = {});
 
 private:
   struct GridState
@@ -98,6 +101,9 @@ private:
   Vec3 gridGradient(std::uint32_t g, double u) const;
   const Vec3* Grads = nullptr; ///< this pixel's fragment gradients, or none
   Vec3 View{ 0, 0, 1 };        ///< unit vector from the samples towards the eye
+  /// Composites a surface crossing of straight colour c over (C, A), front
+  /// to back; true once the ray is opaque enough to stop.
+  bool compositeSurface(const Rgba& c, double C[3], double& A) const;
   /// The blend modes other than Composite: accumulate [ua, ub], then write
   /// the pixel.
   void accumulate(const Fragment* f, double ua, double ub);
@@ -127,6 +133,7 @@ private:
   mutable std::vector<double> Cuts; ///< scratch: a segment's pieces
   IntegrationMethod Method;         ///< after its fallbacks (resolvedIntegration)
   bool ShadeOn = false, GradientOpacityOn = false; ///< the settings can change the image
+  std::vector<unsigned char> IsSurface;            ///< per grid: Grid::surface set
 };
 
 } // namespace slv

@@ -72,4 +72,11 @@ inline Vec3 interpolateEdgeGradient(const FrameData& fr, std::uint32_t a, std::u
   return alongEdge(e, fr.gq[e.a], fr.gq[e.b]);
 }
 
+/// An embedded surface's colour (times omega) at height y on edge (a, b).
+inline Rgba interpolateEdgeColour(const FrameData& fr, std::uint32_t a, std::uint32_t b, double y)
+{
+  const EdgeParam e = edgeParam(fr, a, b, y);
+  return alongEdge(e, fr.cq[e.a], fr.cq[e.b]);
+}
+
 } // namespace slv

@@ -27,7 +27,7 @@ class ExtremumKernel
 public:
   static constexpr bool kSorted = false;
   static constexpr bool kInterval = false;
-  static constexpr bool kShading = false;
+  static constexpr bool kAttributes = false;
   static constexpr bool kPerspective = true; ///< s = q / omega (omega is 1 in parallel)
 
   ExtremumKernel(const std::vector<const Grid*>& grids, const ScreenTransform&,

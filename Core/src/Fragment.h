@@ -1,6 +1,8 @@
 // One face crossing on a pixel ray: what the kernels (Kernels.h) work on.
 #pragma once
 
+#include "slv/Types.h"
+
 #include <cstdint>
 
 namespace slv
@@ -15,6 +17,15 @@ struct Fragment
   std::uint32_t grid;
   std::int32_t cellAfter;  ///< cell the ray is in behind the face, -1 = outside
   std::int32_t cellBefore; ///< cell in front of the face, -1 = outside
+};
+
+/// What the generic kernel may get per fragment besides the Fragment, each
+/// array parallel to the fragments, or null when the frame has no use for
+/// it (Kernels.h).
+struct FragmentAttributes
+{
+  const Vec3* gradients = nullptr; ///< the field's gradient (shading, gradient opacity)
+  const Rgba* colours = nullptr;   ///< embedded surfaces' lit colour; zero for volume grids
 };
 
 } // namespace slv

@@ -35,6 +35,10 @@ struct FrameData
   /// The gradient times omega(z) per vertex, affine on screen like q; only
   /// when the frame shades (Kernels.h), else null.
   std::unique_ptr<Vec3[]> gq;
+  /// Embedded surfaces' lit colours per vertex (SurfaceLighting.h), and the
+  /// same times omega(z), affine on screen like q; only when the frame
+  /// draws surfaces (Kernels.h), else null. Zero for volume grids' vertices.
+  std::unique_ptr<Rgba[]> lit, cq;
   std::vector<unsigned char> selected; ///< per grid triangle, 0 = culled; empty = all
   /// Triangles made by NearClip, with IDs from triangleOffset.back() on and
   /// vertices from vertexOffset.back() on; empty unless a face crosses the

@@ -7,7 +7,7 @@ namespace slv
 
 std::vector<Vec3> pointGradients(const Grid& g)
 {
-  if (g.cellScalars || !g.faces || g.points.empty())
+  if (g.cellScalars || g.surface || !g.faces || g.points.empty())
     return {};
   const std::size_t cells = g.numberOfCells();
   // Coordinates relative to the grid's centre: the volume sums cancel less.

@@ -26,19 +26,31 @@ bool cuts(const Plane& p, const Box& b)
 }
 } // namespace
 
+bool Effects::hidden(const Grid& g, BlendMode blend)
+{
+  return g.surface && (blend != BlendMode::Composite || !g.surface->visible());
+}
+
 Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
   const RenderSettings& settings, const double* depthLimit)
 {
   Effects e;
   e.perspective = !xf.isParallel();
   e.blend = settings.blend;
-  std::vector<Box> bounds;
-  Box all;
+  std::vector<Box> bounds; // of the volume grids
+  Box all;                 // of everything drawn
   for (const Grid* g : grids)
   {
+    if (hidden(*g, e.blend))
+      continue;
+    all.add(boundsOf(*g));
+    if (g->surface)
+    {
+      e.surfaces = true; // a surface needs no inside/outside state: not in `bounds`
+      continue;
+    }
     e.cellScalars = e.cellScalars || g->cellScalars;
     bounds.push_back(boundsOf(*g));
-    all.add(bounds.back());
   }
   // Grids whose closed bounds touch may share faces: they take the generic
   // kernel, whose per-grid state orders coincident crossings safely.
@@ -51,7 +63,8 @@ Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform
   e.method = resolvedIntegration(settings);
   bool gradients = false;
   for (const Grid* g : grids)
-    gradients = gradients || (!g->cellScalars && g->gradients.size() == g->points.size());
+    gradients =
+      gradients || (!g->surface && !g->cellScalars && g->gradients.size() == g->points.size());
   const bool composite = e.blend == BlendMode::Composite;
   e.shade = composite && gradients && shadingActive(settings);
   e.gradientOpacity = composite && gradients && gradientOpacityActive(settings);
@@ -88,7 +101,7 @@ KernelKind chooseKernel(const Effects& e, const RenderSettings& settings)
   if (e.blend == BlendMode::MinimumIntensity)
     return KernelKind::MinimumIntensity;
   if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars || e.gradients() ||
-      e.method == IntegrationMethod::Subdivided)
+      e.surfaces || e.method == IntegrationMethod::Subdivided)
     return KernelKind::Generic;
   const bool pre = e.method == IntegrationMethod::PreIntegrated;
   if (e.perspective)

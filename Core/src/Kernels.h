@@ -28,12 +28,19 @@ struct Effects
   /// blending, and some grid has gradients.
   bool gradientOpacity = false;
   bool gradients() const { return shade || gradientOpacity; }
+  /// Some embedded surface (Grid::surface) can show: visible, and Composite
+  /// blending (the other blend modes draw no surfaces).
+  bool surfaces = false;
   IntegrationMethod method = IntegrationMethod::Homogeneous; ///< after its fallbacks
 
   /// The settings' shading and gradient opacity can change the image (the
   /// scene must also have gradients).
   static bool shadingActive(const RenderSettings& s);
   static bool gradientOpacityActive(const RenderSettings& s);
+  /// Is grid g left out of the frame: a surface that cannot show (fully
+  /// transparent, or a blend mode other than Composite)? Its triangles then
+  /// never reach the Y-buckets, so that it changes nothing.
+  static bool hidden(const Grid& g, BlendMode blend);
   static Effects of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
     const RenderSettings& settings, const double* depthLimit);
 };
@@ -47,7 +54,7 @@ struct Effects
 ///   intensity with no ray interval; no depth sort.
 /// - Compositor, the generic kernel: every other combination, each effect
 ///   checked at run time (also forced by RenderSettings::genericKernel);
-///   the only one that shades.
+///   the only one that shades and draws embedded surfaces.
 enum class KernelKind : int
 {
   MinimalPerspectiveHomogeneous,

@@ -32,7 +32,7 @@ class MinimalKernel
 public:
   static constexpr bool kSorted = true;    ///< needs the depth-sorted active list
   static constexpr bool kInterval = false; ///< never cut by a box, plane or depth buffer
-  static constexpr bool kShading = false;
+  static constexpr bool kAttributes = false;
   static constexpr bool kPerspective = Perspective;
 
   MinimalKernel(const std::vector<const Grid*>&, const ScreenTransform& xf, const TransferTable& tf,

@@ -56,11 +56,18 @@ public:
     Vec3 grad{ 0, 0, 0 };
     if (grid.gradients.size() == grid.points.size())
       grad = grid.gradients[la] + t * (grid.gradients[lb] - grid.gradients[la]);
-    return add(p, s, grad, key);
+    // A surface's lit colour is linear along the edge in world space, as
+    // its interpolation over the face is.
+    Rgba lit{};
+    if (Frame.lit)
+      lit = Frame.lit[a] + t * (Frame.lit[b] - Frame.lit[a]);
+    return add(p, s, grad, key, lit);
   }
 
-  /// A vertex on the plane; key 0 = not shared (a cap centre).
-  std::uint32_t add(const Vec3& p, double s, const Vec3& grad, std::uint64_t key = 0)
+  /// A vertex on the plane; key 0 = not shared (a cap centre, which bounds a
+  /// cell: no surface colour).
+  std::uint32_t add(
+    const Vec3& p, double s, const Vec3& grad, std::uint64_t key = 0, const Rgba& lit = {})
   {
     const std::uint32_t index = Base + static_cast<std::uint32_t>(Screen.size());
     const ScreenVertex sv = Xf.projectOnNearPlane(p);
@@ -70,6 +77,8 @@ public:
     Screen.push_back(sv);
     Q.push_back(s * Xf.omega(sv.z));
     G.push_back(Xf.omega(sv.z) * grad);
+    Lit.push_back(lit);
+    CQ.push_back(Xf.omega(sv.z) * lit);
     World.push_back(p);
     Scalar.push_back(s);
     Gradient.push_back(grad);
@@ -96,7 +105,8 @@ public:
 
   std::vector<ScreenVertex> Screen;
   std::vector<double> Q;
-  std::vector<Vec3> G; ///< gradient times omega, as FrameData::gq
+  std::vector<Vec3> G;       ///< gradient times omega, as FrameData::gq
+  std::vector<Rgba> Lit, CQ; ///< as FrameData::lit and cq
 
 private:
   const ScreenTransform& Xf;
@@ -236,6 +246,16 @@ std::uint64_t clipAtNearPlane(const ScreenTransform& xf, int threads, FrameData&
     std::copy(frame.gq.get(), frame.gq.get() + nv, gq.get());
     std::copy(clip.G.begin(), clip.G.end(), gq.get() + nv);
     frame.gq = std::move(gq);
+  }
+  if (frame.lit)
+  {
+    std::unique_ptr<Rgba[]> lit(new Rgba[nv + added]), cq(new Rgba[nv + added]);
+    std::copy(frame.lit.get(), frame.lit.get() + nv, lit.get());
+    std::copy(frame.cq.get(), frame.cq.get() + nv, cq.get());
+    std::copy(clip.Lit.begin(), clip.Lit.end(), lit.get() + nv);
+    std::copy(clip.CQ.begin(), clip.CQ.end(), cq.get() + nv);
+    frame.lit = std::move(lit);
+    frame.cq = std::move(cq);
   }
   frame.screen = std::move(screen);
   frame.q = std::move(q);

@@ -9,6 +9,7 @@
 #include "NearClip.h"
 #include "RayInterval.h"
 #include "SpanList.h"
+#include "SurfaceLighting.h"
 #include "YBuckets.h"
 
 #include <algorithm>
@@ -48,6 +49,8 @@ struct ScanState
   std::vector<Fragment> fragments;
   std::vector<SpanGradient> spanGradients; ///< shading only
   std::vector<Vec3> gradients;             ///< per fragment, shading only
+  std::vector<SpanColour> spanColours;     ///< surfaces only
+  std::vector<Rgba> colours;               ///< per fragment, surfaces only
   Kernel kernel;
   std::uint64_t fragmentCount = 0;
   std::uint64_t stateErrors = 0;
@@ -60,7 +63,8 @@ struct ScanState
 };
 
 void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  [[maybe_unused]] int threads, bool gradients, FrameData& frame)
+  [[maybe_unused]] int threads, bool gradients, const std::vector<Light>* surfaceLights,
+  FrameData& frame)
 {
   frame.grids = grids;
   frame.vertexOffset.assign(grids.size() + 1, 0);
@@ -76,6 +80,11 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
   frame.projected.reset(new unsigned char[nv]);
   if (gradients)
     frame.gq.reset(new Vec3[nv]);
+  if (surfaceLights)
+  {
+    frame.lit.reset(new Rgba[nv]);
+    frame.cq.reset(new Rgba[nv]);
+  }
   // One loop over all grids' vertices, so that many small grids still split
   // evenly over the threads.
   const std::int64_t count = static_cast<std::int64_t>(nv);
@@ -97,6 +106,30 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
       frame.gq[v] = grid.gradients.size() == grid.points.size()
                       ? xf.omega(sv.z) * grid.gradients[local]
                       : Vec3{ 0, 0, 0 };
+    if (surfaceLights)
+    {
+      // Lit once per point and frame (the view vector moves with the
+      // camera), then interpolated like the scalars (3.1.7).
+      frame.lit[v] = grid.surface ? litPoint(*grid.surface, local,
+                                      xf.towardsEye(grid.points[local]), *surfaceLights)
+                                  : Rgba{};
+      frame.cq[v] = xf.omega(sv.z) * frame.lit[v];
+    }
+  }
+}
+
+/// Leaves the triangles of surfaces that cannot show (Effects::hidden) out of
+/// the frame, as if culled.
+void hideSurfaces(const RenderSettings& settings, FrameData& frame)
+{
+  for (std::size_t g = 0; g < frame.grids.size(); ++g)
+  {
+    if (!Effects::hidden(*frame.grids[g], settings.blend))
+      continue;
+    if (frame.selected.empty())
+      frame.selected.assign(frame.triangleOffset.back(), 1);
+    std::fill(frame.selected.begin() + frame.triangleOffset[g],
+      frame.selected.begin() + frame.triangleOffset[g + 1], 0);
   }
 }
 
@@ -110,13 +143,18 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
 {
   const int width = xf.width();
   st.spans.clear();
-  // Only the generic kernel uses gradients (shading, gradient opacity), and
-  // only when the frame does (gq set).
-  bool shade = false;
-  if constexpr (Kernel::kShading)
+  // Only the generic kernel uses gradients (shading, gradient opacity) and
+  // surface colours, and only when the frame does (gq, cq set).
+  bool shade = false, surfaces = false;
+  if constexpr (Kernel::kAttributes)
+  {
     shade = frame.gq != nullptr;
+    surfaces = frame.cq != nullptr;
+  }
   st.spanGradients.clear();
-  st.activeY.spans(frame, line, width, st.spans, shade ? &st.spanGradients : nullptr);
+  st.spanColours.clear();
+  st.activeY.spans(frame, line, width, st.spans, shade ? &st.spanGradients : nullptr,
+    surfaces ? &st.spanColours : nullptr);
   if (st.spans.empty())
     return;
   st.xBuckets.build(st.spans, width);
@@ -162,9 +200,9 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
     }
     st.fragmentCount += list.size();
     float* px4 = &out.rgba[4 * (static_cast<std::size_t>(line) * width + i)];
-    if constexpr (Kernel::kShading)
+    if constexpr (Kernel::kAttributes)
     {
-      const Vec3* grads = nullptr;
+      FragmentAttributes attributes;
       if (shade)
       {
         st.gradients.resize(list.size());
@@ -174,10 +212,21 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
           const double x = px - st.spans[list[k].span].x0;
           st.gradients[k] = (1.0 / xf.omega(st.fragments[k].z)) * (g.g0 + x * g.dg);
         }
-        grads = st.gradients.data();
+        attributes.gradients = st.gradients.data();
       }
-      st.stateErrors +=
-        st.kernel.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4, grads);
+      if (surfaces)
+      {
+        st.colours.resize(list.size());
+        for (std::size_t k = 0; k < list.size(); ++k)
+        {
+          const SpanColour& c = st.spanColours[list[k].span];
+          const double x = px - st.spans[list[k].span].x0;
+          st.colours[k] = (1.0 / xf.omega(st.fragments[k].z)) * (c.c0 + x * c.dc);
+        }
+        attributes.colours = st.colours.data();
+      }
+      st.stateErrors += st.kernel.shade(
+        st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4, attributes);
     }
     else
       st.stateErrors +=
@@ -364,7 +413,8 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   const int threads = 1;
 #endif
   const Effects effects = Effects::of(grids, xf, settings, depthLimit);
-  transformVertices(grids, xf, threads, effects.gradients(), frame);
+  transformVertices(
+    grids, xf, threads, effects.gradients(), effects.surfaces ? &settings.lights : nullptr, frame);
   stats.triangles = frame.triangleOffset.back();
   if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit
   {
@@ -376,6 +426,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
     stats.treeMismatch = true;
   else if (settings.tree)
     stats.culledTriangles = cull(*settings.tree, xf, settings, frame, threads);
+  hideSurfaces(settings, frame);
   // After the culling, which decides whether a cut face's pieces are kept.
   if (std::any_of(frame.projected.get(), frame.projected.get() + frame.vertexOffset.back(),
         [](unsigned char p) { return p == 0; }))

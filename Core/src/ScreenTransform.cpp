@@ -78,6 +78,15 @@ double ScreenTransform::viewDepth(const Vec3& p) const
   return dot(p - Eye, Dir);
 }
 
+Vec3 ScreenTransform::towardsEye(const Vec3& p) const
+{
+  if (Parallel)
+    return -1.0 * Dir;
+  const Vec3 v = Eye - p;
+  const double len = std::sqrt(dot(v, v));
+  return len > 0 ? (1.0 / len) * v : -1.0 * Dir;
+}
+
 bool ScreenTransform::project(const Vec3& p, ScreenVertex& out) const
 {
   const Vec3 d = p - Eye;

@@ -104,7 +104,7 @@ RenderSettings shaded(double ka, double kd, double ks, double power)
   rs.shading.specular = ks;
   rs.shading.specularPower = power;
   const Vec3 l{ 0.3, 0.5, 0.8 };
-  rs.shading.lights.push_back({ (1.0 / std::sqrt(dot(l, l))) * l, { 1.0, 0.9, 0.8 } });
+  rs.lights.push_back({ (1.0 / std::sqrt(dot(l, l))) * l, { 1.0, 0.9, 0.8 } });
   rs.earlyTerminationOpacity = 1.0;
   return rs;
 }
@@ -164,7 +164,7 @@ TEST(Shading, MatchesThePhongFormula)
       RenderStats stats;
       const Image im = slvtest::renderGrids({ &sc.grid }, c, n, n, sc.tf, rs, &stats);
       EXPECT_STREQ(stats.kernel, "generic");
-      const Light& light = rs.shading.lights[0];
+      const Light& light = rs.lights[0];
       double worst = 0;
       int inside = 0;
       for (int j = 0; j < n; ++j)

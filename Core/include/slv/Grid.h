@@ -12,7 +12,36 @@
 namespace slv
 {
 
-/// A grid as the renderer sees it: points, one scalar field, triangles.
+/// How an embedded surface reflects light (vtkProperty's Phong terms; thesis
+/// 3.1.7). Set per frame by the caller; the defaults are vtkProperty's.
+struct SurfaceMaterial
+{
+  Rgba colour{ 1, 1, 1, 1 }; ///< for surfaces without per-point colours
+  double opacity = 1;        ///< multiplies every point's alpha
+  double ambient = 0, diffuse = 1, specular = 0, specularPower = 1;
+  Vec3 specularColour{ 1, 1, 1 };
+};
+
+/// What makes a grid an embedded surface: its triangles bound no cells
+/// (both sides -1), so they never change any grid's inside/outside state;
+/// each is drawn as a lit, possibly translucent sheet where a ray crosses it.
+struct Surface
+{
+  std::vector<Rgba> colours; ///< per point (straight RGBA); empty = material.colour
+  std::vector<Vec3> normals; ///< per point, unit (zero: lit by the ambient term only)
+  SurfaceMaterial material;
+  double colourAlphaMax = 1; ///< the largest alpha in colours (1 when empty)
+  /// Can the surface show at all? A fully transparent one is left out of
+  /// the frame, so that it changes nothing (Kernels.h).
+  bool visible() const
+  {
+    const double a = colours.empty() ? material.colour.a : colourAlphaMax;
+    return a * material.opacity > 0;
+  }
+};
+
+/// A grid as the renderer sees it: points, one scalar field, triangles (or
+/// an embedded surface: points and triangles, no cells).
 /// Built once per dataset and array by StructuredGridBuilder or
 /// UnstructuredGridBuilder; a camera change never touches it.
 struct Grid
@@ -29,6 +58,9 @@ struct Grid
   /// Per point: the scalar's gradient (pointGradients), for volume shading;
   /// empty unless shading asked for it.
   std::vector<Vec3> gradients;
+  /// Non-null: an embedded surface, not a volume (SurfaceBuilder); its
+  /// scalars are zeros and it has no cells.
+  std::unique_ptr<Surface> surface;
 
   std::size_t numberOfCells() const { return cellSize.size(); }
 };

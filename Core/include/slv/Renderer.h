@@ -27,12 +27,11 @@ struct Light
 /// c becomes c (ambient + diffuse sum_l colour_l (n . l)+) + specular sum_l
 /// colour_l ((n . h_l)+)^power, n the unit gradient turned towards the eye (two
 /// sided), clamped to [0, 1]; where the gradient is zero the colour is left
-/// as it is. Needs Grid::gradients.
+/// as it is. Needs Grid::gradients. The lights are RenderSettings::lights.
 struct Shading
 {
   bool enabled = false;
   double ambient = 1, diffuse = 0, specular = 0, specularPower = 1;
-  std::vector<Light> lights;
 };
 
 /// Gradient opacity (vtkVolumeProperty's gradient opacity function): the
@@ -85,6 +84,10 @@ struct RenderSettings
   bool genericKernel = false;
   Shading shading;
   GradientOpacity gradientOpacity;
+  /// The renderer's lights: for volume shading and for embedded surfaces
+  /// (Grid::surface), which are lit per point (Phong) and drawn only under
+  /// Composite blending.
+  std::vector<Light> lights;
   /// Optional k-d tree over the global triangle IDs of exactly these grids
   /// (KdTree built from sceneTriangleBoxes): subtrees outside the restrict
   /// box or the view are skipped before the Y-buckets (3.4.2).

@@ -66,6 +66,9 @@ public:
   /// The near plane's view depth: a vertex must lie beyond it to project.
   double nearLimit() const { return Near; }
   bool isParallel() const { return Parallel; }
+  /// Unit vector from world point p towards the eye (for parallel
+  /// projection, against the view direction): the view vector of lighting.
+  Vec3 towardsEye(const Vec3& p) const;
   /// False for a camera that defines no projection: position on the focal
   /// point, view-up along the view direction, a parallel scale or view angle
   /// that is not positive and finite, or an empty viewport.

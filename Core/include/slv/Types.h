@@ -35,6 +35,25 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
   return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
 }
 
+/// A colour with opacity, straight (not premultiplied), components in [0, 1].
+struct Rgba
+{
+  double r = 0, g = 0, b = 0, a = 0;
+};
+
+inline Rgba operator-(const Rgba& x, const Rgba& y)
+{
+  return { x.r - y.r, x.g - y.g, x.b - y.b, x.a - y.a };
+}
+inline Rgba operator+(const Rgba& x, const Rgba& y)
+{
+  return { x.r + y.r, x.g + y.g, x.b + y.b, x.a + y.a };
+}
+inline Rgba operator*(double s, const Rgba& x)
+{
+  return { s * x.r, s * x.g, s * x.b, s * x.a };
+}
+
 /// How the value is combined where several grids cover the same depth interval
 /// (the overset case the thesis' 32-bit in_out flag could only detect, 3.1.5).
 enum class OverlapPolicy : int
