@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 
@@ -30,8 +31,12 @@ namespace
 std::vector<vtkDataSet*> leaves(vtkDataObject* input)
 {
   std::vector<vtkDataSet*> out;
+  // Surfaces (vtkPolyData) carry no volume field the preview approximates.
   if (auto* ds = vtkDataSet::SafeDownCast(input))
-    out.push_back(ds);
+  {
+    if (!vtkPolyData::SafeDownCast(ds))
+      out.push_back(ds);
+  }
   else if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
   {
     vtkSmartPointer<vtkDataObjectTreeIterator> it;
@@ -40,7 +45,8 @@ std::vector<vtkDataSet*> leaves(vtkDataObject* input)
     it->VisitOnlyLeavesOn();
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
       if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-        out.push_back(leaf);
+        if (!vtkPolyData::SafeDownCast(leaf))
+          out.push_back(leaf);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "vtkScanlineSceneBuilder.h"
 
 #include "vtkAbstractMapper.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCompositeDataSet.h"
@@ -12,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
@@ -19,8 +21,10 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "slv/StructuredGridBuilder.h"
+#include "slv/SurfaceBuilder.h"
 #include "slv/UnstructuredGridBuilder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -92,16 +96,34 @@ std::vector<slv::Vec3> pointsOf(vtkDataSet* ds)
 } // namespace
 
 std::size_t vtkScanlineSceneBuilder::Build(
-  vtkDataObject* input, const Selection& sel, vtkObject* owner)
+  vtkDataObject* input, const Selection& sel, vtkObject* owner, vtkDataObject* surfaces)
 {
   this->Grids.clear();
+  this->Sources.clear();
   this->ArrayName.clear();
   this->CellScalars = false;
   this->Bounds[0] = this->Bounds[2] = this->Bounds[4] = VTK_DOUBLE_MAX;
   this->Bounds[1] = this->Bounds[3] = this->Bounds[5] = VTK_DOUBLE_MIN;
+  this->AddTree(input, "block", sel, owner);
+  this->InputGrids = this->Grids.size();
+  if (surfaces)
+    this->AddTree(surfaces, "surface input block", sel, owner);
+  return this->Grids.size();
+}
+
+void vtkScanlineSceneBuilder::AddTree(
+  vtkDataObject* input, const std::string& prefix, const Selection& sel, vtkObject* owner)
+{
+  const auto add = [&](vtkDataSet* ds, const std::string& name)
+  {
+    if (auto* pd = vtkPolyData::SafeDownCast(ds))
+      this->AddSurface(pd, name, owner);
+    else
+      this->AddBlock(ds, name, sel, owner);
+  };
   if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
-    this->AddBlock(ds, "block 0", sel, owner);
+    add(ds, prefix + " 0");
   }
   else if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
   {
@@ -112,7 +134,7 @@ std::size_t vtkScanlineSceneBuilder::Build(
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
       std::ostringstream name;
-      name << "block " << it->GetCurrentFlatIndex();
+      name << prefix << " " << it->GetCurrentFlatIndex();
       if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
         name << " (" << it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()) << ")";
       auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
@@ -123,7 +145,7 @@ std::size_t vtkScanlineSceneBuilder::Build(
                                          << "), skipped.");
         continue;
       }
-      this->AddBlock(leaf, name.str(), sel, owner);
+      add(leaf, name.str());
     }
   }
   else if (input)
@@ -131,7 +153,104 @@ std::size_t vtkScanlineSceneBuilder::Build(
     // ParaView's client side hands an empty placeholder: nothing to draw.
     vtkDebugWithObjectMacro(owner, << "input " << input->GetClassName() << " has no blocks");
   }
-  return this->Grids.size();
+}
+
+bool vtkScanlineSceneBuilder::AddSurface(vtkPolyData* pd, const std::string& name, vtkObject* owner)
+{
+  const vtkIdType np = pd->GetNumberOfPoints();
+  slv::SurfaceInput in;
+  in.points = pointsOf(pd);
+  // Polygons as fans, strips as alternating triangles (VTK's orderings).
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = pd->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+      in.triangles.push_back({ ids[0], ids[k], ids[k + 1] });
+  vtkCellArray* strips = pd->GetStrips();
+  for (strips->InitTraversal(); strips->GetNextCell(n, ids);)
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+      in.triangles.push_back(k % 2 == 0
+                               ? std::array<std::int64_t, 3>{ ids[k], ids[k + 1], ids[k + 2] }
+                               : std::array<std::int64_t, 3>{ ids[k + 1], ids[k], ids[k + 2] });
+  const vtkIdType others = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+  if (others > 0)
+    vtkWarningWithObjectMacro(owner, << name << ": " << others
+                                     << " vertex and line cells skipped (surfaces are drawn from "
+                                        "polygons and triangle strips).");
+  if (in.triangles.empty())
+  {
+    vtkWarningWithObjectMacro(owner, << name << ": a surface block with no polygons, skipped.");
+    return false;
+  }
+  // Direct colours: unsigned char RGB or RGBA point scalars, as VTK's
+  // mappers take them by default.
+  vtkDataArray* sc = pd->GetPointData()->GetScalars();
+  if (auto* uc = vtkUnsignedCharArray::SafeDownCast(sc))
+  {
+    const int nc = uc->GetNumberOfComponents();
+    if ((nc == 3 || nc == 4) && uc->GetNumberOfTuples() == np)
+    {
+      in.colours.resize(np);
+      for (vtkIdType p = 0; p < np; ++p)
+      {
+        const unsigned char* c = uc->GetPointer(p * nc);
+        in.colours[p] = { c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, nc == 4 ? c[3] / 255.0 : 1.0 };
+      }
+    }
+  }
+  vtkDataArray* normals = pd->GetPointData()->GetNormals();
+  if (normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == np)
+  {
+    in.normals.resize(np);
+    double v[3];
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      normals->GetTuple(p, v);
+      in.normals[p] = { v[0], v[1], v[2] };
+    }
+  }
+  slv::BuildReport report;
+  slv::Grid grid = slv::buildSurface(std::move(in), report);
+  if (!report.error.empty())
+  {
+    vtkErrorWithObjectMacro(owner, << name << ": " << report.error << "; block skipped.");
+    return false;
+  }
+  if (report.invalidPoints)
+    vtkWarningWithObjectMacro(owner, << name << ": " << report.invalidPoints
+                                     << " points with NaN/Inf coordinates; the polygons touching "
+                                        "them are left out.");
+  if (report.degenerateCells)
+    vtkWarningWithObjectMacro(
+      owner, << name << ": " << report.degenerateCells << " zero-area triangles skipped.");
+  if (grid.faces->size() == 0)
+  {
+    vtkWarningWithObjectMacro(owner, << name << ": no drawable polygons left, skipped.");
+    return false;
+  }
+  grid.name = name;
+  this->Keep(std::move(grid), pd);
+  return true;
+}
+
+void vtkScanlineSceneBuilder::Keep(slv::Grid grid, vtkDataObject* source)
+{
+  // Bounds of the finite points only: vtkDataSet::GetBounds skips NaN but
+  // not Inf, and one Inf point would push the depth centre to infinity.
+  for (const slv::Vec3& p : grid.points)
+  {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      continue;
+    const double c[3] = { p.x, p.y, p.z };
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Bounds[2 * k] = std::min(this->Bounds[2 * k], c[k]);
+      this->Bounds[2 * k + 1] = std::max(this->Bounds[2 * k + 1], c[k]);
+    }
+  }
+  this->Grids.push_back(std::move(grid));
+  this->Sources.push_back(source);
 }
 
 bool vtkScanlineSceneBuilder::AddBlock(
@@ -287,24 +406,13 @@ bool vtkScanlineSceneBuilder::AddBlock(
     return false;
   }
   grid.name = name;
-  if (this->Grids.empty() && scalars)
+  const bool firstVolume = std::none_of(
+    this->Grids.begin(), this->Grids.end(), [](const slv::Grid& g) { return !g.surface; });
+  if (firstVolume && scalars)
   {
     this->ArrayName = scalars->GetName() ? scalars->GetName() : "";
     this->CellScalars = cellScalars;
   }
-  // Bounds of the finite points only: vtkDataSet::GetBounds skips NaN but
-  // not Inf, and one Inf point would push the depth centre to infinity.
-  for (const slv::Vec3& p : grid.points)
-  {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      continue;
-    const double c[3] = { p.x, p.y, p.z };
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Bounds[2 * k] = std::min(this->Bounds[2 * k], c[k]);
-      this->Bounds[2 * k + 1] = std::max(this->Bounds[2 * k + 1], c[k]);
-    }
-  }
-  this->Grids.push_back(std::move(grid));
+  this->Keep(std::move(grid), ds);
   return true;
 }

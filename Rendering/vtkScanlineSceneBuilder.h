@@ -7,8 +7,12 @@
  * vtkRectilinearGrid) becomes one slv::Grid. Blanking: vtkGhostType HIDDEN
  * points/cells, and a PLOT3D "IBlank" point array where values <= 0 are
  * blanked (0 = hole; negative = fringe point owned by another grid), are
- * outside the grid. Problems are reported through the owner's
- * vtkWarningMacro/vtkErrorMacro naming the block.
+ * outside the grid. vtkPolyData blocks become embedded surfaces
+ * (slv::buildSurface; thesis 3.1.7): their polygons and triangle strips,
+ * with unsigned char RGB(A) point scalars as per-point colours and point
+ * normals when present; vertices and lines are skipped with a warning.
+ * Problems are reported through the owner's vtkWarningMacro/vtkErrorMacro
+ * naming the block.
  */
 #ifndef vtkScanlineSceneBuilder_h
 #define vtkScanlineSceneBuilder_h
@@ -22,6 +26,7 @@
 
 class vtkDataObject;
 class vtkDataSet;
+class vtkPolyData;
 
 class vtkScanlineSceneBuilder : public vtkObject
 {
@@ -47,9 +52,16 @@ public:
     }
   };
 
-  /// Rebuild the grids from `input`. Messages go to `owner` (the mapper).
-  /// Returns the number of grids built.
-  std::size_t Build(vtkDataObject* input, const Selection& sel, vtkObject* owner);
+  /// Rebuild the grids from `input`, then the surfaces of `surfaces` (the
+  /// mapper's second input: vtkPolyData or a tree of them; may be null).
+  /// Messages go to `owner` (the mapper). Returns the number of grids built.
+  std::size_t Build(vtkDataObject* input, const Selection& sel, vtkObject* owner,
+    vtkDataObject* surfaces = nullptr);
+  /// How many of the grids came from `input` (the first ones; a k-d tree on
+  /// the input indexes exactly these).
+  std::size_t GetNumberOfInputGrids() const { return this->InputGrids; }
+  /// The block each grid was built from (for per-block display attributes).
+  const std::vector<vtkDataObject*>& GetSources() const { return this->Sources; }
 
   const std::vector<slv::Grid>& GetGrids() const { return this->Grids; }
   /// For what the mapper adds to the built grids later (shading gradients).
@@ -69,8 +81,14 @@ private:
   void operator=(const vtkScanlineSceneBuilder&) = delete;
 
   bool AddBlock(vtkDataSet* ds, const std::string& name, const Selection& sel, vtkObject* owner);
+  bool AddSurface(vtkPolyData* pd, const std::string& name, vtkObject* owner);
+  void AddTree(
+    vtkDataObject* input, const std::string& prefix, const Selection& sel, vtkObject* owner);
+  void Keep(slv::Grid grid, vtkDataObject* source);
 
   std::vector<slv::Grid> Grids;
+  std::vector<vtkDataObject*> Sources;
+  std::size_t InputGrids = 0;
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   std::string ArrayName;
   bool CellScalars = false;

@@ -3,6 +3,7 @@
 #include "vtkActor2D.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkDataObject.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
@@ -23,6 +24,7 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPropCollection.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -52,6 +54,7 @@ struct vtkScanlineVolumeMapper::Internals
   // What the scene was built from: the input object, its (deep) modification
   // time, and the array selection. A camera change touches none of these.
   vtkDataObject* BuiltFrom = nullptr;
+  vtkDataObject* BuiltSurfacesFrom = nullptr;
   vtkMTimeType BuiltTime = 0;
   vtkScanlineSceneBuilder::Selection BuiltSelection;
   int BuiltUseTree = -1;
@@ -82,6 +85,10 @@ struct vtkScanlineVolumeMapper::Internals
 
   slv::Image Image;
   std::vector<double> BandTimes;
+
+  vtkSmartPointer<vtkProperty> SurfaceProperty;
+  vtkSmartPointer<vtkCompositeDataDisplayAttributes> Attributes;
+  int WarnedSurfaceBlend = -1; ///< the blend mode last warned about
 };
 
 namespace
@@ -169,12 +176,22 @@ slv::Camera coreCamera(vtkCamera* cam)
 vtkScanlineVolumeMapper::vtkScanlineVolumeMapper()
   : Impl(new Internals)
 {
+  this->SetNumberOfInputPorts(2); // port 1: surfaces to embed (optional)
 }
 
 vtkScanlineVolumeMapper::~vtkScanlineVolumeMapper() = default;
 
 int vtkScanlineVolumeMapper::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPartitionedDataSetCollection");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPartitionedDataSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   this->Superclass::FillInputPortInformation(port, info);
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
@@ -186,10 +203,66 @@ int vtkScanlineVolumeMapper::FillInputPortInformation(int port, vtkInformation* 
   return 1;
 }
 
+void vtkScanlineVolumeMapper::SetSurfaceInputConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkScanlineVolumeMapper::SetSurfaceInputData(vtkDataObject* surfaces)
+{
+  this->SetInputDataInternal(1, surfaces);
+}
+
+void vtkScanlineVolumeMapper::SetSurfaceProperty(vtkProperty* property)
+{
+  if (this->Impl->SurfaceProperty != property)
+  {
+    this->Impl->SurfaceProperty = property;
+    this->Modified();
+  }
+}
+
+vtkProperty* vtkScanlineVolumeMapper::GetSurfaceProperty()
+{
+  if (!this->Impl->SurfaceProperty)
+    this->Impl->SurfaceProperty = vtkSmartPointer<vtkProperty>::New();
+  return this->Impl->SurfaceProperty;
+}
+
+void vtkScanlineVolumeMapper::SetCompositeDataDisplayAttributes(
+  vtkCompositeDataDisplayAttributes* attributes)
+{
+  if (this->Impl->Attributes != attributes)
+  {
+    this->Impl->Attributes = attributes;
+    this->Modified();
+  }
+}
+
+vtkCompositeDataDisplayAttributes* vtkScanlineVolumeMapper::GetCompositeDataDisplayAttributes()
+{
+  return this->Impl->Attributes;
+}
+
+int vtkScanlineVolumeMapper::GetNumberOfSurfaces() const
+{
+  int n = 0;
+  for (const slv::Grid* g : this->Impl->GridPointers)
+    n += g->surface ? 1 : 0;
+  return n;
+}
+
 bool vtkScanlineVolumeMapper::UpdateScene()
 {
   if (auto* alg = this->GetInputAlgorithm())
     alg->Update();
+  vtkDataObject* surfaces = nullptr;
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    if (auto* alg = this->GetInputAlgorithm(1, 0))
+      alg->Update();
+    surfaces = this->GetInputDataObject(1, 0);
+  }
   vtkDataObject* input = this->GetInputDataObject(0, 0);
   Internals& d = *this->Impl;
   vtkScanlineSceneBuilder::Selection sel;
@@ -198,12 +271,13 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.arrayId = this->ArrayId;
   sel.arrayName = this->ArrayName ? this->ArrayName : "";
   sel.quadSplit = this->QuadSplit;
-  const vtkMTimeType t = input ? deepMTime(input) : 0;
-  if (d.Built && d.BuiltFrom == input && d.BuiltTime == t && d.BuiltSelection == sel &&
-      d.BuiltUseTree == this->UseKdTree)
+  const vtkMTimeType t = std::max(input ? deepMTime(input) : 0, surfaces ? deepMTime(surfaces) : 0);
+  if (d.Built && d.BuiltFrom == input && d.BuiltSurfacesFrom == surfaces && d.BuiltTime == t &&
+      d.BuiltSelection == sel && d.BuiltUseTree == this->UseKdTree)
     return !d.GridPointers.empty();
-  d.Scene->Build(input, sel, this);
+  d.Scene->Build(input, sel, this, surfaces);
   d.BuiltFrom = input;
+  d.BuiltSurfacesFrom = surfaces;
   d.BuiltTime = t;
   d.BuiltSelection = sel;
   d.BuiltUseTree = this->UseKdTree;
@@ -242,16 +316,19 @@ void vtkScanlineVolumeMapper::UpdateTree(vtkDataObject* input)
     d.Tree = {};
     return;
   }
-  if (d.Tree.signatures.size() != d.GridPointers.size())
+  // The tree indexes the first input's grids, which come first; surfaces
+  // of the second input after them are never culled.
+  const std::size_t indexed = d.Scene->GetNumberOfInputGrids();
+  if (d.Tree.signatures.size() != indexed)
   {
     vtkWarningMacro(
       "The k-d tree attached to the input indexes "
-      << d.Tree.signatures.size() << " blocks, but " << d.GridPointers.size()
+      << d.Tree.signatures.size() << " blocks, but " << indexed
       << " are rendered (blocks without the array are skipped); rendering without it.");
     d.Tree = {};
     return;
   }
-  for (std::size_t g = 0; g < d.GridPointers.size(); ++g)
+  for (std::size_t g = 0; g < indexed; ++g)
     if (slv::gridSignature(*d.GridPointers[g]) != d.Tree.signatures[g])
     {
       vtkWarningMacro(<< d.GridPointers[g]->name
@@ -413,7 +490,23 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   if (prop->GetShade(0) || gradientOpacity)
     this->UpdateGradients();
   if (prop->GetShade(0))
-    this->SetUpShading(ren, prop, rs.shading);
+  {
+    rs.shading.enabled = true;
+    rs.shading.ambient = prop->GetAmbient(0);
+    rs.shading.diffuse = prop->GetDiffuse(0);
+    rs.shading.specular = prop->GetSpecular(0);
+    rs.shading.specularPower = prop->GetSpecularPower(0);
+  }
+  const bool surfaces = this->SetUpSurfaces();
+  if (surfaces && this->BlendMode != COMPOSITE_BLEND)
+  {
+    if (d.WarnedSurfaceBlend != this->BlendMode)
+      vtkWarningMacro("Embedded surfaces are drawn under COMPOSITE_BLEND only; blend mode "
+                      << this->BlendMode << " leaves them out.");
+    d.WarnedSurfaceBlend = this->BlendMode;
+  }
+  if (prop->GetShade(0) || surfaces)
+    this->SetUpLights(ren, rs.lights);
   rs.genericKernel = this->ForceGenericKernel != 0;
   rs.averageRange[0] = this->AverageIPScalarRange[0];
   rs.averageRange[1] = this->AverageIPScalarRange[1];
@@ -479,7 +572,11 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
       d.PreviewBox = rs.cropBox;
     }
     rs.tree = nullptr; // the tree indexes the cells, not the boxes
-    slv::Renderer().render({ &d.Preview }, xf, d.Table, rs, depthLimit, d.Image, stats);
+    std::vector<const slv::Grid*> preview{ &d.Preview };
+    for (const slv::Grid* g : d.GridPointers)
+      if (g->surface) // surfaces are drawn as they are
+        preview.push_back(g);
+    slv::Renderer().render(preview, xf, d.Table, rs, depthLimit, d.Image, stats);
     this->LastPreviewBoxCount = d.PreviewInfo.boxes;
     this->LastPreviewError = d.PreviewInfo.maxError;
   }
@@ -533,14 +630,51 @@ void vtkScanlineVolumeMapper::UpdateGradients()
   d.GradientsDone = true;
 }
 
-void vtkScanlineVolumeMapper::SetUpShading(
-  vtkRenderer* ren, vtkVolumeProperty* prop, slv::Shading& shading)
+bool vtkScanlineVolumeMapper::SetUpSurfaces()
 {
-  shading.enabled = true;
-  shading.ambient = prop->GetAmbient(0);
-  shading.diffuse = prop->GetDiffuse(0);
-  shading.specular = prop->GetSpecular(0);
-  shading.specularPower = prop->GetSpecularPower(0);
+  Internals& d = *this->Impl;
+  vtkProperty* p = this->GetSurfaceProperty();
+  vtkCompositeDataDisplayAttributes* attrs = d.Attributes;
+  const std::vector<vtkDataObject*>& sources = d.Scene->GetSources();
+  bool any = false;
+  std::vector<slv::Grid>& grids = d.Scene->GetGrids();
+  for (std::size_t g = 0; g < grids.size(); ++g)
+  {
+    if (!grids[g].surface)
+      continue;
+    slv::SurfaceMaterial& m = grids[g].surface->material;
+    const double* c = p->GetColor();
+    const double* sc = p->GetSpecularColor();
+    m.colour = { c[0], c[1], c[2], 1.0 };
+    m.opacity = p->GetOpacity();
+    m.ambient = p->GetAmbient();
+    m.diffuse = p->GetDiffuse();
+    m.specular = p->GetSpecular();
+    m.specularPower = p->GetSpecularPower();
+    m.specularColour = { sc[0], sc[1], sc[2] };
+    m.pointColours = this->SurfaceScalarVisibility != 0;
+    vtkDataObject* block = sources[g];
+    if (attrs && block)
+    {
+      if (attrs->HasBlockColor(block))
+      {
+        const vtkColor3d bc = attrs->GetBlockColor(block);
+        m.colour = { bc[0], bc[1], bc[2], 1.0 };
+      }
+      if (attrs->HasBlockOpacity(block))
+        m.opacity = attrs->GetBlockOpacity(block);
+      if (attrs->HasBlockVisibility(block) && !attrs->GetBlockVisibility(block))
+        m.opacity = 0;
+    }
+    if (!std::isfinite(m.opacity))
+      m.opacity = 0;
+    any = any || grids[g].surface->visible();
+  }
+  return any;
+}
+
+void vtkScanlineVolumeMapper::SetUpLights(vtkRenderer* ren, std::vector<slv::Light>& lights)
+{
   // The renderer's lights, as directions towards them; before the first
   // render there are none yet: a headlight, as VTK creates by default.
   vtkCamera* cam = ren->GetActiveCamera();
@@ -550,10 +684,10 @@ void vtkScanlineVolumeMapper::SetUpShading(
     const double n = std::sqrt(slv::dot(v, v));
     return n > 0 ? (1.0 / n) * v : slv::Vec3{ 0, 0, 1 };
   };
-  vtkLightCollection* lights = ren->GetLights();
+  vtkLightCollection* all = ren->GetLights();
   vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* l = lights->GetNextLight(it))
+  all->InitTraversal(it);
+  while (vtkLight* l = all->GetNextLight(it))
   {
     if (!l->GetSwitch() || !(l->GetIntensity() > 0))
       continue;
@@ -570,10 +704,10 @@ void vtkScanlineVolumeMapper::SetUpShading(
     const double* c = l->GetDiffuseColor();
     const double k = l->GetIntensity();
     out.colour = { k * c[0], k * c[1], k * c[2] };
-    shading.lights.push_back(out);
+    lights.push_back(out);
   }
-  if (lights->GetNumberOfItems() == 0)
-    shading.lights.push_back({ direction(cam->GetPosition(), cam->GetFocalPoint()), { 1, 1, 1 } });
+  if (all->GetNumberOfItems() == 0)
+    lights.push_back({ direction(cam->GetPosition(), cam->GetFocalPoint()), { 1, 1, 1 } });
 }
 
 void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -699,4 +833,8 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientBuildCount: " << this->GradientBuildCount << "\n";
   os << indent << "ForceGenericKernel: " << (this->ForceGenericKernel ? "on" : "off") << "\n";
   os << indent << "SceneBuildCount: " << this->SceneBuildCount << "\n";
+  os << indent << "SurfaceScalarVisibility: " << (this->SurfaceScalarVisibility ? "on" : "off")
+     << "\n";
+  os << indent << "SurfaceProperty: " << this->Impl->SurfaceProperty.GetPointer() << "\n";
+  os << indent << "CompositeDataDisplayAttributes: " << this->Impl->Attributes.GetPointer() << "\n";
 }

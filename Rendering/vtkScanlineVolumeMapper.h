@@ -54,6 +54,21 @@
  * CroppingRegionPlanes (xmin, xmax, ymin, ymax, zmin, zmax, data
  * coordinates) are composited, partial segments at its faces included.
  *
+ * Embedded surfaces (thesis 3.1.7): vtkPolyData blocks of the input, and
+ * the optional second input (SetSurfaceInputConnection: vtkPolyData or a
+ * multiblock of them), are drawn inside the volume. Their points are lit
+ * with the Phong model (SurfaceProperty's Ambient, Diffuse, Specular,
+ * SpecularColor and SpecularPower) against the renderer's lights, once per
+ * point and frame, and the colours are interpolated over the triangles like
+ * the scalars (Gouraud). A point's colour is its unsigned char RGB(A)
+ * scalars when the block has them and SurfaceScalarVisibility is on, else
+ * SurfaceProperty's Color; SurfaceProperty's Opacity multiplies it.
+ * CompositeDataDisplayAttributes, when set, override a block's colour,
+ * opacity and visibility, as for vtkCompositePolyDataMapper2. Translucent
+ * surfaces are composited in depth order among the volume segments, and an
+ * opaque one ends the ray. A fully transparent or hidden surface changes
+ * nothing. Surfaces are drawn under COMPOSITE_BLEND only (other blend modes
+ * leave them out, with a warning).
  * k-d tree (thesis 3.4): when the input carries the tree that
  * vtkScanlineKdTreeFilter attaches, and UseKdTree is on, subtrees outside
  * the restrict box or the view are skipped before scan conversion (the
@@ -70,9 +85,14 @@
 #include "vtkVolumeMapper.h"
 
 #include <memory> // For std::unique_ptr
+#include <vector> // For std::vector
 
+class vtkAlgorithmOutput;
+class vtkCompositeDataDisplayAttributes;
+class vtkDataObject;
 class vtkDoubleArray;
 class vtkImageData;
+class vtkProperty;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeProperty;
@@ -80,6 +100,7 @@ class vtkWindow;
 
 namespace slv
 {
+struct Light;
 struct Shading;
 }
 
@@ -262,6 +283,52 @@ public:
   vtkGetMacro(PreviewTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * The second input, port 1 (optional): surfaces to embed in the volume,
+   * a vtkPolyData or a vtkMultiBlockDataSet / vtkPartitionedDataSetCollection
+   * of them. vtkPolyData blocks of the first input are surfaces too.
+   */
+  void SetSurfaceInputConnection(vtkAlgorithmOutput* output);
+  void SetSurfaceInputData(vtkDataObject* surfaces);
+  ///@}
+
+  ///@{
+  /**
+   * How embedded surfaces reflect light: Color (where a block has no colour
+   * scalars), Opacity, Ambient, Diffuse, Specular, SpecularColor and
+   * SpecularPower, with vtkProperty's defaults (white, opacity 1, ambient 0,
+   * diffuse 1, specular 0). Never null: GetSurfaceProperty creates one.
+   */
+  void SetSurfaceProperty(vtkProperty* property);
+  vtkProperty* GetSurfaceProperty();
+  ///@}
+
+  ///@{
+  /**
+   * Per-block colour, opacity and visibility of surface blocks (keyed by
+   * the block objects, as vtkCompositePolyDataMapper2 takes them). Default
+   * null: every block as SurfaceProperty says.
+   */
+  void SetCompositeDataDisplayAttributes(vtkCompositeDataDisplayAttributes* attributes);
+  vtkCompositeDataDisplayAttributes* GetCompositeDataDisplayAttributes();
+  ///@}
+
+  ///@{
+  /**
+   * Colour surface points by their unsigned char RGB or RGBA point scalars
+   * when a block has them. Default on; off uses SurfaceProperty's Color.
+   */
+  vtkSetClampMacro(SurfaceScalarVisibility, vtkTypeBool, 0, 1);
+  vtkGetMacro(SurfaceScalarVisibility, vtkTypeBool);
+  vtkBooleanMacro(SurfaceScalarVisibility, vtkTypeBool);
+  ///@}
+
+  /**
+   * How many of the grids of the last build are embedded surfaces.
+   */
+  int GetNumberOfSurfaces() const;
+
   /**
    * Render the volume into the renderer's viewport (called by vtkVolume).
    */
@@ -406,6 +473,7 @@ protected:
   vtkTypeUInt64 LastPreviewBoxCount = 0;
   double LastPreviewError = 0;
   int SceneBuildCount = 0;
+  vtkTypeBool SurfaceScalarVisibility = 1;
 
 private:
   vtkScanlineVolumeMapper(const vtkScanlineVolumeMapper&) = delete;
@@ -420,8 +488,10 @@ private:
   void UpdateTree(vtkDataObject* input);
   /// Grid gradients, once per scene build (shading, gradient opacity).
   void UpdateGradients();
-  /// The lighting of a shaded frame.
-  void SetUpShading(vtkRenderer* ren, vtkVolumeProperty* prop, slv::Shading& shading);
+  /// The renderer's lights, as the core takes them.
+  void SetUpLights(vtkRenderer* ren, std::vector<slv::Light>& lights);
+  /// Each surface grid's material for this frame; true when one can show.
+  bool SetUpSurfaces();
 };
 
 #endif

@@ -350,6 +350,9 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
   std::vector<KdTree::Range> ranges;
   tree.select(test, ranges);
   const std::size_t total = frame.triangleOffset.back();
+  // The tree may index a prefix of the grids (the volume input's, with
+  // surfaces from a second input after them): the rest are always kept.
+  const std::size_t indexed = tree.elementCount();
   // Marking costs about as much per kept triangle as the Y-buckets' own
   // screen test saves per culled one, so a view-only traversal that keeps
   // most of the scene is not worth marking: then every triangle goes on,
@@ -359,9 +362,10 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
   std::uint64_t candidates = 0;
   for (const KdTree::Range& r : ranges)
     candidates += r.end - r.begin;
-  if (candidates == total || (!settings.crop && 4 * candidates >= 3 * std::uint64_t(total)))
+  if (candidates == indexed || (!settings.crop && 4 * candidates >= 3 * std::uint64_t(indexed)))
     return 0;
   frame.selected.assign(total, 0);
+  std::fill(frame.selected.begin() + indexed, frame.selected.end(), 1);
   std::uint64_t kept = 0;
   const std::int64_t nr = static_cast<std::int64_t>(ranges.size());
   // Every ID is in one range only: the threads write disjoint entries.
@@ -382,7 +386,7 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
       ++kept;
     }
   }
-  return total - kept;
+  return indexed - kept;
 }
 } // namespace
 
@@ -422,7 +426,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
     return;
   }
   const auto t1 = Clock::now();
-  if (settings.tree && settings.tree->elementCount() != stats.triangles)
+  if (settings.tree && settings.tree->elementCount() > stats.triangles)
     stats.treeMismatch = true;
   else if (settings.tree)
     stats.culledTriangles = cull(*settings.tree, xf, settings, frame, threads);

@@ -21,7 +21,7 @@ inline Rgba litPoint(
   const Surface& s, std::size_t p, const Vec3& view, const std::vector<Light>& lights)
 {
   const SurfaceMaterial& m = s.material;
-  const Rgba base = s.colours.empty() ? m.colour : s.colours[p];
+  const Rgba base = s.pointColoured() ? s.colours[p] : m.colour;
   Vec3 n = s.normals[p];
   if (dot(n, view) < 0)
     n = -1.0 * n;
@@ -33,7 +33,8 @@ inline Rgba litPoint(
   double out[3];
   const auto unit = [](double v) { return v > 0 ? std::min(v, 1.0) : 0.0; }; // NaN -> 0
   for (int k = 0; k < 3; ++k)
-    out[k] = unit(m.ambient * c[k] + m.diffuse * c[k] * diffuse[k] + m.specular * sc[k] * specular[k]);
+    out[k] =
+      unit(m.ambient * c[k] + m.diffuse * c[k] * diffuse[k] + m.specular * sc[k] * specular[k]);
   return { out[0], out[1], out[2], unit(base.a * m.opacity) };
 }
 

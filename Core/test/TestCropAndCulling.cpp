@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 
 using namespace slv;
@@ -223,18 +225,34 @@ TEST(Culling, ThreadCountInvariantWithTreeAndCrop)
   }
 }
 
-TEST(Culling, TreeOfOtherGridsIsNotUsed)
+// A tree may index the first grids only (the mapper's volume input, with
+// surfaces of its second input after them): it culls those, keeps the rest,
+// and the image is the one without a tree. A tree of more triangles than the
+// grids have is not used.
+TEST(Culling, TreeOfTheFirstGridsCullsThemAndKeepsTheRest)
 {
   Grid a = boxGrid({ -0.8, -0.5, -0.4 }, { 0.3, 0.5, 0.4 }, 5, wavy);
   Grid b = boxGrid({ -0.2, -0.6, -0.3 }, { 0.8, 0.4, 0.5 }, 4, wavy);
   const KdTree onlyA = treeFor({ &a });
   RenderSettings rs;
+  rs.crop = true;
+  rs.cropBox = Box::fromBounds(std::array<double, 6>{ -0.8, -0.3, -0.5, 0.5, -0.4, 0.4 }.data());
+  const Image ref = slvtest::renderGrids({ &a, &b }, tilted(false), 32, 32, rampTable(), rs);
   rs.tree = &onlyA;
   RenderStats stats;
-  Image im = slvtest::renderGrids({ &a, &b }, tilted(false), 32, 32, rampTable(), rs, &stats);
-  EXPECT_TRUE(stats.treeMismatch);
-  Image ref = slvtest::renderGrids({ &a, &b }, tilted(false), 32, 32, rampTable(), {});
+  const Image im = slvtest::renderGrids({ &a, &b }, tilted(false), 32, 32, rampTable(), rs, &stats);
+  EXPECT_FALSE(stats.treeMismatch);
+  EXPECT_GT(stats.culledTriangles, 0u);
   EXPECT_EQ(im.rgba, ref.rgba);
+
+  const KdTree both = treeFor({ &a, &b });
+  rs.tree = &both;
+  const Image onlyOne =
+    slvtest::renderGrids({ &a }, tilted(false), 32, 32, rampTable(), rs, &stats);
+  EXPECT_TRUE(stats.treeMismatch);
+  rs.tree = nullptr;
+  EXPECT_EQ(
+    onlyOne.rgba, slvtest::renderGrids({ &a }, tilted(false), 32, 32, rampTable(), rs).rgba);
 }
 
 TEST(Culling, ReachCoversBothCells)

@@ -62,8 +62,8 @@ Grid sphere(double r, int nLat, bool radialNormals = false)
     for (int i = 0; i < nLon; ++i)
     {
       const double th = M_PI * j / nLat, ph = 2 * M_PI * i / nLon;
-      in.points.push_back({ r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph),
-        r * std::cos(th) });
+      in.points.push_back(
+        { r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th) });
     }
   in.points.push_back({ 0, 0, -r });
   if (radialNormals)
@@ -71,8 +71,9 @@ Grid sphere(double r, int nLat, bool radialNormals = false)
       in.normals.push_back((1.0 / r) * p);
   const std::int64_t south = std::int64_t(in.points.size()) - 1;
   // Ring j (1 .. nLat - 1); ring 0 and nLat are the poles.
-  const auto id = [&](int i, int j) -> std::int64_t
-  { return j == 0 ? 0 : j == nLat ? south : 1 + std::int64_t(j - 1) * nLon + (i % nLon); };
+  const auto id = [&](int i, int j) -> std::int64_t {
+    return j == 0 ? 0 : j == nLat ? south : 1 + std::int64_t(j - 1) * nLon + (i % nLon);
+  };
   for (int j = 0; j < nLat; ++j)
     for (int i = 0; i < nLon; ++i)
     {
@@ -110,8 +111,8 @@ Rgba throughSlabWithSheet(double z0, const Rgba& c)
 
 double channelError(const Rgba& a, const Rgba& b)
 {
-  return std::max({ std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b),
-    std::abs(a.a - b.a) });
+  return std::max(
+    { std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a) });
 }
 
 /// Largest error over the pixels of a 32 x 32 orthographic image inside the
@@ -153,8 +154,8 @@ TEST(Surfaces, TranslucentSheetInsideAHomogeneousSlab)
     rs.earlyTerminationOpacity = 1.0;
     RenderStats stats;
     rs.threads = 1;
-    const Image one = slvtest::renderGrids({ &slab, &s }, slvtest::orthoCamera(), 32, 32, tf, rs,
-      &stats);
+    const Image one =
+      slvtest::renderGrids({ &slab, &s }, slvtest::orthoCamera(), 32, 32, tf, rs, &stats);
     EXPECT_STREQ(stats.kernel, "generic");
     EXPECT_EQ(stats.stateErrors, 0u);
     EXPECT_LT(slabError(one, 0.1, c), 2e-6) << int(m);
@@ -193,13 +194,18 @@ TEST(Surfaces, OpaqueSheetEndsTheRay)
 // Under a blend mode other than Composite no surface is drawn at all.
 TEST(Surfaces, FullyTransparentSurfaceChangesNothing)
 {
-  const Grid vol =
-    slvtest::kuhnTets({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 3, 0.05, 5,
-      [](const Vec3& p) { return 0.5 + 0.4 * p.x - 0.3 * p.z; });
+  const Grid vol = slvtest::kuhnTets({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 3, 0.05, 5,
+    [](const Vec3& p) { return 0.5 + 0.4 * p.x - 0.3 * p.z; });
   Grid byOpacity = sphere(0.4, 12);
   byOpacity.surface->material.opacity = 0;
-  const Grid byAlpha = sheet(6, [](double u, double v) { return Vec3{ u, v, 0.3 * u - 0.1 }; },
-    [](const Vec3& p) { return Rgba{ 0.5 + 0.1 * p.x, 0.2, 0.7, 0.0 }; });
+  const Grid byAlpha = sheet(
+    6,
+    [](double u, double v) {
+      return Vec3{ u, v, 0.3 * u - 0.1 };
+    },
+    [](const Vec3& p) {
+      return Rgba{ 0.5 + 0.1 * p.x, 0.2, 0.7, 0.0 };
+    });
   Grid opaque = sphere(0.4, 12);
   Camera persp;
   persp.position = { 0.4, 0.3, 3 };
@@ -212,8 +218,8 @@ TEST(Surfaces, FullyTransparentSurfaceChangesNothing)
       rs.blend = blend;
       RenderStats plainStats, withStats;
       const Image plain = slvtest::renderGrids({ &vol }, cam, 40, 40, tf, rs, &plainStats);
-      const Image with = slvtest::renderGrids(
-        { &byOpacity, &vol, &byAlpha }, cam, 40, 40, tf, rs, &withStats);
+      const Image with =
+        slvtest::renderGrids({ &byOpacity, &vol, &byAlpha }, cam, 40, 40, tf, rs, &withStats);
       EXPECT_EQ(plain.rgba, with.rgba);
       EXPECT_STREQ(plainStats.kernel, withStats.kernel);
       EXPECT_EQ(plainStats.fragments, withStats.fragments);
@@ -336,12 +342,17 @@ TEST(Surfaces, LitSphereMatchesThePhongFormula)
 // is drawn.
 TEST(Surfaces, ColoursArePerspectiveCorrectAndCutAtTheNearPlane)
 {
-  const auto colour = [](const Vec3& p)
-  { return Rgba{ 0.5 + 0.1 * p.x, 0.5 + 0.05 * p.y - 0.02 * p.z, 0.3, 0.7 }; };
+  const auto colour = [](const Vec3& p) {
+    return Rgba{ 0.5 + 0.1 * p.x, 0.5 + 0.05 * p.y - 0.02 * p.z, 0.3, 0.7 };
+  };
   // The plane z = -1.5 - 3 y over |x|, |y| < 4, seen from the origin
   // looking down -z: the ray (dx, dy, -1) meets it at view depth
   // t = 1.5 / (1 - 3 dy), in front of the near plane 0.6 for dy < -0.5.
-  Grid s = sheet(5, [](double u, double v) { return Vec3{ 2 * u, 2 * v, -1.5 - 6 * v }; },
+  Grid s = sheet(
+    5,
+    [](double u, double v) {
+      return Vec3{ 2 * u, 2 * v, -1.5 - 6 * v };
+    },
     colour);
   s.surface->material.ambient = 1;
   s.surface->material.diffuse = 0;
@@ -352,7 +363,8 @@ TEST(Surfaces, ColoursArePerspectiveCorrectAndCutAtTheNearPlane)
   cam.nearClip = 0.6;
   const int n = 48;
   RenderStats stats;
-  const Image im = slvtest::renderGrids({ &s }, cam, n, n, slvtest::constantTable(0.5f), {}, &stats);
+  const Image im =
+    slvtest::renderGrids({ &s }, cam, n, n, slvtest::constantTable(0.5f), {}, &stats);
   EXPECT_GT(stats.nearClippedTriangles, 0u);
   double worst = 0;
   int front = 0, behind = 0;

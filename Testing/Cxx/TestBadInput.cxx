@@ -632,33 +632,50 @@ TEST(BadInput, UnsupportedCellTypes)
   EXPECT_TRUE(d.mentions("block 2: 2 cells of unsupported type")) << d.messages->text;
 }
 
-TEST(BadInput, PolyDataBlockIsSkipped)
+// vtkPolyData blocks are embedded surfaces (thesis 3.1.7): one with only
+// lines is skipped with warnings naming it, one with a NaN point loses the
+// triangles touching it, and a polydata alone draws as a surface.
+TEST(BadInput, SurfaceBlocksWithoutPolygonsOrWithNaNPoints)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(0.3);
-  sphere->Update();
-  vtkPolyData* pd = sphere->GetOutput();
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  s->SetNumberOfTuples(pd->GetNumberOfPoints());
-  s->Fill(1.0);
-  pd->GetPointData()->AddArray(s);
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(0.2, 0.1, 0);
+  lines->SetPoints(pts);
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType seg[2] = { 0, 1 };
+  cells->InsertNextCell(2, seg);
+  lines->SetLines(cells);
   auto valid = grid(5);
   vtkNew<vtkMultiBlockDataSet> mb;
   mb->SetBlock(0, valid);
-  mb->SetBlock(1, pd);
+  mb->SetBlock(1, lines);
   Case c;
   const auto img = c.run(mb);
   EXPECT_EQ(c.messages->errors, 0) << c.messages->text;
-  EXPECT_EQ(c.messages->warnings, 1) << c.messages->text;
-  EXPECT_TRUE(c.mentions("block 2")) << c.messages->text;
-  EXPECT_TRUE(c.mentions("vtkPolyData")) << c.messages->text;
+  EXPECT_EQ(c.messages->warnings, 2) << c.messages->text;
+  EXPECT_TRUE(c.mentions("block 2: 1 vertex and line cells skipped")) << c.messages->text;
+  EXPECT_TRUE(c.mentions("block 2: a surface block with no polygons")) << c.messages->text;
   EXPECT_LT(maxDiff(img, alone(valid)), 1e-6);
 
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(0.3);
+  sphere->Update();
+  vtkNew<vtkPolyData> pd;
+  pd->DeepCopy(sphere->GetOutput());
+  pd->GetPoints()->SetPoint(3, kNaN, 0, 0);
+  mb->SetBlock(1, pd);
   Case d;
-  EXPECT_TRUE(d.run(pd).empty());
-  EXPECT_GE(d.messages->warnings + d.messages->errors, 1);
-  EXPECT_TRUE(d.mentions("block 0")) << d.messages->text;
+  const auto withSurface = d.run(mb);
+  EXPECT_EQ(d.messages->errors, 0) << d.messages->text;
+  EXPECT_TRUE(d.mentions("block 2: 1 points with NaN/Inf coordinates")) << d.messages->text;
+  EXPECT_TRUE(allFinite(withSurface));
+  EXPECT_GT(maxDiff(withSurface, alone(valid)), 0.05) << "the rest of the sphere shows";
+  EXPECT_EQ(d.r.mapper->GetNumberOfSurfaces(), 1);
+
+  Case e;
+  EXPECT_GT(visiblePixels(e.run(sphere->GetOutput())), 20);
+  EXPECT_EQ(e.messages->errors + e.messages->warnings, 0) << e.messages->text;
 }
 
 TEST(BadInput, FlatStructuredGridIsSkipped)

@@ -17,6 +17,7 @@ namespace slv
 struct SurfaceMaterial
 {
   Rgba colour{ 1, 1, 1, 1 }; ///< for surfaces without per-point colours
+  bool pointColours = true;  ///< use Surface::colours where there are any
   double opacity = 1;        ///< multiplies every point's alpha
   double ambient = 0, diffuse = 1, specular = 0, specularPower = 1;
   Vec3 specularColour{ 1, 1, 1 };
@@ -31,11 +32,13 @@ struct Surface
   std::vector<Vec3> normals; ///< per point, unit (zero: lit by the ambient term only)
   SurfaceMaterial material;
   double colourAlphaMax = 1; ///< the largest alpha in colours (1 when empty)
+  /// Are the per-point colours used?
+  bool pointColoured() const { return material.pointColours && !colours.empty(); }
   /// Can the surface show at all? A fully transparent one is left out of
   /// the frame, so that it changes nothing (Kernels.h).
   bool visible() const
   {
-    const double a = colours.empty() ? material.colour.a : colourAlphaMax;
+    const double a = pointColoured() ? colourAlphaMax : material.colour.a;
     return a * material.opacity > 0;
   }
 };

@@ -88,9 +88,10 @@ struct RenderSettings
   /// (Grid::surface), which are lit per point (Phong) and drawn only under
   /// Composite blending.
   std::vector<Light> lights;
-  /// Optional k-d tree over the global triangle IDs of exactly these grids
-  /// (KdTree built from sceneTriangleBoxes): subtrees outside the restrict
-  /// box or the view are skipped before the Y-buckets (3.4.2).
+  /// Optional k-d tree over the global triangle IDs of these grids, or of
+  /// the first of them (KdTree built from sceneTriangleBoxes; the grids
+  /// after the ones it indexes are never culled): subtrees outside the
+  /// restrict box or the view are skipped before the Y-buckets (3.4.2).
   const KdTree* tree = nullptr;
 };
 
@@ -104,8 +105,8 @@ struct RenderStats
     0; ///< inside/outside contradictions: missed crossings, or a grid overlapping itself
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
   bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
-  bool treeMismatch = false;         ///< the tree's ID space is not these grids': not used
-  const char* kernel = "";           ///< the per-pixel kernel that ran (Core/src/Kernels.h)
+  bool treeMismatch = false; ///< the tree indexes more triangles than these grids have: not used
+  const char* kernel = "";   ///< the per-pixel kernel that ran (Core/src/Kernels.h)
   double transformSeconds = 0, cullSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
   /// The part of bucketSeconds no thread shares (combining the per-thread
   /// counts, Figure 3.7), and each scan-line band's own seconds: what a

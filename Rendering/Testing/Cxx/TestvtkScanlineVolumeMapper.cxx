@@ -2,13 +2,18 @@
 // and the real render path with opaque geometry (needs an X server).
 #include "ScanlineTestUtil.h"
 
+#include "vtkScanlineKdTreeFilter.h"
+
 #include <vtkActor.h>
 #include <vtkAutoInit.h>
+#include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkPartitionedDataSet.h>
 #include <vtkPartitionedDataSetCollection.h>
 #include <vtkPlane.h>
+#include <vtkPlaneSource.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
@@ -560,4 +565,199 @@ TEST(vtkScanlineVolumeMapper, GradientOpacityFollowsTheVolumeProperty)
   EXPECT_GT(lower, 0.05);
   prop->DisableGradientOpacityOn();
   EXPECT_EQ(r.run(im, prop, 24, 24), plain);
+}
+
+// ------------------------------------------------------ embedded surfaces
+
+namespace
+{
+/// The slab [-0.5, 0.5]^3 (constant scalar 1) under an orthographic camera
+/// down -z, and a sheet at z = 0.1 over [-2, 2]^2.
+struct SheetScene
+{
+  vtkSmartPointer<vtkImageData> slab;
+  vtkNew<vtkPlaneSource> sheet;
+  vtkSmartPointer<vtkVolumeProperty> prop = constantProperty(0.4);
+  SheetScene()
+  {
+    const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+    slab = box(lo, hi, 3);
+    sheet->SetOrigin(-2, -2, 0.1);
+    sheet->SetPoint1(2, -2, 0.1);
+    sheet->SetPoint2(-2, 2, 0.1);
+    sheet->SetResolution(4, 4);
+    sheet->Update();
+  }
+  static void setUp(Render& r, double opacity)
+  {
+    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
+    orthoCamera(r.renderer->GetActiveCamera(), dir, up, 1.0, focal);
+    vtkProperty* sp = r.mapper->GetSurfaceProperty();
+    sp->SetColor(0.2, 0.6, 1.0);
+    sp->SetOpacity(opacity);
+    sp->SetAmbient(1); // unlit: the colour itself
+    sp->SetDiffuse(0);
+  }
+};
+
+/// The closed form at a pixel inside the slab's square: the slab's front
+/// 0.4, the sheet (colour c, alpha a), the back 0.6.
+std::array<double, 4> slabWithSheet(const double c[3], double a)
+{
+  const double sigma = -std::log(1 - 0.4), v[3] = { 1, 0.5, 0.25 };
+  const double a1 = -std::expm1(-0.4 * sigma), a2 = -std::expm1(-0.6 * sigma);
+  std::array<double, 4> out;
+  for (int k = 0; k < 3; ++k)
+    out[k] = v[k] * a1 + (1 - a1) * a * c[k] + (1 - a1) * (1 - a) * v[k] * a2;
+  out[3] = a1 + (1 - a1) * a + (1 - a1) * (1 - a) * a2;
+  return out;
+}
+} // namespace
+
+// vtkPolyData blocks, and the second input, are embedded surfaces: a
+// translucent sheet inside a homogeneous slab gives the closed form at the
+// slab's centre and alone around it, whether it comes as a block or on port
+// 1 (the same bits); a k-d tree on the volume input still culls.
+TEST(vtkScanlineVolumeMapper, EmbeddedSurfacesFromBlocksOrTheSecondInput)
+{
+  SheetScene sc;
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, sc.slab);
+  mb->SetBlock(1, sc.sheet->GetOutput());
+  Render asBlock;
+  SheetScene::setUp(asBlock, 0.5);
+  const std::vector<float> a = asBlock.run(mb, sc.prop, 32, 32);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(asBlock.mapper->GetNumberOfGrids(), 2);
+  EXPECT_EQ(asBlock.mapper->GetNumberOfSurfaces(), 1);
+  EXPECT_STREQ(asBlock.mapper->GetLastKernel(), "generic");
+  const double c[3] = { 0.2, 0.6, 1.0 };
+  const std::array<double, 4> want = slabWithSheet(c, 0.5);
+  for (int k = 0; k < 4; ++k)
+  {
+    EXPECT_NEAR(a[4 * (16 * 32 + 16) + k], want[k], 2e-6) << k;
+    // Pixel (1, 16) is outside the slab: the sheet alone, premultiplied.
+    EXPECT_NEAR(a[4 * (16 * 32 + 1) + k], k < 3 ? 0.5 * c[k] : 0.5, 2e-6) << k;
+  }
+
+  Render onPort1;
+  SheetScene::setUp(onPort1, 0.5);
+  onPort1.mapper->SetSurfaceInputConnection(sc.sheet->GetOutputPort());
+  EXPECT_EQ(onPort1.run(sc.slab, sc.prop, 32, 32), a);
+
+  vtkNew<vtkScanlineKdTreeFilter> tree;
+  tree->SetInputData(sc.slab);
+  tree->Update();
+  Render culled;
+  SheetScene::setUp(culled, 0.5);
+  culled.mapper->SetSurfaceInputConnection(sc.sheet->GetOutputPort());
+  culled.mapper->SetCropping(1);
+  culled.mapper->SetCroppingRegionPlanes(-0.5, 0.5, -0.5, 0.5, -0.5, 0.0);
+  Render uncropped;
+  SheetScene::setUp(uncropped, 0.5);
+  uncropped.mapper->SetSurfaceInputConnection(sc.sheet->GetOutputPort());
+  uncropped.mapper->UseKdTreeOff();
+  uncropped.mapper->SetCropping(1);
+  uncropped.mapper->SetCroppingRegionPlanes(-0.5, 0.5, -0.5, 0.5, -0.5, 0.0);
+  const std::vector<float> withTree = culled.run(tree->GetOutput(), sc.prop, 32, 32);
+  EXPECT_TRUE(culled.mapper->GetKdTreeInUse());
+  EXPECT_EQ(withTree, uncropped.run(tree->GetOutput(), sc.prop, 32, 32));
+}
+
+// A fully transparent surface block changes nothing, bit for bit, and keeps
+// the scene's specialised kernel: by SurfaceProperty's opacity, or hidden
+// or made transparent through CompositeDataDisplayAttributes. A block
+// opacity there acts as SurfaceProperty's does. Under maximum intensity no
+// surface is drawn, with a warning.
+TEST(vtkScanlineVolumeMapper, TransparentOrHiddenSurfaceBlocksChangeNothing)
+{
+  SheetScene sc;
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, sc.slab);
+  mb->SetBlock(1, sc.sheet->GetOutput());
+  Render plain;
+  SheetScene::setUp(plain, 1);
+  const std::vector<float> volumeOnly = plain.run(sc.slab, sc.prop, 24, 24);
+  const std::string kernel = plain.mapper->GetLastKernel();
+  EXPECT_EQ(kernel.rfind("minimal", 0), 0u) << kernel;
+
+  Render clear;
+  SheetScene::setUp(clear, 0.0);
+  EXPECT_EQ(clear.run(mb, sc.prop, 24, 24), volumeOnly);
+  EXPECT_EQ(kernel, clear.mapper->GetLastKernel());
+
+  vtkNew<vtkCompositeDataDisplayAttributes> attrs;
+  Render hidden;
+  SheetScene::setUp(hidden, 1);
+  hidden.mapper->SetCompositeDataDisplayAttributes(attrs);
+  attrs->SetBlockVisibility(sc.sheet->GetOutput(), false);
+  EXPECT_EQ(hidden.run(mb, sc.prop, 24, 24), volumeOnly);
+  attrs->SetBlockVisibility(sc.sheet->GetOutput(), true);
+  attrs->SetBlockOpacity(sc.sheet->GetOutput(), 0.0);
+  EXPECT_EQ(hidden.run(mb, sc.prop, 24, 24), volumeOnly);
+  attrs->SetBlockOpacity(sc.sheet->GetOutput(), 0.5);
+  Render half;
+  SheetScene::setUp(half, 0.5);
+  EXPECT_EQ(hidden.run(mb, sc.prop, 24, 24), half.run(mb, sc.prop, 24, 24));
+
+  vtkNew<MessageCounter> messages;
+  Render mip;
+  SheetScene::setUp(mip, 1);
+  mip.mapper->AddObserver(vtkCommand::WarningEvent, messages);
+  mip.mapper->SetBlendModeToMaximumIntensity();
+  plain.mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_EQ(mip.run(mb, sc.prop, 24, 24), plain.run(sc.slab, sc.prop, 24, 24));
+  mip.run(mb, sc.prop, 24, 24);
+  EXPECT_EQ(messages->warnings, 1) << "said once: " << messages->text;
+  EXPECT_NE(messages->text.find("COMPOSITE_BLEND only"), std::string::npos) << messages->text;
+}
+
+// A lit sphere (vtkSphereSource, with its normals) under the default
+// headlight: where the ray meets the pole facing the eye, n = l = view and
+// the Phong formula gives ambient c + diffuse c + specular s, with s the
+// property's specular colour (vtkProperty::SetColor sets it to c too).
+// Colour scalars on the points replace the ambient and diffuse colour, not
+// the specular one, unless SurfaceScalarVisibility is off.
+TEST(vtkScanlineVolumeMapper, SurfacesAreLitWithThePhongModel)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(0.3);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  sphere->Update();
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, sphere->GetOutput());
+  Render r;
+  r.renderer->GetActiveCamera()->SetPosition(0, 0, 3);
+  vtkProperty* sp = r.mapper->GetSurfaceProperty();
+  sp->SetColor(0.8, 0.6, 0.4);
+  sp->SetAmbient(0.1);
+  sp->SetDiffuse(0.7);
+  sp->SetSpecular(0.2);
+  sp->SetSpecularPower(10);
+  auto prop = constantProperty(0.4);
+  const std::vector<float> img = r.run(mb, prop, 33, 33);
+  ASSERT_FALSE(img.empty());
+  const float* centre = &img[4 * (16 * 33 + 16)];
+  const double c[3] = { 0.8, 0.6, 0.4 };
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(centre[k], 0.1 * c[k] + 0.7 * c[k] + 0.2 * c[k], 2e-3) << k;
+  EXPECT_FLOAT_EQ(centre[3], 1.0f);
+  EXPECT_EQ(img[3], 0.0f) << "the corner misses the sphere";
+
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(sphere->GetOutput()->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < colours->GetNumberOfTuples(); ++p)
+    colours->SetTypedTuple(p, std::array<unsigned char, 3>{ 51, 102, 204 }.data());
+  vtkNew<vtkPolyData> coloured;
+  coloured->ShallowCopy(sphere->GetOutput());
+  coloured->GetPointData()->SetScalars(colours);
+  mb->SetBlock(0, coloured);
+  const std::vector<float> byScalars = r.run(mb, prop, 33, 33);
+  const double cs[3] = { 0.2, 0.4, 0.8 };
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(byScalars[4 * (16 * 33 + 16) + k], 0.8 * cs[k] + 0.2 * c[k], 2e-3) << k;
+  r.mapper->SurfaceScalarVisibilityOff();
+  EXPECT_LT(maxDiff(r.run(mb, prop, 33, 33), img), 1e-7);
 }
