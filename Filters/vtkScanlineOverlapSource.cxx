@@ -1,5 +1,6 @@
 #include "vtkScanlineOverlapSource.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkFloatArray.h"
@@ -11,7 +12,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <string>
@@ -33,6 +37,62 @@ constexpr double WarpPhases[3][6] = {
   { 1.3, 0.4, -0.7, 0.1, 2.1, 0.5 },
   { 2.2, -0.3, 1.6, -0.4, -1.1, 0.2 },
 };
+
+/// A UV sphere with one point per pole, point normals and one RGBA colour.
+vtkSmartPointer<vtkPolyData> Sphere(const double c[3], double r, int rings)
+{
+  const int segments = 2 * rings;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetName("Normals");
+  const auto add = [&](double nx, double ny, double nz)
+  {
+    pts->InsertNextPoint(c[0] + r * nx, c[1] + r * ny, c[2] + r * nz);
+    normals->InsertNextTuple3(nx, ny, nz);
+  };
+  add(0, 0, 1);
+  for (int j = 1; j < rings; ++j)
+    for (int i = 0; i < segments; ++i)
+    {
+      const double th = vtkMath::Pi() * j / rings, ph = 2 * vtkMath::Pi() * i / segments;
+      add(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+    }
+  add(0, 0, -1);
+  const vtkIdType south = pts->GetNumberOfPoints() - 1;
+  const auto id = [&](int i, int j) -> vtkIdType {
+    return j == 0 ? 0 : j == rings ? south : 1 + vtkIdType(j - 1) * segments + i % segments;
+  };
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < segments; ++i)
+    {
+      if (j > 0)
+      {
+        const vtkIdType t[3] = { id(i, j), id(i, j + 1), id(i + 1, j) };
+        polys->InsertNextCell(3, t);
+      }
+      if (j + 1 < rings)
+      {
+        const vtkIdType t[3] = { id(i + 1, j), id(i, j + 1), id(i + 1, j + 1) };
+        polys->InsertNextCell(3, t);
+      }
+    }
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("Colors");
+  colours->SetNumberOfComponents(4);
+  colours->SetNumberOfTuples(pts->GetNumberOfPoints());
+  const unsigned char gold[4] = { 255, 200, 80, 128 };
+  for (vtkIdType p = 0; p < colours->GetNumberOfTuples(); ++p)
+    colours->SetTypedTuple(p, gold);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  pd->GetPointData()->SetNormals(normals);
+  pd->GetPointData()->SetScalars(colours);
+  return pd;
+}
 
 void Warp(int which, const double p[3], double out[3])
 {
@@ -203,7 +263,7 @@ int vtkScanlineOverlapSource::RequestData(
   };
 
   const int count = this->GetNumberOfGrids();
-  output->SetNumberOfBlocks(count);
+  output->SetNumberOfBlocks(count + (this->EmbeddedSurface ? 1 : 0));
   for (int g = 0; g < count; ++g)
   {
     const Domain& d = this->Mode == SINGLE ? single : overlap[g];
@@ -214,6 +274,12 @@ int vtkScanlineOverlapSource::RequestData(
     output->GetMetaData(g)->Set(vtkCompositeDataSet::NAME(), name.c_str());
     this->UpdateProgress(static_cast<double>(g + 1) / count);
   }
+  if (this->EmbeddedSurface)
+  {
+    const double c1[3] = { -0.35, -0.2, 0.1 }; // the field's main peak
+    output->SetBlock(count, Sphere(c1, 0.3, 32));
+    output->GetMetaData(count)->Set(vtkCompositeDataSet::NAME(), "surface");
+  }
   return 1;
 }
 
@@ -223,4 +289,5 @@ void vtkScanlineOverlapSource::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << (this->Mode == SINGLE ? "SINGLE" : "OVERLAP") << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "EmbeddedSurface: " << (this->EmbeddedSurface ? "on" : "off") << "\n";
 }

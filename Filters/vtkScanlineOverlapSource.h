@@ -28,6 +28,10 @@
  * on the box surface are exactly planar on it, and its Lipschitz constant
  * stays below 1, so every warp is one-to-one and all cells are valid.
  *
+ * EmbeddedSurface (default off) adds a last block "surface": a vtkPolyData
+ * sphere of radius 0.3 around the field's main peak c1 with point normals
+ * and unsigned char RGBA colour scalars (a translucent gold, alpha 128),
+ * which vtkScanlineVolumeMapper draws as an embedded surface.
  * Resolution is the number of points along each edge of every grid
  * (default 17, range 2..257); a grid has Resolution^3 points.
  *
@@ -77,6 +81,16 @@ public:
   vtkGetMacro(Resolution, int);
   ///@}
 
+  ///@{
+  /**
+   * Add the "surface" block (a translucent sphere, vtkPolyData) after the
+   * grids. Default off.
+   */
+  vtkSetClampMacro(EmbeddedSurface, vtkTypeBool, 0, 1);
+  vtkGetMacro(EmbeddedSurface, vtkTypeBool);
+  vtkBooleanMacro(EmbeddedSurface, vtkTypeBool);
+  ///@}
+
   /**
    * The analytic field sampled into the "Field" arrays, at point p.
    */
@@ -102,6 +116,7 @@ protected:
 
   int Mode = OVERLAP;
   int Resolution = 17;
+  vtkTypeBool EmbeddedSurface = 0;
 
 private:
   vtkScanlineOverlapSource(const vtkScanlineOverlapSource&) = delete;

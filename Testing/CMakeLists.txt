@@ -133,6 +133,12 @@ foreach(method IN ITEMS preintegrated subdivided:4)
 endforeach()
 
 # Blend modes and clipping planes from the tool: the kernel each one picks.
+add_test(NAME scanline-render.DemoSurface
+  COMMAND $<TARGET_FILE:scanline-render> --demo overlap --demo-surface --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/demo_surface.png)
+set_tests_properties(scanline-render.DemoSurface PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"grids\":4,\"surfaces\":1.*\"kernel\":\"generic\""
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 add_test(NAME scanline-render.BlendMax
   COMMAND $<TARGET_FILE:scanline-render> --blend max --size 64x48 --stats
     -o ${CMAKE_CURRENT_BINARY_DIR}/blend_max.png)

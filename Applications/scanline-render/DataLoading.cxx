@@ -164,6 +164,7 @@ vtkSmartPointer<vtkDataObject> ReadDemo(const Options& options)
   source->SetMode(options.demo == "single" ? vtkScanlineOverlapSource::SINGLE
                                            : vtkScanlineOverlapSource::OVERLAP);
   source->SetResolution(options.demoResolution);
+  source->SetEmbeddedSurface(options.demoSurface);
   RunReader(source, "the demo scene");
   return source->GetOutputDataObject(0);
 }

@@ -198,6 +198,8 @@ void PrintUsage(std::ostream& os, const char* program)
      << "                          space shuttle, array Density (default: overlap)\n"
      << "  --demo-resolution N     points per grid edge of overlap|single, 2..257\n"
      << "                          (default 17)\n"
+     << "  --demo-surface          add an embedded surface to overlap|single: a\n"
+     << "                          translucent lit sphere (thesis 3.1.7)\n"
      << "  --demo-scale S          factor on the shuttle's grid dimensions, 0.1..4\n"
      << "                          (default 1: the thesis's Table 4.1)\n"
      << "PLOT3D reader settings (default: the reader's own defaults, i.e. binary, single\n"
@@ -354,6 +356,11 @@ Options ParseOptions(int argc, char* argv[])
     else if (arg == "--demo-resolution")
     {
       opt.demoResolution = ParseInt(arg, value(), 2, 257);
+    }
+    else if (arg == "--demo-surface")
+    {
+      flag();
+      opt.demoSurface = true;
     }
     else if (arg == "--xyz")
     {
@@ -695,6 +702,10 @@ Options ParseOptions(int argc, char* argv[])
   if (demoScaleGiven && opt.demo != "shuttle")
   {
     throw UsageError("--demo-scale applies to --demo shuttle only");
+  }
+  if (opt.demoSurface && (opt.demo.empty() || opt.demo == "shuttle"))
+  {
+    throw UsageError("--demo-surface applies to --demo overlap|single only");
   }
   if (opt.demo == "shuttle" && !opt.azimuth && !opt.elevation && !opt.cameraPosition &&
       !opt.focalPoint && !opt.viewUp && !opt.viewAngle)

@@ -42,9 +42,10 @@ struct Options
 
   // Input: a file, PLOT3D (plot3d.xyzFile not empty) or a demo scene.
   std::string inputFile;
-  std::string demo;        ///< "overlap", "single" or "shuttle"; empty when reading data
-  int demoResolution = 17; ///< overlap and single only
-  double demoScale = 1.0;  ///< shuttle only: factor on the grid dimensions
+  std::string demo;         ///< "overlap", "single" or "shuttle"; empty when reading data
+  int demoResolution = 17;  ///< overlap and single only
+  bool demoSurface = false; ///< --demo-surface: the overlap demo's embedded sphere
+  double demoScale = 1.0;   ///< shuttle only: factor on the grid dimensions
   Plot3DOptions plot3d;
 
   // Scalars.

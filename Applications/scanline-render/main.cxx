@@ -426,6 +426,7 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"scanSeconds\":" << Number(mapper->GetLastScanTime())
      << ",\"renderSeconds\":" << Number(renderSeconds)
      << ",\"grids\":" << mapper->GetNumberOfGrids()
+     << ",\"surfaces\":" << mapper->GetNumberOfSurfaces()
      << ",\"sceneBuilds\":" << mapper->GetSceneBuildCount() << ",\"width\":" << size[0]
      << ",\"height\":" << size[1]
      << ",\"imageSampleDistance\":" << Number(mapper->GetImageSampleDistance())

@@ -34,6 +34,7 @@
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -59,8 +60,8 @@ namespace
 /// The rows: the plain volume, the generic kernel on it, each effect alone,
 /// all together.
 const std::vector<std::string> kRows = { "plain", "generic kernel", "restrict box",
-  "clipping plane", "opaque geometry", "shading", "gradient opacity", "maximum intensity",
-  "minimum intensity", "average intensity", "additive", "all together" };
+  "clipping plane", "opaque geometry", "embedded surface", "shading", "gradient opacity",
+  "maximum intensity", "minimum intensity", "average intensity", "additive", "all together" };
 
 struct Frame
 {
@@ -69,6 +70,7 @@ struct Frame
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkActor> sphere;
+  vtkNew<vtkSphereSource> surface;
   std::vector<double> seconds;
 };
 
@@ -154,6 +156,24 @@ void configure(
     pm->SetInputConnection(src->GetOutputPort());
     f.sphere->SetMapper(pm);
     f.renderer->AddActor(f.sphere);
+  }
+  if (row == "embedded surface" || all)
+  {
+    // A translucent lit sphere through the volume (thesis 3.1.7), on the
+    // mapper's second input, off the centre so that it crosses the volume
+    // and not the opaque sphere.
+    f.surface->SetCenter(c[0] - 0.15 * ext[0], c[1] + 0.1 * ext[1], c[2]);
+    f.surface->SetRadius(0.25 * std::min({ ext[0], ext[1], ext[2] }));
+    f.surface->SetThetaResolution(64);
+    f.surface->SetPhiResolution(32);
+    f.mapper->SetSurfaceInputConnection(f.surface->GetOutputPort());
+    vtkProperty* sp = f.mapper->GetSurfaceProperty();
+    sp->SetColor(1.0, 0.8, 0.3);
+    sp->SetOpacity(0.5);
+    sp->SetAmbient(0.2);
+    sp->SetDiffuse(0.7);
+    sp->SetSpecular(0.3);
+    sp->SetSpecularPower(20);
   }
   if (row == "maximum intensity")
     f.mapper->SetBlendModeToMaximumIntensity();

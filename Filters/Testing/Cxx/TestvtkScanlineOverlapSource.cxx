@@ -16,6 +16,10 @@
 #include "vtkStructuredGrid.h"
 
 #include <gtest/gtest.h>
+#include <map>
+#include <vtkCellArray.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
@@ -363,4 +367,51 @@ TEST(vtkScanlineOverlapSource, ModeChangeReexecutes)
   source->SetResolution(6);
   source->Update();
   EXPECT_EQ(Block(source->GetOutput(), 0)->GetNumberOfPoints(), 216);
+}
+
+// EmbeddedSurface adds a closed translucent sphere after the grids: radius
+// 0.3 around c1 (double points), outward unit normals, RGBA colours with alpha 128, and the
+// grids unchanged.
+TEST(vtkScanlineOverlapSource, EmbeddedSurfaceIsATranslucentSphereAfterTheGrids)
+{
+  vtkNew<vtkScanlineOverlapSource> src;
+  src->SetResolution(5);
+  src->Update();
+  const unsigned int grids = src->GetOutput()->GetNumberOfBlocks();
+  EXPECT_EQ(grids, 3u);
+  EXPECT_FALSE(src->GetEmbeddedSurface());
+  src->EmbeddedSurfaceOn();
+  src->Update();
+  vtkMultiBlockDataSet* mb = src->GetOutput();
+  ASSERT_EQ(mb->GetNumberOfBlocks(), grids + 1);
+  EXPECT_STREQ(mb->GetMetaData(grids)->Get(vtkCompositeDataSet::NAME()), "surface");
+  auto* pd = vtkPolyData::SafeDownCast(mb->GetBlock(grids));
+  ASSERT_NE(pd, nullptr);
+  EXPECT_GT(pd->GetNumberOfPolys(), 1000);
+  vtkDataArray* n = pd->GetPointData()->GetNormals();
+  auto* c = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetScalars());
+  ASSERT_TRUE(n && c);
+  EXPECT_EQ(c->GetNumberOfComponents(), 4);
+  const double c1[3] = { -0.35, -0.2, 0.1 };
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3], v[3];
+    pd->GetPoint(i, p);
+    n->GetTuple(i, v);
+    const double d[3] = { p[0] - c1[0], p[1] - c1[1], p[2] - c1[2] };
+    ASSERT_NEAR(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 0.3, 1e-12);
+    for (int k = 0; k < 3; ++k)
+      ASSERT_NEAR(v[k], d[k] / 0.3, 1e-7); // float normals
+    ASSERT_EQ(c->GetValue(4 * i + 3), 128);
+  }
+  // Every edge shared by two triangles: closed.
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = pd->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+    for (int k = 0; k < 3; ++k)
+      ++edges[std::minmax(ids[k], ids[(k + 1) % 3])];
+  for (const auto& e : edges)
+    ASSERT_EQ(e.second, 2);
 }
