@@ -91,7 +91,7 @@ took=$((SECONDS - start))
   echo "builders from the same blocks, with the same sampled transfer function,"
   echo "pre-integration table and camera; the tool checks that its image equals the"
   echo "mapper's bit for bit. Counts repeat from run to run (checked on the blunt"
-  echo "fin's plain row: the same count in two further runs)."
+  echo "fin's plain row of an earlier version: the same count in two further runs)."
   echo
   echo "| scene | mapper, plain | core called directly | mapper / core | generic kernel forced | generic / plain |"
   echo "|---|---|---|---|---|---|"
