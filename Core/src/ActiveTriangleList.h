@@ -30,19 +30,20 @@ struct Span
   std::uint64_t key;
 };
 
-/// A span's shading gradient (times omega), linear in x like q: only for
-/// frames that shade, kept apart so that other frames' spans stay small.
-struct SpanGradient
+/// A per-vertex attribute times omega along a span, linear in x like q:
+/// the shading gradient (SpanGradient, only for frames that shade) and an
+/// embedded surface's colour (SpanColour, only for frames with surfaces;
+/// zero for volume grids' spans). Kept apart from Span, so that other
+/// frames' spans stay small.
+template<class T>
+struct SpanLinear
 {
-  Vec3 g0, dg; ///< at x0, and per pixel
+  T at0, perPixel; ///< at x0, and per pixel
+  /// The attribute at pixel point px of span s (before dividing by omega).
+  T at(const Span& s, double px) const { return at0 + (px - s.x0) * perPixel; }
 };
-
-/// A span's surface colour (times omega), linear in x like q: only for
-/// frames that draw embedded surfaces; zero for volume grids' spans.
-struct SpanColour
-{
-  Rgba c0, dc; ///< at x0, and per pixel
-};
+using SpanGradient = SpanLinear<Vec3>;
+using SpanColour = SpanLinear<Rgba>;
 
 /// Thesis Table 3.1: bottom/left/right vertices and the intermediate Y at
 /// which the third edge replaces one of the two active edges (Figure 3.3).

@@ -203,28 +203,19 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
     if constexpr (Kernel::kAttributes)
     {
       FragmentAttributes attributes;
+      // Each fragment's attribute: the span's, divided by omega like s.
+      const auto perFragment = [&](const auto& spanValues, auto& values)
+      {
+        values.resize(list.size());
+        for (std::size_t k = 0; k < list.size(); ++k)
+          values[k] = (1.0 / xf.omega(st.fragments[k].z)) *
+                      spanValues[list[k].span].at(st.spans[list[k].span], px);
+        return values.data();
+      };
       if (shade)
-      {
-        st.gradients.resize(list.size());
-        for (std::size_t k = 0; k < list.size(); ++k)
-        {
-          const SpanGradient& g = st.spanGradients[list[k].span];
-          const double x = px - st.spans[list[k].span].x0;
-          st.gradients[k] = (1.0 / xf.omega(st.fragments[k].z)) * (g.g0 + x * g.dg);
-        }
-        attributes.gradients = st.gradients.data();
-      }
+        attributes.gradients = perFragment(st.spanGradients, st.gradients);
       if (surfaces)
-      {
-        st.colours.resize(list.size());
-        for (std::size_t k = 0; k < list.size(); ++k)
-        {
-          const SpanColour& c = st.spanColours[list[k].span];
-          const double x = px - st.spans[list[k].span].x0;
-          st.colours[k] = (1.0 / xf.omega(st.fragments[k].z)) * (c.c0 + x * c.dc);
-        }
-        attributes.colours = st.colours.data();
-      }
+        attributes.colours = perFragment(st.spanColours, st.colours);
       st.stateErrors += st.kernel.shade(
         st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4, attributes);
     }
