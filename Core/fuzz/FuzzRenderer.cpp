@@ -1,18 +1,24 @@
 // libFuzzer target for the VTK-free core (issue 6, case 9): arbitrary
 // structured and unstructured grids (any vertex coordinates and scalars,
 // NaN and Inf included; any cell shapes and point IDs, valid or not),
-// cameras, transfer tables and settings go through the grid builders and
-// one render. The run must not crash, hang, or trip ASan/UBSan, and every
+// embedded surfaces (any coordinates, indices, colours and normals),
+// cameras, transfer tables and settings (volume shading, lights and
+// gradient opacity of issue 7 included) go through the builders and one
+// render. The run must not crash, hang, or trip ASan/UBSan, and every
 // pixel it writes must be finite and in [0, 1]; anything else aborts, which
 // libFuzzer reports with the input that caused it (Testing/Stability.md
 // says how such an input becomes a regression test).
+#include "slv/Gradients.h"
 #include "slv/PreIntegration.h"
 #include "slv/Renderer.h"
 #include "slv/StructuredGridBuilder.h"
+#include "slv/SurfaceBuilder.h"
 #include "slv/UnstructuredGridBuilder.h"
 
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -114,6 +120,159 @@ slv::Grid unstructured(FuzzedDataProvider& in)
   slv::BuildReport report;
   return slv::buildUnstructuredGrid(std::move(u), report);
 }
+
+// The new choices below are all read after the older ones, and each one's
+// "no input left" value (0, false) turns its feature off, so that an input
+// written for the older harness (Core/fuzz/regressions) renders as before.
+
+double anyCoefficient(FuzzedDataProvider& in)
+{
+  // A Phong term or opacity: mostly in [0, 1] as VTK's properties keep them,
+  // sometimes anything (negative, huge, NaN) that a caller could pass.
+  return in.ConsumeIntegralInRange<int>(0, 3) == 0 ? anyDouble(in)
+                                                   : in.ConsumeFloatingPointInRange<double>(0, 1);
+}
+
+double anyPower(FuzzedDataProvider& in)
+{
+  // VTK's specular power is in [0, 128]; 0 and huge powers stress pow().
+  return in.ConsumeIntegralInRange<int>(0, 3) == 0 ? anyDouble(in) * 100
+                                                   : in.ConsumeFloatingPointInRange<double>(0, 128);
+}
+
+slv::Vec3 anyColour(FuzzedDataProvider& in)
+{
+  if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
+    return anyPoint(in); // out of [0, 1], NaN included: the renderer clamps
+  return { in.ConsumeFloatingPointInRange<double>(0, 1),
+    in.ConsumeFloatingPointInRange<double>(0, 1), in.ConsumeFloatingPointInRange<double>(0, 1) };
+}
+
+slv::Rgba anyRgba(FuzzedDataProvider& in)
+{
+  const slv::Vec3 c = anyColour(in);
+  return { c.x, c.y, c.z, anyCoefficient(in) };
+}
+
+slv::Vec3 anyDirection(FuzzedDataProvider& in)
+{
+  // Mostly a unit vector, as the mapper's lights are; sometimes zero or any
+  // point (not unit, NaN, Inf), which must not break the image either.
+  switch (in.ConsumeIntegralInRange<int>(0, 7))
+  {
+    case 0:
+      return anyPoint(in);
+    case 1:
+      return { 0, 0, 0 };
+    default:
+    {
+      const slv::Vec3 d{ in.ConsumeFloatingPointInRange<double>(-1, 1),
+        in.ConsumeFloatingPointInRange<double>(-1, 1),
+        in.ConsumeFloatingPointInRange<double>(-1, 1) };
+      const double len = std::sqrt(slv::dot(d, d));
+      return len > 0 ? (1.0 / len) * d : slv::Vec3{ 0, 0, 1 };
+    }
+  }
+}
+
+slv::Shading anyShading(FuzzedDataProvider& in)
+{
+  slv::Shading sh;
+  sh.enabled = in.ConsumeBool();
+  if (!sh.enabled)
+    return sh;
+  sh.ambient = anyCoefficient(in);
+  sh.diffuse = anyCoefficient(in);
+  sh.specular = anyCoefficient(in);
+  sh.specularPower = anyPower(in);
+  return sh;
+}
+
+slv::GradientOpacity anyGradientOpacity(FuzzedDataProvider& in)
+{
+  slv::GradientOpacity go;
+  const int n = in.ConsumeIntegralInRange<int>(0, 6); // 0: off, 1: one constant factor
+  if (n == 0)
+    return go;
+  // Any range, empty and reversed ones (lo >= hi) and NaN included.
+  go.lo = in.ConsumeBool() ? 0.0 : anyDouble(in);
+  go.hi = in.ConsumeBool() ? go.lo + in.ConsumeFloatingPointInRange<double>(0, 4) : anyDouble(in);
+  // Factors mostly in [0, 1], sometimes negative, huge, Inf or NaN.
+  for (int k = 0; k < n; ++k)
+    go.factors.push_back(in.ConsumeBool() ? in.ConsumeFloatingPointInRange<float>(0, 1)
+                                          : anyScalar(in) * (in.ConsumeBool() ? 1.0f : 1e30f));
+  return go;
+}
+
+int optionalCount(FuzzedDataProvider& in, int np)
+{
+  // An optional per-point array: none, one per point, or (rarely) any other
+  // count, which the builder must refuse with an error.
+  const int c = in.ConsumeIntegralInRange<int>(0, 15);
+  if (c < 6)
+    return 0;
+  return c == 6 ? in.ConsumeIntegralInRange<int>(0, np + 2) : np;
+}
+
+slv::Grid surface(FuzzedDataProvider& in)
+{
+  slv::SurfaceInput s;
+  const int np = in.ConsumeIntegralInRange<int>(0, 24);
+  for (int k = 0; k < np; ++k)
+    s.points.push_back(anyPoint(in));
+  for (int t = in.ConsumeIntegralInRange<int>(0, 16); t > 0; --t)
+  {
+    std::array<std::int64_t, 3> tri{ 0, 0, 0 };
+    for (std::int64_t& v : tri)
+      v = np > 0 ? in.ConsumeIntegralInRange<std::int64_t>(0, np - 1) : 0;
+    s.triangles.push_back(tri);
+  }
+  // Rarely one index out of range (just, or any 64-bit value): the builder
+  // must refuse the surface. Once per surface, not per index, or hardly any
+  // surface would get through.
+  if (!s.triangles.empty() && in.ConsumeIntegralInRange<int>(0, 7) == 0)
+  {
+    std::int64_t& v = s.triangles[in.ConsumeIntegralInRange<std::size_t>(0, s.triangles.size() - 1)]
+                                 [in.ConsumeIntegralInRange<int>(0, 2)];
+    v = in.ConsumeBool() ? (in.ConsumeBool() ? -1 : np) : in.ConsumeIntegral<std::int64_t>();
+  }
+  for (int k = optionalCount(in, np); k > 0; --k)
+    s.colours.push_back(anyRgba(in));
+  for (int k = optionalCount(in, np); k > 0; --k)
+    s.normals.push_back(
+      in.ConsumeIntegralInRange<int>(0, 7) == 0 ? slv::Vec3{ 0, 0, 0 } : anyPoint(in));
+  // SurfaceBuilder.h: such an input is an error, and the grid is empty.
+  bool bad = (!s.colours.empty() && s.colours.size() != s.points.size()) ||
+             (!s.normals.empty() && s.normals.size() != s.points.size());
+  for (const auto& t : s.triangles)
+    for (std::int64_t v : t)
+      bad = bad || v < 0 || v >= np;
+  slv::BuildReport report;
+  slv::Grid g = slv::buildSurface(std::move(s), report);
+  // A refused surface comes back empty, with no Surface: it is still
+  // rendered, and the renderer must take it like any other empty grid.
+  if (bad != !report.error.empty() || (bad && (g.surface || !g.points.empty())))
+  {
+    std::fprintf(stderr, "buildSurface: error \"%s\" for %s input, %zu points, surface %d\n",
+      report.error.c_str(), bad ? "an inconsistent" : "a consistent", g.points.size(),
+      g.surface ? 1 : 0);
+    std::abort();
+  }
+  if (g.surface)
+  {
+    // The material is set per frame by the caller, unchecked: any values.
+    slv::SurfaceMaterial& m = g.surface->material;
+    m.colour = anyRgba(in);
+    m.pointColours = !in.ConsumeBool();
+    m.opacity = anyCoefficient(in);
+    m.ambient = anyCoefficient(in);
+    m.diffuse = anyCoefficient(in);
+    m.specular = anyCoefficient(in);
+    m.specularPower = anyPower(in);
+    m.specularColour = anyColour(in);
+  }
+  return g;
+}
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -123,9 +282,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int ng = in.ConsumeIntegralInRange<int>(1, 3);
   for (int g = 0; g < ng; ++g)
     grids.push_back(in.ConsumeBool() ? structured(in) : unstructured(in));
-  std::vector<const slv::Grid*> ptrs;
-  for (const slv::Grid& g : grids)
-    ptrs.push_back(&g);
 
   slv::Camera cam;
   cam.position = anyPoint(in);
@@ -189,9 +345,39 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int k = 0; k < iw * ih; ++k)
       depth.push_back(anyDouble(in));
 
+  // Issue 7's settings and grids, read after all of the above.
+  rs.shading = anyShading(in);
+  for (int k = in.ConsumeIntegralInRange<int>(0, 3); k > 0; --k)
+    rs.lights.push_back({ anyDirection(in), anyColour(in) });
+  rs.gradientOpacity = anyGradientOpacity(in);
+  // Gradients make shading and gradient opacity apply (for some grids
+  // only, so that grids with and without them meet in one frame).
+  for (slv::Grid& g : grids)
+    if (in.ConsumeBool())
+      g.gradients = slv::pointGradients(g);
+  std::vector<slv::Grid> surfaces;
+  for (int k = in.ConsumeIntegralInRange<int>(0, 2); k > 0; --k)
+    surfaces.push_back(surface(in));
+
+  // Volume grids first, in order; each surface goes in at any position
+  // (the renderer must not care where among the grids it is).
+  std::vector<const slv::Grid*> ptrs;
+  for (const slv::Grid& g : grids)
+    ptrs.push_back(&g);
+  for (const slv::Grid& g : surfaces)
+    ptrs.insert(ptrs.begin() + in.ConsumeIntegralInRange<std::size_t>(0, ptrs.size()), &g);
+
   slv::Image img;
   slv::RenderStats stats;
   slv::Renderer().render(ptrs, xf, tf, rs, depth.empty() ? nullptr : depth.data(), img, stats);
+  // Every pixel must be there to be checked.
+  if (img.width != xf.width() || img.height != xf.height() ||
+      img.rgba.size() != 4 * static_cast<std::size_t>(img.width) * img.height)
+  {
+    std::fprintf(stderr, "image %d x %d with %zu values for a %d x %d view\n", img.width,
+      img.height, img.rgba.size(), xf.width(), xf.height());
+    std::abort();
+  }
   for (float v : img.rgba)
     if (!(v >= 0 && v <= 1))
     {

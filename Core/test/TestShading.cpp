@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace slv;
 using slvtest::boxGrid;
@@ -240,4 +241,26 @@ TEST(Shading, GradientOpacityScalesTheOpacity)
     const double worst = slvtest::squareAlphaError(im, 0.4 * 0.5); // L = 1
     EXPECT_LT(worst, 1e-6) << int(method);
   }
+}
+
+// Non-finite gradient opacity factors (a fuzzer find) count clamped to
+// [0, 1], NaN as 0: all-Inf factors act as 1 (the generic kernel's image
+// without gradient opacity, bit for bit), a NaN factor as 0 (nothing
+// shows); no pixel is NaN.
+TEST(Shading, NonFiniteGradientOpacityFactorsAreClamped)
+{
+  ShadedScene sc;
+  const Camera c = slvtest::orthoCamera();
+  RenderSettings generic;
+  generic.genericKernel = true;
+  const Image plain = slvtest::renderGrids({ &sc.grid }, c, 16, 16, sc.tf, generic);
+  const float inf = std::numeric_limits<float>::infinity();
+  RenderSettings rs;
+  rs.gradientOpacity.lo = rs.gradientOpacity.hi = 0.4;
+  rs.gradientOpacity.factors = { inf, inf };
+  EXPECT_EQ(slvtest::renderGrids({ &sc.grid }, c, 16, 16, sc.tf, rs).rgba, plain.rgba);
+  rs.gradientOpacity.factors = { std::numeric_limits<float>::quiet_NaN(), inf, 1.5f };
+  const Image nan = slvtest::renderGrids({ &sc.grid }, c, 16, 16, sc.tf, rs);
+  for (float v : nan.rgba)
+    ASSERT_EQ(v, 0.0f);
 }

@@ -8,6 +8,7 @@
 #include "slv/ScreenTransform.h"
 #include "slv/TransferTable.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -37,23 +38,31 @@ struct Shading
 /// Gradient opacity (vtkVolumeProperty's gradient opacity function): the
 /// opacity per unit distance of every sample is multiplied by f(|grad s|),
 /// sampled here at `factors.size()` points over [lo, hi] and clamped
-/// outside. Needs Grid::gradients. Empty factors: off.
+/// outside; each factor counts clamped to [0, 1] (NaN as 0). Needs
+/// Grid::gradients. Empty factors: off.
 struct GradientOpacity
 {
   double lo = 0, hi = 1;
   std::vector<float> factors;
   double at(double magnitude) const
   {
+    // Factors are used clamped to [0, 1], NaN as 0: interpolating raw Inf
+    // or NaN factors would give NaN opacities (a fuzzer find).
+    const auto factor = [this](int i)
+    {
+      const double f = factors[i];
+      return f > 0 ? std::min(f, 1.0) : 0.0;
+    };
     const int n = static_cast<int>(factors.size());
     if (n == 1 || !(hi > lo))
-      return factors.front();
+      return factor(0);
     const double t = (magnitude - lo) / (hi - lo) * (n - 1);
     if (!(t > 0))
-      return factors.front();
+      return factor(0);
     if (t >= n - 1)
-      return factors.back();
+      return factor(n - 1);
     const int i = static_cast<int>(t);
-    return factors[i] + (t - i) * (factors[i + 1] - factors[i]);
+    return factor(i) + (t - i) * (factor(i + 1) - factor(i));
   }
 };
 
