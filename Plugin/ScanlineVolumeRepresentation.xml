@@ -207,6 +207,74 @@
           opacity unit distance of the scalar times its opacity.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetShade"
+                         default_values="0"
+                         name="Shade"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Gradient Phong shading of the volume against the view's lights
+          (vtkVolumeProperty Shade), with Ambient, Diffuse, Specular and
+          SpecularPower. Shared with ParaView's Volume representation of the
+          same data where there is one.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetAmbient"
+                            default_values="0"
+                            name="Ambient"
+                            number_of_elements="1">
+        <DoubleRangeDomain max="1" min="0" name="range" />
+        <Documentation>Ambient coefficient: volume shading and embedded surfaces (shared with the Surface representation's Lighting).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetDiffuse"
+                            default_values="1"
+                            name="Diffuse"
+                            number_of_elements="1">
+        <DoubleRangeDomain max="1" min="0" name="range" />
+        <Documentation>Diffuse coefficient: volume shading and embedded surfaces.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetSpecular"
+                            default_values="0"
+                            name="Specular"
+                            number_of_elements="1">
+        <DoubleRangeDomain max="1" min="0" name="range" />
+        <Documentation>Specular coefficient: volume shading and embedded surfaces.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetSpecularPower"
+                            default_values="100"
+                            name="SpecularPower"
+                            number_of_elements="1">
+        <DoubleRangeDomain max="100" min="0" name="range" />
+        <Documentation>Specular exponent: volume shading and embedded surfaces.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetSpecularColor"
+                            default_values="1 1 1"
+                            name="SpecularColor"
+                            number_of_elements="3">
+        <DoubleRangeDomain max="1 1 1" min="0 0 0" name="range" />
+        <Documentation>Specular colour of embedded surfaces (polydata blocks).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetDiffuseColor"
+                            default_values="1 1 1"
+                            name="DiffuseColor"
+                            number_of_elements="3">
+        <DoubleRangeDomain max="1 1 1" min="0 0 0" name="range" />
+        <Documentation>
+          Colour of embedded surfaces (polydata blocks) without unsigned char
+          RGB(A) colour scalars: the Surface representation's Solid Color.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetOpacity"
+                            default_values="1"
+                            name="Opacity"
+                            number_of_elements="1">
+        <DoubleRangeDomain max="1" min="0" name="range" />
+        <Documentation>
+          Opacity of embedded surfaces (polydata blocks): translucent ones
+          are composited in depth order among the volume segments, opaque
+          ones end the rays, fully transparent ones change nothing.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty command="SetSubdivisions"
                          default_values="8"
                          name="Subdivisions"
@@ -501,6 +569,7 @@
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
             <Property name="BlendMode" />
+            <Property name="Shade" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -584,6 +653,7 @@
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
             <Property name="BlendMode" />
+            <Property name="Shade" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -667,6 +737,7 @@
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
             <Property name="BlendMode" />
+            <Property name="Shade" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />
@@ -750,6 +821,7 @@
             <Property name="NumberOfThreads" panel_visibility="advanced" />
             <Property name="IntegrationMethod" />
             <Property name="BlendMode" />
+            <Property name="Shade" />
             <Property name="Subdivisions" panel_visibility="advanced" />
             <Property name="PreIntegrationTableSize" panel_visibility="advanced" />
             <Property name="QuadSplit" panel_visibility="advanced" />

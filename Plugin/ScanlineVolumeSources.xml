@@ -38,6 +38,17 @@
           points). Default 17, range 2..257; values outside are clamped.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EmbeddedSurface"
+                         command="SetEmbeddedSurface"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Add a last block "surface": a translucent sphere (polydata with
+          normals and RGBA colours) that Scan-line Volume draws as an
+          embedded surface. Default off.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Scan-line Volume" />
       </Hints>

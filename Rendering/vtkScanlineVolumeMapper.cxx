@@ -643,7 +643,9 @@ bool vtkScanlineVolumeMapper::SetUpSurfaces()
     if (!grids[g].surface)
       continue;
     slv::SurfaceMaterial& m = grids[g].surface->material;
-    const double* c = p->GetColor();
+    // The diffuse colour serves the ambient term too (vtkProperty::SetColor
+    // and ParaView's solid colour set both alike).
+    const double* c = p->GetDiffuseColor();
     const double* sc = p->GetSpecularColor();
     m.colour = { c[0], c[1], c[2], 1.0 };
     m.opacity = p->GetOpacity();

@@ -295,8 +295,9 @@ public:
 
   ///@{
   /**
-   * How embedded surfaces reflect light: Color (where a block has no colour
-   * scalars), Opacity, Ambient, Diffuse, Specular, SpecularColor and
+   * How embedded surfaces reflect light: DiffuseColor (where a block has no
+   * colour scalars; it serves the ambient term too, AmbientColor is not
+   * used), Opacity, Ambient, Diffuse, Specular, SpecularColor and
    * SpecularPower, with vtkProperty's defaults (white, opacity 1, ambient 0,
    * diffuse 1, specular 0). Never null: GetSurfaceProperty creates one.
    */

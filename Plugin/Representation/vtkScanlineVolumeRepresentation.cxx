@@ -17,6 +17,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScanlineVolumeMapper.h"
@@ -561,6 +562,77 @@ void vtkScanlineVolumeRepresentation::SetLookupTable(vtkScalarsToColors* lut)
   {
     this->Property->SetColor(static_cast<vtkColorTransferFunction*>(nullptr));
   }
+}
+
+//----------------------------------------------------------------------------
+namespace
+{
+bool finiteValue(vtkObject* self, const char* name, double v)
+{
+  if (std::isfinite(v))
+    return true;
+  vtkErrorWithObjectMacro(
+    self, "Scan-line Volume: " << name << " must be finite, not " << v << "; kept as it was.");
+  return false;
+}
+} // namespace
+
+void vtkScanlineVolumeRepresentation::SetShade(int shade)
+{
+  this->Property->SetShade(shade ? 1 : 0);
+}
+
+void vtkScanlineVolumeRepresentation::SetAmbient(double v)
+{
+  if (!finiteValue(this, "Ambient", v))
+    return;
+  this->Property->SetAmbient(v);
+  this->Mapper->GetSurfaceProperty()->SetAmbient(v);
+}
+
+void vtkScanlineVolumeRepresentation::SetDiffuse(double v)
+{
+  if (!finiteValue(this, "Diffuse", v))
+    return;
+  this->Property->SetDiffuse(v);
+  this->Mapper->GetSurfaceProperty()->SetDiffuse(v);
+}
+
+void vtkScanlineVolumeRepresentation::SetSpecular(double v)
+{
+  if (!finiteValue(this, "Specular", v))
+    return;
+  this->Property->SetSpecular(v);
+  this->Mapper->GetSurfaceProperty()->SetSpecular(v);
+}
+
+void vtkScanlineVolumeRepresentation::SetSpecularPower(double v)
+{
+  if (!finiteValue(this, "SpecularPower", v))
+    return;
+  this->Property->SetSpecularPower(v);
+  this->Mapper->GetSurfaceProperty()->SetSpecularPower(v);
+}
+
+void vtkScanlineVolumeRepresentation::SetSpecularColor(double r, double g, double b)
+{
+  if (finiteValue(this, "SpecularColor", r + g + b))
+    this->Mapper->GetSurfaceProperty()->SetSpecularColor(r, g, b);
+}
+
+void vtkScanlineVolumeRepresentation::SetDiffuseColor(double r, double g, double b)
+{
+  // Ambient and diffuse colour, as ParaView's solid colour sets both.
+  if (!finiteValue(this, "DiffuseColor", r + g + b))
+    return;
+  this->Mapper->GetSurfaceProperty()->SetDiffuseColor(r, g, b);
+  this->Mapper->GetSurfaceProperty()->SetAmbientColor(r, g, b);
+}
+
+void vtkScanlineVolumeRepresentation::SetOpacity(double v)
+{
+  if (finiteValue(this, "Opacity", v))
+    this->Mapper->GetSurfaceProperty()->SetOpacity(v);
 }
 
 //----------------------------------------------------------------------------

@@ -95,6 +95,28 @@ public:
 
   ///@{
   /**
+   * Lighting, shared with ParaView's Surface (multiblock input) or Volume
+   * representation under the same names. Shade (0/1, default 0) turns on
+   * the volume's gradient shading (vtkVolumeProperty::SetShade). Ambient,
+   * Diffuse, Specular and SpecularPower go to the volume's property (for
+   * Shade) and to the mapper's SurfaceProperty (embedded surfaces: polydata
+   * blocks); SpecularColor, DiffuseColor (the colour of surfaces without
+   * colour scalars) and Opacity to the SurfaceProperty only. Non-finite
+   * values are refused with an error; the mapper clamps the rest as VTK's
+   * vtkProperty does.
+   */
+  void SetShade(int shade);
+  void SetAmbient(double v);
+  void SetDiffuse(double v);
+  void SetSpecular(double v);
+  void SetSpecularPower(double v);
+  void SetSpecularColor(double r, double g, double b);
+  void SetDiffuseColor(double r, double g, double b);
+  void SetOpacity(double v);
+  ///@}
+
+  ///@{
+  /**
    * Transfer functions, forwarded to the volume's vtkVolumeProperty.
    * SetLookupTable accepts any vtkColorTransferFunction (ParaView's
    * PVLookupTable); nullptr (solid colouring) leaves VTK's default.

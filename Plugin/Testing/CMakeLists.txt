@@ -7,6 +7,7 @@
 #   ScanlineVolumePlugin.Render          (a) demo source as Scan-line Volume, images checked
 #   ScanlineVolumePlugin.Switch          (b) Surface / Scan-line Volume / Volume back and forth
 #   ScanlineVolumePlugin.BadProperties   (c) clamped and refused values, unknown arrays
+#   ScanlineVolumePlugin.Effects         (e) embedded surface block and Shade from the panel
 #   ScanlineVolumePlugin.Interaction     interactive LOD sample distance, depth peeling, occlusion
 #   ScanlineVolumePlugin.KdTree          Scan-line K-d Tree filter, restrict box, previews, preview as LOD
 #   ScanlineVolumePlugin.ClientServer    pvserver + client
@@ -66,6 +67,7 @@ endfunction()
 scanline_plugin_test(Render TestScanlineVolumeRender.py)
 scanline_plugin_test(Switch TestScanlineVolumeSwitch.py)
 scanline_plugin_test(BadProperties TestScanlineVolumeBadProperties.py)
+scanline_plugin_test(Effects TestScanlineVolumeEffects.py)
 scanline_plugin_test(Interaction TestScanlineVolumeInteraction.py)
 scanline_plugin_test(KdTree TestScanlineVolumeKdTree.py)
 if(scanline_pvserver)
