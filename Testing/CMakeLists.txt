@@ -25,6 +25,22 @@ target_link_libraries(effect-costs PRIVATE ScanlineReportScenes ScanlineVolume::
   VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS effect-costs MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
+# The anchors report's tool (issue 8; Benchmarks/run_anchors.sh): this
+# mapper against VTK's ZSweep, Bunyk and projected-tetrahedra mappers.
+add_executable(anchors Benchmarks/anchors.cxx)
+target_link_libraries(anchors PRIVATE ScanlineReportScenes ScanlineVolume::Rendering
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore
+  VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS anchors MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+# Its smoke mode: the tiny scene, one frame per renderer, no timing asserted;
+# it fails only when a renderer errs or draws nothing.
+add_test(NAME anchors.Smoke COMMAND anchors --smoke)
+# The whole report path on the tiny scene: tool, memory runs and the report.
+add_test(NAME anchors.ReportSmoke
+  COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/Benchmarks/run_anchors.sh --smoke)
+set_tests_properties(anchors.ReportSmoke PROPERTIES ENVIRONMENT
+  "ANCHORS_TOOL=$<TARGET_FILE:anchors>;ANCHORS_OUT=${CMAKE_CURRENT_BINARY_DIR}/AnchorsSmoke.md"
+  PASS_REGULAR_EXPRESSION "wrote .*AnchorsSmoke.md")
 
 # Tests that open a render window need an X server: .ci/run wraps ctest in xvfb-run.
 function(scanline_add_gtest name)

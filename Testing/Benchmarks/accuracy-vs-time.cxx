@@ -24,6 +24,7 @@
 //
 // One CSV line per row goes to --csv (default AccuracyVsTime.csv);
 // Testing/Benchmarks/accuracy_vs_time.py turns it into the report and plot.
+#include "BenchmarkUtil.h"
 #include "ScanlineReportScenes.h"
 #include "vtkScanlineGroundTruth.h"
 #include "vtkScanlineVolumeMapper.h"
@@ -67,31 +68,13 @@
 
 namespace
 {
+using slvbench::median;
+using slvbench::split;
 using slvscenes::dataDir;
 using slvscenes::frameScene;
 using slvscenes::loadScene;
 using slvscenes::Scene;
 using slvscenes::transferFunction;
-
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty())
-      out.push_back(item);
-  return out;
-}
-
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /// Counts the VTK errors an object reports (a VTK mapper that refuses its input).
 struct ErrorCounter

@@ -15,6 +15,7 @@
 //       blocks, the same sampled transfer function, camera and table); the
 //       tool checks that its image equals the mapper's bit for bit.
 // Testing/Benchmarks/effect_costs.sh runs both and writes EffectCosts.md.
+#include "BenchmarkUtil.h"
 #include "ScanlineReportScenes.h"
 
 #include "vtkScanlineVolumeMapper.h"
@@ -57,6 +58,8 @@
 
 namespace
 {
+using slvbench::median;
+using slvbench::split;
 /// The rows: the plain volume, the generic kernel on it, each effect alone,
 /// all together.
 const std::vector<std::string> kRows = { "plain", "generic kernel", "restrict box",
@@ -184,23 +187,6 @@ void configure(
   if (row == "additive")
     f.mapper->SetBlendModeToAdditive();
   f.renderer->ResetCameraClippingRange(const_cast<double*>(s.bounds));
-}
-
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty())
-      out.push_back(item);
-  return out;
 }
 
 int timeRows(const std::vector<std::string>& scenes, int runs, int size)

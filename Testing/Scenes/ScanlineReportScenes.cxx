@@ -1,6 +1,7 @@
 #include "ScanlineReportScenes.h"
 
 #include "vtkScanlineOverlapSource.h"
+#include "vtkScanlineShuttleSource.h"
 
 #include <vtkAppendFilter.h>
 #include <vtkCamera.h>
@@ -179,6 +180,31 @@ bool loadScene(const std::string& name, Scene& s)
     s.data = src->GetOutput();
     s.array = "Field";
     s.what = "overlapping demo grids (3 intersecting curvilinear blocks), Field";
+  }
+  else if (name == "tiny")
+  {
+    // The benchmarks' smoke scene: the overlap demo at 5 points per edge.
+    vtkNew<vtkScanlineOverlapSource> src;
+    src->SetResolution(5);
+    src->Update();
+    s.data = src->GetOutput();
+    s.array = "Field";
+    s.what = "overlapping demo grids at resolution 5 (smoke runs)";
+  }
+  else if (name == "shuttle" || name == "shuttle10")
+  {
+    // The thesis's Table 4.1 dimensions (941,159 points), or every grid
+    // dimension times 10^(1/3): about 10x the points.
+    vtkNew<vtkScanlineShuttleSource> src;
+    src->SetScale(name == "shuttle" ? 1.0 : std::cbrt(10.0));
+    src->Update();
+    s.data = src->GetOutputDataObject(0);
+    s.array = "Density";
+    s.azimuth = -35;
+    s.elevation = 25;
+    s.what = name == "shuttle"
+               ? "synthetic shuttle (9 intersecting curvilinear grids, thesis Table 4.1), Density"
+               : "synthetic shuttle with every grid dimension x 10^(1/3), Density";
   }
   else if (name == "can")
   {

@@ -1,0 +1,389 @@
+// anchors: the measurements behind Testing/Benchmarks/Anchors.md (issue 8):
+// this mapper against VTK's CPU volume mappers on the same views, sizes and
+// transfer functions. Not a test: nothing here passes or fails on a time.
+//
+//   anchors --time [--runs N] [--sizes 500,1024] [--scenes a,b] [--zooms 1,1.73]
+//                  [--renderers r1,r2] [--budget SECONDS] [--max-tets N]
+//       one CSV line per scene, zoom, size and renderer on stdout:
+//       preprocessing seconds, median frame seconds of the runs, the frames
+//       timed, fragments and triangles (this mapper), nanoseconds per
+//       fragment per core, and a note.
+//   anchors --memory RENDERER --scene S [--size N] [--zoom Z] [--max-tets N]
+//       one CSV line: the resident set before the renderer (the scene
+//       loaded, its window open and drawn once) and the peak while it
+//       preprocesses and draws two frames.
+//   anchors --smoke
+//       the tiny scene, 48x48, one frame per renderer: every renderer must
+//       draw something without a VTK error (exit 1 otherwise), so that the
+//       harness cannot rot (run by ctest in .ci/run).
+//
+// Renderers: scanline1 and scanline2 (this mapper with 1 and 2 threads, on
+// the blocks as they are), zsweep (vtkUnstructuredGridVolumeZSweepMapper),
+// bunyk (vtkUnstructuredGridVolumeRayCastMapper) and pt (VTK's projected
+// tetrahedra, OpenGL on Mesa llvmpipe here), the last three on the merged,
+// tetrahedralised cells (slvscenes::buildTets, timed once per scene and
+// counted as their preprocessing). Each renderer has its own offscreen
+// window; the renderers take turns round after round, in reverse order
+// every other round, so that machine noise hits them alike. A renderer
+// whose first frame takes longer than --budget seconds (default 60) is not
+// run again: its one frame is its median, and the note says so. VTK mappers
+// are not run on more than --max-tets tetrahedra (default 6,000,000).
+#include "BenchmarkUtil.h"
+#include "ScanlineReportScenes.h"
+#include "vtkScanlineVolumeMapper.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkProjectedTetrahedraMapper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTimerLog.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridVolumeRayCastMapper.h>
+#include <vtkUnstructuredGridVolumeZSweepMapper.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+using slvbench::median;
+using slvbench::split;
+
+const std::vector<std::string> kRenderers = { "scanline1", "scanline2", "zsweep", "bunyk", "pt" };
+
+struct Options
+{
+  int runs = 5;
+  std::vector<int> sizes{ 500 };
+  std::vector<std::string> scenes{ "bluntfin", "combustor", "posttets" };
+  std::vector<double> zooms{ 1.0 };
+  std::vector<std::string> renderers = kRenderers;
+  double budget = 60;
+  double maxTets = 6e6;
+};
+
+/// VmRSS or VmHWM of this process in MiB (Linux), -1 when unknown.
+double statusMiB(const char* key)
+{
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0)
+      return std::atof(line.c_str() + std::string(key).size()) / 1024.0;
+  return -1;
+}
+
+/// Counts the errors a VTK object reports (a mapper refusing its input).
+struct ErrorCounter
+{
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> cb;
+  ErrorCounter()
+  {
+    cb->SetClientData(this);
+    cb->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+      { ++static_cast<ErrorCounter*>(self)->errors; });
+  }
+};
+
+/// One renderer in its own offscreen window, on one scene, view and size.
+struct Run
+{
+  std::string renderer;
+  vtkNew<vtkRenderWindow> win;
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkVolume> vol;
+  vtkSmartPointer<vtkScanlineVolumeMapper> scan;
+  vtkSmartPointer<vtkAbstractVolumeMapper> mapper;
+  ErrorCounter errors;
+  std::vector<double> seconds;
+  double first = 0;  // the first frame (preprocessing included), not in the median
+  double prep = 0;   // work before the first frame that the renderer needs (tets)
+  bool done = false; // over budget, skipped or failed: no more frames
+  std::string note;
+};
+
+bool isVtk(const std::string& r)
+{
+  return r == "zsweep" || r == "bunyk" || r == "pt";
+}
+
+void openWindow(Run& run, int size)
+{
+  run.win->SetOffScreenRendering(1);
+  run.win->SetSize(size, size);
+  run.win->SetMultiSamples(0);
+  run.win->AddRenderer(run.ren);
+}
+
+/// Sets up `run` in its open window (false, with a note, when it cannot run
+/// on this scene).
+bool configure(Run& run, slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom,
+  const Options& o)
+{
+  slvscenes::frameScene(s, run.ren->GetActiveCamera());
+  run.ren->GetActiveCamera()->Zoom(zoom);
+  run.vol->SetProperty(prop);
+  if (!isVtk(run.renderer))
+  {
+    run.scan = vtkSmartPointer<vtkScanlineVolumeMapper>::New();
+    run.scan->SetInputDataObject(s.data);
+    run.scan->SetNumberOfThreads(run.renderer == "scanline1" ? 1 : 2);
+    run.mapper = run.scan;
+  }
+  else
+  {
+    if (!s.tets)
+      slvscenes::buildTets(s);
+    const double tets = static_cast<double>(s.tets->GetNumberOfCells());
+    if (tets > o.maxTets)
+    {
+      run.note = "not run: " + std::to_string(static_cast<long long>(tets)) +
+                 " tetrahedra (over --max-tets)";
+      return false;
+    }
+    run.prep = s.tetsSeconds;
+    if (run.renderer == "zsweep")
+      run.mapper = vtkSmartPointer<vtkUnstructuredGridVolumeZSweepMapper>::New();
+    else if (run.renderer == "bunyk")
+      run.mapper = vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper>::New();
+    else
+      run.mapper = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+    run.mapper->SetInputDataObject(s.tets);
+    if (auto* z = vtkUnstructuredGridVolumeZSweepMapper::SafeDownCast(run.mapper))
+    {
+      z->SetImageSampleDistance(1);
+      z->AutoAdjustSampleDistancesOff();
+    }
+    if (auto* b = vtkUnstructuredGridVolumeRayCastMapper::SafeDownCast(run.mapper))
+    {
+      b->SetImageSampleDistance(1);
+      b->AutoAdjustSampleDistancesOff();
+    }
+  }
+  run.mapper->SelectScalarArray(s.array.c_str());
+  if (s.cellData)
+    run.mapper->SetScalarModeToUseCellFieldData();
+  else
+    run.mapper->SetScalarModeToUsePointFieldData();
+  run.mapper->AddObserver(vtkCommand::ErrorEvent, run.errors.cb);
+  run.vol->SetMapper(run.mapper);
+  run.ren->AddVolume(run.vol);
+  run.ren->ResetCameraClippingRange();
+  return true;
+}
+
+double frame(Run& run)
+{
+  vtkNew<vtkTimerLog> t;
+  t->StartTimer();
+  run.win->Render();
+  t->StopTimer();
+  return t->GetElapsedTime();
+}
+
+/// Does the window show anything (some pixel not the black background)?
+bool drewSomething(Run& run, int size)
+{
+  vtkNew<vtkUnsignedCharArray> px;
+  run.win->GetRGBACharPixelData(0, 0, size - 1, size - 1, 0, px);
+  for (vtkIdType k = 0; k < px->GetNumberOfValues(); k += 4)
+    if (px->GetValue(k) || px->GetValue(k + 1) || px->GetValue(k + 2))
+      return true;
+  return false;
+}
+
+/// Times every renderer on one scene, zoom and size; prints CSV lines.
+/// Returns the number of renderers that failed (errors, or nothing drawn).
+int timeScene(
+  slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int size, const Options& o)
+{
+  std::vector<std::unique_ptr<Run>> runs;
+  for (const std::string& r : o.renderers)
+  {
+    runs.push_back(std::make_unique<Run>());
+    runs.back()->renderer = r;
+    openWindow(*runs.back(), size);
+    if (!configure(*runs.back(), s, prop, zoom, o))
+      runs.back()->done = true;
+  }
+  int failed = 0;
+  for (auto& r : runs)
+  {
+    if (r->done)
+      continue;
+    r->first = frame(*r);
+    if (r->errors.errors || !drewSomething(*r, size))
+    {
+      r->note = r->errors.errors ? "VTK error on the first frame" : "drew nothing";
+      r->done = true;
+      ++failed;
+    }
+    else if (r->first > o.budget)
+    {
+      r->seconds.push_back(r->first);
+      r->note = "one frame only (over the --budget)";
+      r->done = true;
+    }
+  }
+  for (int k = 0; k < o.runs; ++k)
+    for (std::size_t i = 0; i < runs.size(); ++i)
+    {
+      Run& r = *runs[k % 2 ? runs.size() - 1 - i : i];
+      if (!r.done)
+        r.seconds.push_back(frame(r));
+    }
+  for (auto& r : runs)
+  {
+    const double m = median(r->seconds);
+    double prep = r->prep;
+    if (!r->seconds.empty() && r->note.empty())
+      prep += std::max(0.0, r->first - m); // the first frame's extra: scene or tables built
+    unsigned long long fragments = 0, triangles = 0;
+    double nsPerFragment = std::nan("");
+    if (r->scan && !r->seconds.empty())
+    {
+      fragments = r->scan->GetLastFragmentCount();
+      triangles = r->scan->GetLastTriangleCount();
+      const int cores = r->renderer == "scanline1" ? 1 : 2;
+      if (fragments)
+        nsPerFragment = 1e9 * m * cores / double(fragments);
+    }
+    std::printf("%s,%g,%d,%s,%.6f,%.6f,%zu,%llu,%llu,%.2f,%s\n", s.name.c_str(), zoom, size,
+      r->renderer.c_str(), prep, m, r->seconds.size(), fragments, triangles, nsPerFragment,
+      r->note.c_str());
+    std::fflush(stdout);
+  }
+  return failed;
+}
+
+int timeAll(const Options& o)
+{
+  std::printf("scene,zoom,size,renderer,prep_s,median_s,frames,fragments,triangles,"
+              "ns_per_fragment_core,note\n");
+  int failed = 0;
+  for (const std::string& name : o.scenes)
+  {
+    slvscenes::Scene s;
+    if (!slvscenes::loadScene(name, s))
+    {
+      std::cerr << "anchors: cannot load scene " << name << "\n";
+      return 2;
+    }
+    auto prop = slvscenes::transferFunction(s, "smooth");
+    for (double zoom : o.zooms)
+      for (int size : o.sizes)
+        failed += timeScene(s, prop, zoom, size, o);
+  }
+  return failed ? 1 : 0;
+}
+
+int memory(const std::string& renderer, const std::string& name, int size, double zoom,
+  const Options& o)
+{
+  slvscenes::Scene s;
+  if (!slvscenes::loadScene(name, s))
+    return 2;
+  auto prop = slvscenes::transferFunction(s, "smooth");
+  // An empty frame first, so that the OpenGL context is not counted; the
+  // peak from then on is the renderer's own memory, its preprocessing (the
+  // tetrahedralised copy for VTK's mappers) included.
+  Run run;
+  run.renderer = renderer;
+  openWindow(run, size);
+  run.win->Render();
+  std::ofstream("/proc/self/clear_refs") << "5"; // resets VmHWM (Linux >= 4.0)
+  const double before = statusMiB("VmRSS:");
+  const bool ok = configure(run, s, prop, zoom, o);
+  if (ok)
+  {
+    frame(run);
+    frame(run);
+  }
+  const double peak = statusMiB("VmHWM:");
+  const double cells = s.tets ? double(s.tets->GetNumberOfCells()) : 0.0;
+  std::printf("scene,renderer,rss_before_mib,peak_mib,tetrahedra,note\n%s,%s,%.1f,%.1f,%.0f,%s\n",
+    name.c_str(), renderer.c_str(), before, peak, cells, run.note.c_str());
+  return ok && !run.errors.errors ? 0 : 1;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  std::string mode, renderer, scene = "tiny";
+  int size = 500;
+  double zoom = 1;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string k = argv[i];
+    const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (k == "--time" || k == "--smoke")
+      mode = k;
+    else if (k == "--memory")
+    {
+      mode = k;
+      renderer = next();
+    }
+    else if (k == "--runs")
+      o.runs = std::max(1, std::atoi(next().c_str()));
+    else if (k == "--sizes")
+    {
+      o.sizes.clear();
+      for (const std::string& v : split(next()))
+        o.sizes.push_back(std::max(8, std::atoi(v.c_str())));
+    }
+    else if (k == "--scenes")
+      o.scenes = split(next());
+    else if (k == "--zooms")
+    {
+      o.zooms.clear();
+      for (const std::string& v : split(next()))
+        o.zooms.push_back(std::atof(v.c_str()));
+    }
+    else if (k == "--renderers")
+      o.renderers = split(next());
+    else if (k == "--budget")
+      o.budget = std::atof(next().c_str());
+    else if (k == "--max-tets")
+      o.maxTets = std::atof(next().c_str());
+    else if (k == "--scene")
+      scene = next();
+    else if (k == "--size")
+      size = std::max(8, std::atoi(next().c_str()));
+    else if (k == "--zoom")
+      zoom = std::atof(next().c_str());
+    else
+      mode = "";
+  }
+  for (const std::string& r : o.renderers)
+    if (std::find(kRenderers.begin(), kRenderers.end(), r) == kRenderers.end())
+      mode = "";
+  if (mode == "--smoke")
+  {
+    o.runs = 1;
+    o.sizes = { 48 };
+    o.scenes = { "tiny" };
+    return timeAll(o);
+  }
+  if (mode == "--time")
+    return timeAll(o);
+  if (mode == "--memory" &&
+      std::find(kRenderers.begin(), kRenderers.end(), renderer) != kRenderers.end())
+    return memory(renderer, scene, size, zoom, o);
+  std::cerr << "usage: anchors --time [--runs N] [--sizes a,b] [--scenes a,b] [--zooms a,b] "
+               "[--renderers scanline1,scanline2,zsweep,bunyk,pt] [--budget S] [--max-tets N]\n"
+               "       anchors --memory RENDERER --scene S [--size N] [--zoom Z]\n"
+               "       anchors --smoke\n";
+  return 2;
+}

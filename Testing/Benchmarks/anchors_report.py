@@ -1,0 +1,167 @@
+#!/usr/bin/env python3
+"""Writes Testing/Benchmarks/Anchors.md from the CSV files of `anchors`.
+
+  anchors_report.py TIMES.csv [MEMORY.csv] --command CMD --minutes M > Anchors.md
+
+TIMES.csv: the lines of `anchors --time` (one header line, possibly
+repeated by several runs appended). MEMORY.csv: the lines of `anchors
+--memory` (header lines skipped). Only the standard library is used, so
+that the smoke run in .ci/run needs nothing else.
+"""
+import argparse
+import csv
+import datetime
+import math
+import sys
+
+LABELS = {
+    "scanline1": "this mapper, 1 thread",
+    "scanline2": "this mapper, 2 threads",
+    "zsweep": "VTK ZSweep",
+    "bunyk": "VTK Bunyk ray caster",
+    "pt": "VTK projected tetrahedra (Mesa llvmpipe)",
+}
+VTK = ("zsweep", "bunyk", "pt")
+
+# Tarantino 1996, Table 4.2 (elapsed seconds, shuttle, 500x500, SGI Onyx,
+# 150 MHz processors) and Table 4.5 (CPU seconds, one processor).
+THESIS_SHUTTLE = {1.00: (54.39, 30.66, 16.85), 1.73: (98.88, 56.10, 30.10),
+                  2.99: (138.02, 77.67, 41.62), 5.16: (173.80, 97.57, 53.03)}
+THESIS_BLUNTFIN = {1: 19.4, 5: 51.4}
+
+
+def read_rows(path, first_field):
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.reader(f):
+            if not r or r[0] == first_field:
+                continue
+            rows.append(r)
+    return rows
+
+
+def num(v):
+    try:
+        x = float(v)
+    except ValueError:
+        return math.nan
+    return x
+
+
+def fmt_s(x):
+    if math.isnan(x):
+        return "—"
+    return "%.3f" % x if x < 10 else "%.1f" % x
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("times")
+    ap.add_argument("memory", nargs="?")
+    ap.add_argument("--command", default="Testing/Benchmarks/run_anchors.sh")
+    ap.add_argument("--minutes", type=float, default=math.nan)
+    a = ap.parse_args()
+
+    times = read_rows(a.times, "scene")
+    mem = {}
+    if a.memory:
+        for r in read_rows(a.memory, "scene"):
+            scene, renderer, before, peak, tets = r[:5]
+            mem[(scene, renderer)] = (num(before), num(peak), num(tets))
+
+    out = []
+    w = out.append
+    w("# Against the anchors: VTK's CPU volume mappers")
+    w("")
+    when = datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC")
+    took = "" if math.isnan(a.minutes) else " (%.0f minutes)" % a.minutes
+    w("Made by `%s` on %s%s, on this project's shared" % (a.command, when, took))
+    w("2-core machine (Debian 12, ParaView 5.11's VTK, the `vtk-only` preset, Release;")
+    w("offscreen windows on Mesa llvmpipe). Each renderer has its own window; the")
+    w("renderers take turns round after round, in reverse order every other round,")
+    w("and the median of the rounds is kept (the first frame, which builds the")
+    w("renderer's data, is not in the median). Times are whole window frames, drawing")
+    w("included, on each scene's smooth transfer function and camera of the accuracy")
+    w("report, zoomed by the thesis's scale factor. VTK's mappers render the merged,")
+    w("tetrahedralised cells; that preprocessing is timed once per scene and given in")
+    w("their *preprocessing* column, with their own first-frame extra.")
+    w("")
+    w("Columns: *preprocessing*, seconds once per dataset (this mapper: the first")
+    w("frame's extra, which builds its triangle data and tables); *median frame*,")
+    w("seconds; *ratio*, the renderer's frame time over this mapper's with 2 threads,")
+    w("measured side by side; *fragments* and *ns/fragment/core*, this mapper's")
+    w("pixel-face crossings and frame time x cores / fragments; *peak MiB*, the")
+    w("process's peak resident set above what it held with the scene loaded, from")
+    w("a separate `anchors --memory` process per renderer (VTK rows include their")
+    w("tetrahedralised copy).")
+    w("")
+
+    groups = {}
+    order = []
+    for r in times:
+        key = (r[0], num(r[1]), int(r[2]))
+        if key not in groups:
+            groups[key] = []
+            order.append(key)
+        groups[key].append(r)
+
+    summary = []
+    for key in order:
+        scene, zoom, size = key
+        rows = groups[key]
+        ours = next((num(r[5]) for r in rows if r[3] == "scanline2"), math.nan)
+        w("## %s, scale %g, %dx%d" % (scene, zoom, size, size))
+        w("")
+        w("| renderer | preprocessing s | median frame s | frames | ratio | fragments | "
+          "ns/fragment/core | peak MiB | note |")
+        w("|---|---|---|---|---|---|---|---|---|")
+        for r in rows:
+            _, _, _, ren, prep, med, frames, frags, tris, nsf, note = (r + [""] * 11)[:11]
+            m = num(med)
+            ratio = m / ours if ours > 0 and not math.isnan(m) else math.nan
+            peak = "—"
+            if (scene, ren) in mem:
+                before, pk, _ = mem[(scene, ren)]
+                peak = "%.0f" % max(0.0, pk - before)
+            w("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                LABELS.get(ren, ren), fmt_s(num(prep)), fmt_s(m), frames,
+                "—" if math.isnan(ratio) else "%.2f" % ratio,
+                frags if frags not in ("", "0") else "—",
+                nsf if nsf not in ("", "nan") else "—", peak, note))
+        w("")
+        vtk = [num(r[5]) for r in rows if r[3] in VTK and not math.isnan(num(r[5]))]
+        if vtk and ours > 0:
+            summary.append((scene, zoom, size, min(vtk) / ours))
+
+    if summary:
+        w("## Speed against the fastest VTK mapper run")
+        w("")
+        w("The target of issue 8 is 5x faster than the fastest VTK mapper on every")
+        w("scene; below 2x is a miss to explain. *speed-up* = the fastest VTK mapper's")
+        w("median frame / this mapper's (2 threads).")
+        w("")
+        w("| scene | scale | size | speed-up | target |")
+        w("|---|---|---|---|---|")
+        for scene, zoom, size, s in summary:
+            verdict = "met (>= 5)" if s >= 5 else ("short of 5, >= 2" if s >= 2 else "missed (< 2)")
+            w("| %s | %g | %d | %.2f | %s |" % (scene, zoom, size, s, verdict))
+        w("")
+
+    w("## The thesis's figures (1996, SGI Onyx, 150 MHz processors)")
+    w("")
+    w("Not measured here: Tarantino's Table 4.2 (elapsed seconds, the NASA shuttle,")
+    w("500x500) and Table 4.5 (CPU seconds, one processor), for comparison with the")
+    w("shuttle and blunt fin rows above.")
+    w("")
+    w("| scene | scale | 1 processor s | 2 processors s | 4 processors s |")
+    w("|---|---|---|---|---|")
+    for zoom, (p1, p2, p4) in sorted(THESIS_SHUTTLE.items()):
+        w("| shuttle (Table 4.2) | %g | %g | %g | %g |" % (zoom, p1, p2, p4))
+    for zoom, p1 in sorted(THESIS_BLUNTFIN.items()):
+        w("| blunt fin (Table 4.5) | %g | %g | — | — |" % (zoom, p1))
+    w("")
+    sys.stdout.write("\n".join(out) + "\n")
+
+
+if __name__ == "__main__":
+    main()

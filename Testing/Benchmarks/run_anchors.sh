@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Regenerates Testing/Benchmarks/Anchors.md (issue 8): this mapper against
+# VTK's ZSweep, Bunyk and projected-tetrahedra mappers on the report scenes
+# and the synthetic shuttle, frame times side by side (`anchors --time`),
+# peak memory per renderer (`anchors --memory`, one process each), and the
+# thesis's 1996 figures beside them. Not a test: nothing here decides pass
+# or fail on a time.
+#
+# Usage: Testing/Benchmarks/run_anchors.sh [--smoke] [--runs N]
+#            [--scenes a,b,...] [--sizes 500,1024] [--no-shuttle]
+#   --smoke       the tiny scene, one frame per renderer, report to
+#                 $ANCHORS_OUT (default: a temporary file): ctest runs this.
+#   --scenes      the real-data and demo scenes (default all six)
+#   --sizes       image sides (default 500,1024; ZSweep at 500 only)
+#   --no-shuttle  leave out the shuttle rows (the longest part)
+# ANCHORS_TOOL: an already built `anchors` (default: build the vtk-only preset).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+smoke=0 runs=5 shuttle=1
+scenes=bluntfin,combustor,loxpost,can,posttets,overlap
+sizes=500,1024
+args="$*"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --smoke) smoke=1 ;;
+    --runs) runs=$2; shift ;;
+    --scenes) scenes=$2; shift ;;
+    --sizes) sizes=$2; shift ;;
+    --no-shuttle) shuttle=0 ;;
+    *) echo "run_anchors.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+tool=${ANCHORS_TOOL:-}
+if [ -z "$tool" ]; then
+  cmake --preset vtk-only >/dev/null
+  cmake --build --preset vtk-only --target anchors
+  tool=build/vtk-only/bin/anchors
+fi
+export SCANLINE_DATA_DIR=${SCANLINE_DATA_DIR:-$(cd ../shared/data 2>/dev/null && pwd || true)}
+export OMP_WAIT_POLICY=passive
+x() { # an X server for the offscreen windows, unless there is one already
+  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"; fi
+}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+start=$SECONDS
+if [ $smoke = 1 ]; then
+  out=${ANCHORS_OUT:-$tmp/Anchors.md}
+  x "$tool" --smoke > "$tmp/times.csv"
+  x "$tool" --memory scanline2 --scene tiny --size 48 > "$tmp/memory.csv"
+  x "$tool" --memory pt --scene tiny --size 48 | tail -n +2 >> "$tmp/memory.csv"
+else
+  out=Testing/Benchmarks/Anchors.md
+  for size in ${sizes//,/ }; do
+    renderers=scanline1,scanline2,zsweep,bunyk,pt
+    [ "$size" -gt 500 ] && renderers=scanline1,scanline2,bunyk,pt # ZSweep: minutes per frame
+    x "$tool" --time --runs "$runs" --sizes "$size" --scenes "$scenes" \
+      --renderers "$renderers" >> "$tmp/times.csv"
+  done
+  memscenes=$scenes
+  if [ $shuttle = 1 ]; then
+    x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1,1.73,2.99,5.16 \
+      --renderers scanline1,scanline2,bunyk,pt >> "$tmp/times.csv"
+    # About 10x the points: VTK's mappers would need some 50 million tetrahedra.
+    x "$tool" --time --runs 3 --sizes 500,1024 --scenes shuttle10 \
+      --renderers scanline1,scanline2 >> "$tmp/times.csv"
+    memscenes=$memscenes,shuttle
+  fi
+  echo "scene,renderer,rss_before_mib,peak_mib,tetrahedra,note" > "$tmp/memory.csv"
+  for s in ${memscenes//,/ }; do
+    for r in scanline2 zsweep bunyk pt; do
+      x "$tool" --memory "$r" --scene "$s" --size 500 | tail -n +2 >> "$tmp/memory.csv" || true
+    done
+  done
+fi
+minutes=$(( (SECONDS - start + 30) / 60 ))
+python3 Testing/Benchmarks/anchors_report.py "$tmp/times.csv" "$tmp/memory.csv" \
+  --command "Testing/Benchmarks/run_anchors.sh${args:+ $args}" --minutes "$minutes" > "$out"
+cp "$tmp/times.csv" "${out%.md}.csv"
+echo "wrote $out"
