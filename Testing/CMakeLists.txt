@@ -28,7 +28,7 @@ vtk_module_autoinit(TARGETS effect-costs MODULES VTK::RenderingOpenGL2
 # The anchors report's tool (issue 8; Benchmarks/run_anchors.sh): this
 # mapper against VTK's ZSweep, Bunyk and projected-tetrahedra mappers.
 add_executable(anchors Benchmarks/anchors.cxx)
-target_link_libraries(anchors PRIVATE ScanlineReportScenes ScanlineVolume::Rendering
+target_link_libraries(anchors PRIVATE ScanlineGroundTruth ScanlineReportScenes ScanlineVolume::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore
   VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS anchors MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -32,6 +32,34 @@ inline double median(std::vector<double> v)
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/// Differences of an image from a reference (premultiplied RGBA doubles of
+/// one size): RMSE and largest absolute error over all channels, PSNR in dB
+/// (a non-finite value counts as an error of 1).
+struct Errors
+{
+  double rmse = 0, maxErr = 0, psnr = 0;
+};
+
+inline Errors compare(const std::vector<double>& a, const std::vector<double>& ref)
+{
+  Errors e;
+  if (a.size() != ref.size() || ref.empty())
+  {
+    e.rmse = e.maxErr = std::nan("");
+    return e;
+  }
+  double s = 0;
+  for (std::size_t k = 0; k < ref.size(); ++k)
+  {
+    const double d = std::isfinite(a[k]) ? a[k] - ref[k] : 1.0;
+    s += d * d;
+    e.maxErr = std::max(e.maxErr, std::abs(d));
+  }
+  e.rmse = std::sqrt(s / ref.size());
+  e.psnr = e.rmse > 0 ? 20 * std::log10(1.0 / e.rmse) : 999;
+  return e;
+}
+
 } // namespace slvbench
 
 #endif

@@ -296,25 +296,8 @@ void writePng(const std::vector<double>& img, int n, const std::string& file)
   w->Write();
 }
 
-struct Errors
-{
-  double rmse = 0, maxErr = 0, psnr = 0;
-};
-
-Errors compare(const std::vector<double>& a, const std::vector<double>& ref)
-{
-  Errors e;
-  double s = 0;
-  for (std::size_t k = 0; k < ref.size(); ++k)
-  {
-    const double d = std::isfinite(a[k]) ? a[k] - ref[k] : 1.0;
-    s += d * d;
-    e.maxErr = std::max(e.maxErr, std::abs(d));
-  }
-  e.rmse = std::sqrt(s / ref.size());
-  e.psnr = e.rmse > 0 ? 20 * std::log10(1.0 / e.rmse) : 999;
-  return e;
-}
+using slvbench::compare;
+using slvbench::Errors;
 
 struct Args
 {

@@ -3,15 +3,18 @@
 // transfer functions. Not a test: nothing here passes or fails on a time.
 //
 //   anchors --time [--runs N] [--sizes 500,1024] [--scenes a,b] [--zooms 1,1.73]
-//                  [--renderers r1,r2] [--budget SECONDS] [--max-tets N]
+//                  [--renderers r1,r2] [--budget SECONDS] [--max-tets N] [--gt-size N]
 //       one CSV line per scene, zoom, size and renderer on stdout:
 //       preprocessing seconds, median frame seconds of the runs, the frames
 //       timed, fragments and triangles (this mapper), nanoseconds per
-//       fragment per core, and a note.
+//       fragment per core, with --gt-size the RMSE and largest error of the
+//       renderer's N x N image against the ground truth (Testing/GroundTruth;
+//       this mapper's float image, VTK's 8-bit framebuffer, whose
+//       quantisation alone is about 1.1e-3 RMSE), and a note.
 //   anchors --memory RENDERER --scene S [--size N] [--zoom Z] [--max-tets N]
 //       one CSV line: the resident set before the renderer (the scene
 //       loaded, its window open and drawn once) and the peak while it
-//       preprocesses and draws two frames.
+//       preprocesses and draws one frame.
 //   anchors --smoke
 //       the tiny scene, 48x48, one frame per renderer: every renderer must
 //       draw something without a VTK error (exit 1 otherwise), so that the
@@ -30,11 +33,15 @@
 // are not run on more than --max-tets tetrahedra (default 6,000,000).
 #include "BenchmarkUtil.h"
 #include "ScanlineReportScenes.h"
+#include "vtkScanlineGroundTruth.h"
 #include "vtkScanlineVolumeMapper.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkProjectedTetrahedraMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -51,6 +58,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,6 +79,7 @@ struct Options
   std::vector<std::string> renderers = kRenderers;
   double budget = 60;
   double maxTets = 6e6;
+  int gtSize = 0; ///< > 0: errors against the ground truth at this image side
 };
 
 /// VmRSS or VmHWM of this process in MiB (Linux), -1 when unknown.
@@ -123,13 +132,16 @@ void openWindow(Run& run, int size)
   run.win->SetOffScreenRendering(1);
   run.win->SetSize(size, size);
   run.win->SetMultiSamples(0);
+  run.win->SetAlphaBitPlanes(1); // premultiplied RGBA read back for the errors
   run.win->AddRenderer(run.ren);
+  run.ren->SetBackground(0, 0, 0);
+  run.ren->SetBackgroundAlpha(0);
 }
 
 /// Sets up `run` in its open window (false, with a note, when it cannot run
 /// on this scene).
-bool configure(Run& run, slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom,
-  const Options& o)
+bool configure(
+  Run& run, slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, const Options& o)
 {
   slvscenes::frameScene(s, run.ren->GetActiveCamera());
   run.ren->GetActiveCamera()->Zoom(zoom);
@@ -203,10 +215,57 @@ bool drewSomething(Run& run, int size)
   return false;
 }
 
+/// The ground truth of a scene and zoom at n x n (Testing/GroundTruth: dense
+/// sampling of the data's own interpolant, as the accuracy report), once.
+const std::vector<double>& truthOf(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int n)
+{
+  static std::map<std::string, std::vector<double>> cache;
+  const std::string key = s.name + "/" + std::to_string(zoom) + "/" + std::to_string(n);
+  auto it = cache.find(key);
+  if (it != cache.end())
+    return it->second;
+  vtkNew<vtkCamera> cam;
+  slvscenes::frameScene(s, cam);
+  cam->Zoom(zoom);
+  slvgt::Options go;
+  go.arrayName = s.array;
+  go.cellData = s.cellData;
+  return cache[key] = slvgt::Render(s.data, prop, cam, n, n, go);
+}
+
+/// A renderer's image at n x n (its own window; this mapper's float image,
+/// VTK's 8-bit framebuffer) against the ground truth.
+slvbench::Errors errorsOf(const std::string& renderer, slvscenes::Scene& s, vtkVolumeProperty* prop,
+  double zoom, int n, const Options& o)
+{
+  Run run;
+  run.renderer = renderer;
+  openWindow(run, n);
+  if (!configure(run, s, prop, zoom, o))
+    return slvbench::compare({}, {});
+  std::vector<double> img(static_cast<std::size_t>(n) * n * 4);
+  if (run.scan)
+  {
+    vtkNew<vtkImageData> out;
+    if (!run.scan->RenderToImage(run.ren, run.vol, n, n, out))
+      return slvbench::compare({}, {});
+    auto* a = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
+    std::copy(a->GetPointer(0), a->GetPointer(0) + img.size(), img.begin());
+  }
+  else
+  {
+    run.win->Render();
+    vtkNew<vtkUnsignedCharArray> px;
+    run.win->GetRGBACharPixelData(0, 0, n - 1, n - 1, 0, px);
+    for (std::size_t k = 0; k < img.size(); ++k)
+      img[k] = px->GetValue(static_cast<vtkIdType>(k)) / 255.0;
+  }
+  return slvbench::compare(img, truthOf(s, prop, zoom, n));
+}
+
 /// Times every renderer on one scene, zoom and size; prints CSV lines.
 /// Returns the number of renderers that failed (errors, or nothing drawn).
-int timeScene(
-  slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int size, const Options& o)
+int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int size, const Options& o)
 {
   std::vector<std::unique_ptr<Run>> runs;
   for (const std::string& r : o.renderers)
@@ -259,9 +318,12 @@ int timeScene(
       if (fragments)
         nsPerFragment = 1e9 * m * cores / double(fragments);
     }
-    std::printf("%s,%g,%d,%s,%.6f,%.6f,%zu,%llu,%llu,%.2f,%s\n", s.name.c_str(), zoom, size,
-      r->renderer.c_str(), prep, m, r->seconds.size(), fragments, triangles, nsPerFragment,
-      r->note.c_str());
+    slvbench::Errors e = slvbench::compare({}, {});
+    if (o.gtSize > 0 && !r->seconds.empty() && r->note.empty())
+      e = errorsOf(r->renderer, s, prop, zoom, o.gtSize, o);
+    std::printf("%s,%g,%d,%s,%.6f,%.6f,%zu,%llu,%llu,%.2f,%.3g,%.3g,%s\n", s.name.c_str(), zoom,
+      size, r->renderer.c_str(), prep, m, r->seconds.size(), fragments, triangles, nsPerFragment,
+      e.rmse, e.maxErr, r->note.c_str());
     std::fflush(stdout);
   }
   return failed;
@@ -270,7 +332,7 @@ int timeScene(
 int timeAll(const Options& o)
 {
   std::printf("scene,zoom,size,renderer,prep_s,median_s,frames,fragments,triangles,"
-              "ns_per_fragment_core,note\n");
+              "ns_per_fragment_core,rmse,max_error,note\n");
   int failed = 0;
   for (const std::string& name : o.scenes)
   {
@@ -288,8 +350,8 @@ int timeAll(const Options& o)
   return failed ? 1 : 0;
 }
 
-int memory(const std::string& renderer, const std::string& name, int size, double zoom,
-  const Options& o)
+int memory(
+  const std::string& renderer, const std::string& name, int size, double zoom, const Options& o)
 {
   slvscenes::Scene s;
   if (!slvscenes::loadScene(name, s))
@@ -306,10 +368,7 @@ int memory(const std::string& renderer, const std::string& name, int size, doubl
   const double before = statusMiB("VmRSS:");
   const bool ok = configure(run, s, prop, zoom, o);
   if (ok)
-  {
-    frame(run);
-    frame(run);
-  }
+    frame(run); // one frame: ZSweep's take minutes on the larger scenes
   const double peak = statusMiB("VmHWM:");
   const double cells = s.tets ? double(s.tets->GetNumberOfCells()) : 0.0;
   std::printf("scene,renderer,rss_before_mib,peak_mib,tetrahedra,note\n%s,%s,%.1f,%.1f,%.0f,%s\n",
@@ -357,6 +416,8 @@ int main(int argc, char** argv)
       o.budget = std::atof(next().c_str());
     else if (k == "--max-tets")
       o.maxTets = std::atof(next().c_str());
+    else if (k == "--gt-size")
+      o.gtSize = std::max(0, std::atoi(next().c_str()));
     else if (k == "--scene")
       scene = next();
     else if (k == "--size")
@@ -374,6 +435,7 @@ int main(int argc, char** argv)
     o.runs = 1;
     o.sizes = { 48 };
     o.scenes = { "tiny" };
+    o.gtSize = 16;
     return timeAll(o);
   }
   if (mode == "--time")
@@ -382,7 +444,8 @@ int main(int argc, char** argv)
       std::find(kRenderers.begin(), kRenderers.end(), renderer) != kRenderers.end())
     return memory(renderer, scene, size, zoom, o);
   std::cerr << "usage: anchors --time [--runs N] [--sizes a,b] [--scenes a,b] [--zooms a,b] "
-               "[--renderers scanline1,scanline2,zsweep,bunyk,pt] [--budget S] [--max-tets N]\n"
+               "[--renderers scanline1,scanline2,zsweep,bunyk,pt] [--budget S] [--max-tets N] "
+               "[--gt-size N]\n"
                "       anchors --memory RENDERER --scene S [--size N] [--zoom Z]\n"
                "       anchors --smoke\n";
   return 2;

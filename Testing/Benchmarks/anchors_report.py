@@ -93,7 +93,12 @@ def main():
     w("pixel-face crossings and frame time x cores / fragments; *peak MiB*, the")
     w("process's peak resident set above what it held with the scene loaded, from")
     w("a separate `anchors --memory` process per renderer (VTK rows include their")
-    w("tetrahedralised copy).")
+    w("tetrahedralised copy); *RMSE* and *max error*, of the renderer's image")
+    w("against the ground truth (`Testing/GroundTruth`, dense sampling of the data's")
+    w("own interpolant) at the size the header says, over premultiplied RGBA in [0, 1]:")
+    w("this mapper's float image, VTK's 8-bit framebuffer (quantisation alone about")
+    w("1.1e-3 RMSE). On overlapping grids VTK's mappers see the merged cells, whose")
+    w("overlap they cannot resolve: their error there is what merging costs.")
     w("")
 
     groups = {}
@@ -113,21 +118,23 @@ def main():
         w("## %s, scale %g, %dx%d" % (scene, zoom, size, size))
         w("")
         w("| renderer | preprocessing s | median frame s | frames | ratio | fragments | "
-          "ns/fragment/core | peak MiB | note |")
-        w("|---|---|---|---|---|---|---|---|---|")
+          "ns/fragment/core | peak MiB | RMSE | max error | note |")
+        w("|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
-            _, _, _, ren, prep, med, frames, frags, tris, nsf, note = (r + [""] * 11)[:11]
+            (_, _, _, ren, prep, med, frames, frags, tris, nsf, rmse, maxe,
+             note) = (r + [""] * 13)[:13]
             m = num(med)
             ratio = m / ours if ours > 0 and not math.isnan(m) else math.nan
             peak = "—"
             if (scene, ren) in mem:
                 before, pk, _ = mem[(scene, ren)]
                 peak = "%.0f" % max(0.0, pk - before)
-            w("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            err = lambda v: v if v not in ("", "nan") else "—"
+            w("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 LABELS.get(ren, ren), fmt_s(num(prep)), fmt_s(m), frames,
                 "—" if math.isnan(ratio) else "%.2f" % ratio,
                 frags if frags not in ("", "0") else "—",
-                nsf if nsf not in ("", "nan") else "—", peak, note))
+                err(nsf), peak, err(rmse), err(maxe), note))
         w("")
         vtk = [num(r[5]) for r in rows if r[3] in VTK and not math.isnan(num(r[5]))]
         if vtk and ours > 0:
