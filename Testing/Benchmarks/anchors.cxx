@@ -10,7 +10,9 @@
 //       fragment per core, with --gt-size the RMSE and largest error of the
 //       renderer's N x N image against the ground truth (Testing/GroundTruth;
 //       this mapper's float image, VTK's 8-bit framebuffer, whose
-//       quantisation alone is about 1.1e-3 RMSE), and a note.
+//       quantisation alone is about 1.1e-3 RMSE; the ground truth's step is
+//       1/(200 D) of the diagonal, --gt-divisor D, default 4 as in the
+//       accuracy report), and a note.
 //   anchors --memory RENDERER --scene S [--size N] [--zoom Z] [--max-tets N]
 //       one CSV line: the resident set before the renderer (the scene
 //       loaded, its window open and drawn once) and the peak while it
@@ -79,7 +81,8 @@ struct Options
   std::vector<std::string> renderers = kRenderers;
   double budget = 60;
   double maxTets = 6e6;
-  int gtSize = 0; ///< > 0: errors against the ground truth at this image side
+  int gtSize = 0;       ///< > 0: errors against the ground truth at this image side
+  double gtDivisor = 4; ///< ground-truth step: 1/(200 gtDivisor) of the diagonal
 };
 
 /// VmRSS or VmHWM of this process in MiB (Linux), -1 when unknown.
@@ -217,7 +220,8 @@ bool drewSomething(Run& run, int size)
 
 /// The ground truth of a scene and zoom at n x n (Testing/GroundTruth: dense
 /// sampling of the data's own interpolant, as the accuracy report), once.
-const std::vector<double>& truthOf(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int n)
+const std::vector<double>& truthOf(
+  slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int n, const Options& o)
 {
   static std::map<std::string, std::vector<double>> cache;
   const std::string key = s.name + "/" + std::to_string(zoom) + "/" + std::to_string(n);
@@ -230,6 +234,7 @@ const std::vector<double>& truthOf(slvscenes::Scene& s, vtkVolumeProperty* prop,
   slvgt::Options go;
   go.arrayName = s.array;
   go.cellData = s.cellData;
+  go.step = slvgt::DefaultStep(s.data, go) / o.gtDivisor; // as the accuracy report
   return cache[key] = slvgt::Render(s.data, prop, cam, n, n, go);
 }
 
@@ -260,7 +265,7 @@ slvbench::Errors errorsOf(const std::string& renderer, slvscenes::Scene& s, vtkV
     for (std::size_t k = 0; k < img.size(); ++k)
       img[k] = px->GetValue(static_cast<vtkIdType>(k)) / 255.0;
   }
-  return slvbench::compare(img, truthOf(s, prop, zoom, n));
+  return slvbench::compare(img, truthOf(s, prop, zoom, n, o));
 }
 
 /// Times every renderer on one scene, zoom and size; prints CSV lines.
@@ -418,6 +423,8 @@ int main(int argc, char** argv)
       o.maxTets = std::atof(next().c_str());
     else if (k == "--gt-size")
       o.gtSize = std::max(0, std::atoi(next().c_str()));
+    else if (k == "--gt-divisor")
+      o.gtDivisor = std::max(0.25, std::atof(next().c_str()));
     else if (k == "--scene")
       scene = next();
     else if (k == "--size")

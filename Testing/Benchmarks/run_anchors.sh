@@ -55,12 +55,16 @@ else
   for size in ${sizes//,/ }; do
     renderers=scanline1,scanline2,zsweep,bunyk,pt
     [ "$size" -gt 500 ] && renderers=scanline1,scanline2,bunyk,pt # ZSweep: minutes per frame
+    gt=""
+    [ "$size" = 500 ] && gt="--gt-size 128" # errors once per scene, at 128x128
     x "$tool" --time --runs "$runs" --sizes "$size" --scenes "$scenes" \
-      --renderers "$renderers" >> "$tmp/times.csv"
+      --renderers "$renderers" $gt >> "$tmp/times.csv"
   done
   memscenes=$scenes
   if [ $shuttle = 1 ]; then
-    x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1,1.73,2.99,5.16 \
+    x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1 \
+      --renderers scanline1,scanline2,bunyk,pt --gt-size 128 >> "$tmp/times.csv"
+    x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1.73,2.99,5.16 \
       --renderers scanline1,scanline2,bunyk,pt >> "$tmp/times.csv"
     # About 10x the points: VTK's mappers would need some 50 million tetrahedra.
     x "$tool" --time --runs 3 --sizes 500,1024 --scenes shuttle10 \
