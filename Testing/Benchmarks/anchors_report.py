@@ -12,6 +12,7 @@ import argparse
 import csv
 import datetime
 import math
+import os
 import sys
 
 LABELS = {
@@ -60,6 +61,7 @@ def main():
     ap.add_argument("memory", nargs="?")
     ap.add_argument("--command", default="Testing/Benchmarks/run_anchors.sh")
     ap.add_argument("--minutes", type=float, default=math.nan)
+    ap.add_argument("--smoke", action="store_true", help="leave out the hand-written notes")
     a = ap.parse_args()
 
     times = read_rows(a.times, "scene")
@@ -139,8 +141,14 @@ def main():
                 err(nsf), peak, err(rmse), err(maxe), note))
         w("")
         vtk = [num(r[5]) for r in rows if r[3] in VTK and not math.isnan(num(r[5]))]
+        ours_err = next((num((r + [""] * 13)[10]) for r in rows if r[3] == "scanline2"), math.nan)
+        vtk_err = [num((r + [""] * 13)[10]) for r in rows if r[3] in VTK]
+        vtk_err = [e for e in vtk_err if not math.isnan(e)]
+        lower = "—" if math.isnan(ours_err) or not vtk_err else (
+            "yes (%.2g against %.2g and up)" % (ours_err, min(vtk_err))
+            if ours_err <= min(vtk_err) else "no (%.2g against %.2g)" % (ours_err, min(vtk_err)))
         if vtk and ours > 0:
-            summary.append((scene, zoom, size, min(vtk) / ours))
+            summary.append((scene, zoom, size, min(vtk) / ours, lower))
 
     if summary:
         w("## Speed against the fastest VTK mapper run")
@@ -149,11 +157,63 @@ def main():
         w("scene; below 2x is a miss to explain. *speed-up* = the fastest VTK mapper's")
         w("median frame / this mapper's (2 threads).")
         w("")
-        w("| scene | scale | size | speed-up | target |")
-        w("|---|---|---|---|---|")
-        for scene, zoom, size, s in summary:
+        w("Also asked: faster than every VTK mapper (speed-up > 1) with an RMSE no")
+        w("larger than theirs (where errors were measured).")
+        w("")
+        w("| scene | scale | size | speed-up | 5x target | lower RMSE than every VTK mapper |")
+        w("|---|---|---|---|---|---|")
+        for scene, zoom, size, s, lower in summary:
             verdict = "met (>= 5)" if s >= 5 else ("short of 5, >= 2" if s >= 2 else "missed (< 2)")
-            w("| %s | %g | %d | %.2f | %s |" % (scene, zoom, size, s, verdict))
+            w("| %s | %g | %d | %.2f | %s | %s |" % (scene, zoom, size, s, verdict, lower))
+        w("")
+
+    shuttle = [(num(r[5])) for r in times
+               if r[0] == "shuttle" and num(r[1]) == 1 and r[2] == "500" and r[3] == "scanline2"]
+    if shuttle:
+        w("## The shuttle target")
+        w("")
+        w("Issue 8 asks for under 0.5 s per frame on the synthetic shuttle at scale 1,")
+        w("500x500, 2 threads (the thesis: 54.39 s on one 150 MHz processor, 16.85 s on")
+        w("four). Measured here: %.3f s, %s." % (
+            shuttle[0], "met" if shuttle[0] < 0.5 else "missed by %.1fx" % (shuttle[0] / 0.5)))
+        w("")
+
+    if mem:
+        w("## Peak memory")
+        w("")
+        w("The process's peak resident set above the scene loaded (window open), one")
+        w("`anchors --memory RENDERER --scene S --size 500` process per row, one frame;")
+        w("*per triangle* divides this mapper's by its triangle count, *per tetrahedron*")
+        w("VTK's by the tetrahedra they were given.")
+        w("")
+        w("| scene | this mapper MiB | bytes per triangle | lowest VTK MiB | which | bytes per tetrahedron | ratio |")
+        w("|---|---|---|---|---|---|---|")
+        scenes = []
+        for (scene, _) in mem:
+            if scene not in scenes:
+                scenes.append(scene)
+        tris = {}
+        for r in times:
+            if r[3] == "scanline2" and r[2] == "500":
+                tris.setdefault(r[0], num(r[8]))
+        for scene in scenes:
+            if (scene, "scanline2") not in mem:
+                continue
+            b, p, _ = mem[(scene, "scanline2")]
+            ours = max(0.0, p - b)
+            vtk = [(max(0.0, mem[(scene, r)][1] - mem[(scene, r)][0]), r, mem[(scene, r)][2])
+                   for r in VTK if (scene, r) in mem and not math.isnan(mem[(scene, r)][1])]
+            per_tri = ours * 2**20 / tris[scene] if tris.get(scene) else math.nan
+            if vtk:
+                low, which, tets = min(vtk)
+                per_tet = low * 2**20 / tets if tets > 0 else math.nan
+                w("| %s | %.0f | %s | %.0f | %s | %s | %s |" % (
+                    scene, ours, "—" if math.isnan(per_tri) else "%.0f" % per_tri, low,
+                    LABELS[which], "—" if math.isnan(per_tet) else "%.0f" % per_tet,
+                    "%.2f" % (ours / low) if low > 0 else "—"))
+            else:
+                w("| %s | %.0f | %s | — | — | — | — |" % (
+                    scene, ours, "—" if math.isnan(per_tri) else "%.0f" % per_tri))
         w("")
 
     w("## The thesis's figures (1996, SGI Onyx, 150 MHz processors)")
@@ -169,6 +229,11 @@ def main():
     for zoom, p1 in sorted(THESIS_BLUNTFIN.items()):
         w("| blunt fin (Table 4.5) | %g | %g | — | — |" % (zoom, p1))
     w("")
+    notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "anchors_notes.md")
+    if os.path.exists(notes) and not a.smoke:
+        with open(notes) as f:
+            w(f.read().rstrip("\n"))
+        w("")
     sys.stdout.write("\n".join(out) + "\n")
 
 

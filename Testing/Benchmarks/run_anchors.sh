@@ -74,12 +74,16 @@ else
   echo "scene,renderer,rss_before_mib,peak_mib,tetrahedra,note" > "$tmp/memory.csv"
   for s in ${memscenes//,/ }; do
     for r in scanline2 zsweep bunyk pt; do
+      # ZSweep's one frame of the shuttle would take tens of minutes (not timed either).
+      [ "$s" = shuttle ] && [ "$r" = zsweep ] && continue
       x "$tool" --memory "$r" --scene "$s" --size 500 | tail -n +2 >> "$tmp/memory.csv" || true
     done
   done
 fi
 minutes=$(( (SECONDS - start + 30) / 60 ))
 python3 Testing/Benchmarks/anchors_report.py "$tmp/times.csv" "$tmp/memory.csv" \
-  --command "Testing/Benchmarks/run_anchors.sh${args:+ $args}" --minutes "$minutes" > "$out"
+  --command "Testing/Benchmarks/run_anchors.sh${args:+ $args}" --minutes "$minutes" \
+  $([ $smoke = 1 ] && echo --smoke) > "$out"
 cp "$tmp/times.csv" "${out%.md}.csv"
+cp "$tmp/memory.csv" "${out%.md}-memory.csv"
 echo "wrote $out"
