@@ -2,6 +2,10 @@
 #ifndef ScanlineBenchmarkUtil_h
 #define ScanlineBenchmarkUtil_h
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -31,6 +35,21 @@ inline double median(std::vector<double> v)
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+/// Counts the errors VTK objects report (a mapper refusing its input):
+/// watch(o) adds the observer.
+struct ErrorCounter
+{
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> cb;
+  ErrorCounter()
+  {
+    cb->SetClientData(this);
+    cb->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+      { ++static_cast<ErrorCounter*>(self)->errors; });
+  }
+  void watch(vtkObject* o) { o->AddObserver(vtkCommand::ErrorEvent, cb); }
+};
 
 /// Differences of an image from a reference (premultiplied RGBA doubles of
 /// one size): RMSE and largest absolute error over all channels, PSNR in dB

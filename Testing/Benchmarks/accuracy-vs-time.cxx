@@ -68,6 +68,7 @@
 
 namespace
 {
+using slvbench::ErrorCounter;
 using slvbench::median;
 using slvbench::split;
 using slvscenes::dataDir;
@@ -75,20 +76,6 @@ using slvscenes::frameScene;
 using slvscenes::loadScene;
 using slvscenes::Scene;
 using slvscenes::transferFunction;
-
-/// Counts the VTK errors an object reports (a VTK mapper that refuses its input).
-struct ErrorCounter
-{
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> cb;
-  ErrorCounter()
-  {
-    cb->SetClientData(this);
-    cb->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-      { ++static_cast<ErrorCounter*>(self)->errors; });
-  }
-  void watch(vtkObject* o) { o->AddObserver(vtkCommand::ErrorEvent, cb); }
-};
 
 // ---------------------------------------------------------------- rows
 

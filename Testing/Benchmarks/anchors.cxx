@@ -67,6 +67,7 @@
 
 namespace
 {
+using slvbench::ErrorCounter;
 using slvbench::median;
 using slvbench::split;
 
@@ -94,19 +95,6 @@ double statusMiB(const char* key)
       return std::atof(line.c_str() + std::string(key).size()) / 1024.0;
   return -1;
 }
-
-/// Counts the errors a VTK object reports (a mapper refusing its input).
-struct ErrorCounter
-{
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> cb;
-  ErrorCounter()
-  {
-    cb->SetClientData(this);
-    cb->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-      { ++static_cast<ErrorCounter*>(self)->errors; });
-  }
-};
 
 /// One renderer in its own offscreen window, on one scene, view and size.
 struct Run
@@ -191,7 +179,7 @@ bool configure(
     run.mapper->SetScalarModeToUseCellFieldData();
   else
     run.mapper->SetScalarModeToUsePointFieldData();
-  run.mapper->AddObserver(vtkCommand::ErrorEvent, run.errors.cb);
+  run.errors.watch(run.mapper);
   run.vol->SetMapper(run.mapper);
   run.ren->AddVolume(run.vol);
   run.ren->ResetCameraClippingRange();
