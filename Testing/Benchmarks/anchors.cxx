@@ -17,6 +17,10 @@
 //       one CSV line: the resident set before the renderer (the scene
 //       loaded, its window open and drawn once) and the peak while it
 //       preprocesses and draws one frame.
+//   anchors --describe SCENE --zoom Z --out DIR
+//       writes DIR/SCENE.vtm (the scene's blocks) and DIR/SCENE.json (its
+//       array, smooth transfer function and camera), from which
+//       anchors_paraview.py renders the same view in ParaView.
 //   anchors --smoke
 //       the tiny scene, 48x48, one frame per renderer: every renderer must
 //       draw something without a VTK error (exit 1 otherwise), so that the
@@ -40,9 +44,12 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkProjectedTetrahedraMapper.h>
 #include <vtkRenderWindow.h>
@@ -55,6 +62,7 @@
 #include <vtkUnstructuredGridVolumeZSweepMapper.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
+#include <vtkXMLMultiBlockDataWriter.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -343,6 +351,65 @@ int timeAll(const Options& o)
   return failed ? 1 : 0;
 }
 
+/// The scene as a .vtm and its view as JSON, for anchors_paraview.py.
+int describe(const std::string& name, double zoom, const std::string& dir)
+{
+  slvscenes::Scene s;
+  if (!slvscenes::loadScene(name, s))
+    return 2;
+  vtkSmartPointer<vtkMultiBlockDataSet> mb = vtkMultiBlockDataSet::SafeDownCast(s.data);
+  if (!mb)
+  {
+    mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    mb->SetBlock(0, s.data);
+  }
+  vtkNew<vtkXMLMultiBlockDataWriter> w;
+  w->SetInputData(mb);
+  w->SetFileName((dir + "/" + name + ".vtm").c_str());
+  if (!w->Write())
+    return 1;
+  auto prop = slvscenes::transferFunction(s, "smooth");
+  vtkNew<vtkCamera> cam;
+  slvscenes::frameScene(s, cam);
+  cam->Zoom(zoom);
+  std::ofstream js(dir + "/" + name + ".json");
+  const auto vec = [&](const double* v, int n)
+  {
+    js << "[";
+    for (int k = 0; k < n; ++k)
+      js << (k ? ", " : "") << v[k];
+    js << "]";
+  };
+  js.precision(17);
+  js << "{\"array\": \"" << s.array << "\", \"cellData\": " << (s.cellData ? "true" : "false");
+  js << ", \"position\": ";
+  vec(cam->GetPosition(), 3);
+  js << ", \"focalPoint\": ";
+  vec(cam->GetFocalPoint(), 3);
+  js << ", \"viewUp\": ";
+  vec(cam->GetViewUp(), 3);
+  js << ", \"viewAngle\": " << cam->GetViewAngle();
+  js << ", \"unitDistance\": " << prop->GetScalarOpacityUnitDistance(0);
+  js << ", \"rgbPoints\": [";
+  vtkColorTransferFunction* c = prop->GetRGBTransferFunction(0);
+  for (int i = 0; i < c->GetSize(); ++i)
+  {
+    double v[6];
+    c->GetNodeValue(i, v);
+    js << (i ? ", " : "") << v[0] << ", " << v[1] << ", " << v[2] << ", " << v[3];
+  }
+  js << "], \"opacityPoints\": [";
+  vtkPiecewiseFunction* o = prop->GetScalarOpacity(0);
+  for (int i = 0; i < o->GetSize(); ++i)
+  {
+    double v[4];
+    o->GetNodeValue(i, v);
+    js << (i ? ", " : "") << v[0] << ", " << v[1] << ", 0.5, 0";
+  }
+  js << "]}\n";
+  return js ? 0 : 1;
+}
+
 int memory(
   const std::string& renderer, const std::string& name, int size, double zoom, const Options& o)
 {
@@ -373,7 +440,7 @@ int memory(
 int main(int argc, char** argv)
 {
   Options o;
-  std::string mode, renderer, scene = "tiny";
+  std::string mode, renderer, scene = "tiny", dir = ".";
   int size = 500;
   double zoom = 1;
   for (int i = 1; i < argc; ++i)
@@ -382,6 +449,13 @@ int main(int argc, char** argv)
     const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
     if (k == "--time" || k == "--smoke")
       mode = k;
+    else if (k == "--describe")
+    {
+      mode = k;
+      scene = next();
+    }
+    else if (k == "--out")
+      dir = next();
     else if (k == "--memory")
     {
       mode = k;
@@ -435,6 +509,8 @@ int main(int argc, char** argv)
   }
   if (mode == "--time")
     return timeAll(o);
+  if (mode == "--describe")
+    return describe(scene, zoom, dir);
   if (mode == "--memory" &&
       std::find(kRenderers.begin(), kRenderers.end(), renderer) != kRenderers.end())
     return memory(renderer, scene, size, zoom, o);
@@ -442,6 +518,7 @@ int main(int argc, char** argv)
                "[--renderers scanline1,scanline2,zsweep,bunyk,pt] [--budget S] [--max-tets N] "
                "[--gt-size N]\n"
                "       anchors --memory RENDERER --scene S [--size N] [--zoom Z]\n"
+               "       anchors --describe SCENE [--zoom Z] [--out DIR]\n"
                "       anchors --smoke\n";
   return 2;
 }

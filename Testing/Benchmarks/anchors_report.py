@@ -21,8 +21,10 @@ LABELS = {
     "zsweep": "VTK ZSweep",
     "bunyk": "VTK Bunyk ray caster",
     "pt": "VTK projected tetrahedra (Mesa llvmpipe)",
+    "pv-volume": "ParaView 'Volume' of the merged blocks",
+    "pv-resample": "ParaView 'Volume' of 'Resample To Image'",
 }
-VTK = ("zsweep", "bunyk", "pt")
+VTK = ("zsweep", "bunyk", "pt", "pv-volume", "pv-resample")
 
 # Tarantino 1996, Table 4.2 (elapsed seconds, shuttle, 500x500, SGI Onyx,
 # 150 MHz processors) and Table 4.5 (CPU seconds, one processor).
@@ -86,7 +88,11 @@ def main():
     w("included, on each scene's smooth transfer function and camera of the accuracy")
     w("report, zoomed by the thesis's scale factor. VTK's mappers render the merged,")
     w("tetrahedralised cells; that preprocessing is timed once per scene and given in")
-    w("their *preprocessing* column, with their own first-frame extra.")
+    w("their *preprocessing* column, with their own first-frame extra. ParaView's rows")
+    w("(`anchors_paraview.py` in pvpython, on the same blocks, array, functions and")
+    w("camera) are the stock 'Volume' representation of the blocks merged by")
+    w("MergeBlocks, with its default mapper, and of 'Resample To Image' with its default")
+    w("sampling dimensions; their preprocessing is the filter's execution.")
     w("")
     w("Columns: *preprocessing*, seconds once per dataset (this mapper: the first")
     w("frame's extra, which builds its triangle data and tables); *median frame*,")
@@ -151,11 +157,11 @@ def main():
             summary.append((scene, zoom, size, min(vtk) / ours, lower))
 
     if summary:
-        w("## Speed against the fastest VTK mapper run")
+        w("## Speed against the fastest anchor")
         w("")
         w("The target of issue 8 is 5x faster than the fastest VTK mapper on every")
-        w("scene; below 2x is a miss to explain. *speed-up* = the fastest VTK mapper's")
-        w("median frame / this mapper's (2 threads).")
+        w("scene; below 2x is a miss to explain. *speed-up* = the fastest anchor's (VTK")
+        w("mapper or ParaView row) median frame / this mapper's (2 threads).")
         w("")
         w("Also asked: faster than every VTK mapper (speed-up > 1) with an RMSE no")
         w("larger than theirs (where errors were measured).")

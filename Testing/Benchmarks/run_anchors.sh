@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates Testing/Benchmarks/Anchors.md (issue 8): this mapper against
-# VTK's ZSweep, Bunyk and projected-tetrahedra mappers on the report scenes
+# VTK's ZSweep, Bunyk and projected-tetrahedra mappers, and ParaView's stock
+# 'Volume' and 'Resample To Image' (anchors_paraview.py), on the report scenes
 # and the synthetic shuttle, frame times side by side (`anchors --time`),
 # peak memory per renderer (`anchors --memory`, one process each), and the
 # thesis's 1996 figures beside them. Not a test: nothing here decides pass
@@ -45,9 +46,19 @@ x() { # an X server for the offscreen windows, unless there is one already
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 start=$SECONDS
+# ParaView's stock 'Volume' (merged blocks) and 'Resample To Image' rows,
+# where pvpython is installed: the scene and its view exported by the tool.
+paraview_rows() { # scene zoom size runs
+  command -v pvpython >/dev/null || return 0
+  x "$tool" --describe "$1" --zoom "$2" --out "$tmp" &&
+    x pvpython Testing/Benchmarks/anchors_paraview.py "$tmp" "$1" --zoom "$2" --size "$3" \
+      --runs "$4" 2>"$tmp/pvpython.err" | grep "^$1," >> "$tmp/times.csv" ||
+    { echo "run_anchors.sh: the ParaView rows of $1 failed:" >&2; cat "$tmp/pvpython.err" >&2; }
+}
 if [ $smoke = 1 ]; then
   out=${ANCHORS_OUT:-$tmp/Anchors.md}
   x "$tool" --smoke > "$tmp/times.csv"
+  paraview_rows tiny 1 48 1
   x "$tool" --memory scanline2 --scene tiny --size 48 > "$tmp/memory.csv"
   x "$tool" --memory pt --scene tiny --size 48 | tail -n +2 >> "$tmp/memory.csv"
 else
@@ -59,11 +70,13 @@ else
     [ "$size" = 500 ] && gt="--gt-size 128" # errors once per scene, at 128x128
     x "$tool" --time --runs "$runs" --sizes "$size" --scenes "$scenes" \
       --renderers "$renderers" $gt >> "$tmp/times.csv"
+    for s in ${scenes//,/ }; do paraview_rows "$s" 1 "$size" "$runs"; done
   done
   memscenes=$scenes
   if [ $shuttle = 1 ]; then
     x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1 \
       --renderers scanline1,scanline2,bunyk,pt --gt-size 128 >> "$tmp/times.csv"
+    paraview_rows shuttle 1 500 "$runs"
     x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1.73,2.99,5.16 \
       --renderers scanline1,scanline2,bunyk,pt >> "$tmp/times.csv"
     # About 10x the points: VTK's mappers would need some 50 million tetrahedra.
