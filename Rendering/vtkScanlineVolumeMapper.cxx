@@ -275,6 +275,8 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   if (d.Built && d.BuiltFrom == input && d.BuiltSurfacesFrom == surfaces && d.BuiltTime == t &&
       d.BuiltSelection == sel && d.BuiltUseTree == this->UseKdTree)
     return !d.GridPointers.empty();
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
   d.Scene->Build(input, sel, this, surfaces);
   d.BuiltFrom = input;
   d.BuiltSurfacesFrom = surfaces;
@@ -288,6 +290,8 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   for (const slv::Grid& g : d.Scene->GetGrids())
     d.GridPointers.push_back(&g);
   this->UpdateTree(input);
+  timer->StopTimer();
+  this->LastSceneBuildTime = timer->GetElapsedTime();
   // Said once per build, not per frame. ParaView's client-side placeholder
   // (a bare vtkDataObject) is silently empty.
   if (d.GridPointers.empty() &&
@@ -835,6 +839,7 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientBuildCount: " << this->GradientBuildCount << "\n";
   os << indent << "ForceGenericKernel: " << (this->ForceGenericKernel ? "on" : "off") << "\n";
   os << indent << "SceneBuildCount: " << this->SceneBuildCount << "\n";
+  os << indent << "LastSceneBuildTime: " << this->LastSceneBuildTime << "\n";
   os << indent << "SurfaceScalarVisibility: " << (this->SurfaceScalarVisibility ? "on" : "off")
      << "\n";
   os << indent << "SurfaceProperty: " << this->Impl->SurfaceProperty.GetPointer() << "\n";

@@ -418,11 +418,16 @@ public:
   bool GetKdTreeInUse() const;
   ///@}
 
+  ///@{
   /**
    * How many times the triangle data were built (for tests: a camera change
-   * must not rebuild them).
+   * must not rebuild them), and the seconds the last build took (the blocks
+   * adapted to the core and the attached k-d tree read; what a benchmark
+   * counts as preprocessing, with LastPreIntegrationBuildTime).
    */
   vtkGetMacro(SceneBuildCount, int);
+  vtkGetMacro(LastSceneBuildTime, double);
+  ///@}
 
   /**
    * Number of grids (blocks) the last build produced.
@@ -474,6 +479,7 @@ protected:
   vtkTypeUInt64 LastPreviewBoxCount = 0;
   double LastPreviewError = 0;
   int SceneBuildCount = 0;
+  double LastSceneBuildTime = 0;
   vtkTypeBool SurfaceScalarVisibility = 1;
 
 private:

@@ -306,9 +306,13 @@ int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int siz
   for (auto& r : runs)
   {
     const double m = median(r->seconds);
+    // Preprocessing: this mapper's scene build and tables, as it measures
+    // them; VTK's the tetrahedralisation and their first frame's extra.
     double prep = r->prep;
-    if (!r->seconds.empty() && r->note.empty())
-      prep += std::max(0.0, r->first - m); // the first frame's extra: scene or tables built
+    if (r->scan)
+      prep = r->scan->GetLastSceneBuildTime() + r->scan->GetLastPreIntegrationBuildTime();
+    else if (!r->seconds.empty() && r->note.empty())
+      prep += std::max(0.0, r->first - m);
     unsigned long long fragments = 0, triangles = 0;
     double nsPerFragment = std::nan("");
     if (r->scan && !r->seconds.empty())

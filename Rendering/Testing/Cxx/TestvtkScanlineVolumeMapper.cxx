@@ -84,11 +84,14 @@ TEST(vtkScanlineVolumeMapper, CameraChangesNeverRebuildTheTriangles)
   Render r;
   r.run(im, prop, 16, 16);
   EXPECT_EQ(r.mapper->GetSceneBuildCount(), 1);
+  const double built = r.mapper->GetLastSceneBuildTime();
+  EXPECT_GT(built, 0.0);
   r.renderer->GetActiveCamera()->Azimuth(30);
   r.run(im, prop, 16, 16);
   r.renderer->GetActiveCamera()->Elevation(20);
   r.run(im, prop, 20, 12);
   EXPECT_EQ(r.mapper->GetSceneBuildCount(), 1);
+  EXPECT_EQ(r.mapper->GetLastSceneBuildTime(), built) << "no build, no new build time";
   // A new array selection or modified data does rebuild.
   r.mapper->SelectScalarArray("s");
   r.mapper->SetScalarModeToUsePointFieldData();
