@@ -374,39 +374,40 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
       // clipped like the volume.
       if (colours && U[k] >= uBegin && U[k] < uLimit)
         done = compositeSurface(colours[k], C, A);
-      if (done || k + 1 == n || U[k] >= uLimit)
+      if (done)
         break;
-      done = composite(std::max(U[k], uBegin), std::min(U[k + 1], uLimit));
-      continue;
     }
-    // 3.1.5 with a nesting count instead of the in_out bit: a grid that
-    // folds onto itself (a crushed shell) is entered twice before it is left.
-    GridState& s = State[g];
-    const bool wasInside = s.depth > 0;
-    const bool before = f[k].cellBefore >= 0, after = f[k].cellAfter >= 0;
-    if (before != wasInside)
-      ++errors; // a missed crossing or a self-overlap; trust the face
-    if (after && !before)
-      ++s.depth;
-    else if (!after && before)
-      s.depth = std::max(0, s.depth - 1);
-    else if (after && !wasInside)
-      s.depth = 1;
-    const bool isInside = s.depth > 0;
-    if (isInside && !wasInside)
-      enter(g);
-    else if (!isInside && wasInside)
+    else
     {
-      const std::uint32_t moved = Covering.back();
-      Covering[s.slot] = moved;
-      State[moved].slot = s.slot;
-      Covering.pop_back();
-      s.slot = -1;
+      // 3.1.5 with a nesting count instead of the in_out bit: a grid that
+      // folds onto itself (a crushed shell) is entered twice before it is left.
+      GridState& s = State[g];
+      const bool wasInside = s.depth > 0;
+      const bool before = f[k].cellBefore >= 0, after = f[k].cellAfter >= 0;
+      if (before != wasInside)
+        ++errors; // a missed crossing or a self-overlap; trust the face
+      if (after && !before)
+        ++s.depth;
+      else if (!after && before)
+        s.depth = std::max(0, s.depth - 1);
+      else if (after && !wasInside)
+        s.depth = 1;
+      const bool isInside = s.depth > 0;
+      if (isInside && !wasInside)
+        enter(g);
+      else if (!isInside && wasInside)
+      {
+        const std::uint32_t moved = Covering.back();
+        Covering[s.slot] = moved;
+        State[moved].slot = s.slot;
+        Covering.pop_back();
+        s.slot = -1;
+      }
+      s.prev = static_cast<std::int32_t>(k);
+      s.ahead = false;
+      if (after)
+        s.cell = f[k].cellAfter; // an exit inside a fold keeps the cell entered before
     }
-    s.prev = static_cast<std::int32_t>(k);
-    s.ahead = false;
-    if (after)
-      s.cell = f[k].cellAfter; // an exit inside a fold keeps the cell entered before
 
     if (k + 1 == n || U[k] >= uLimit)
       break;

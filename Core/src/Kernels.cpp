@@ -43,14 +43,15 @@ Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform
   {
     if (hidden(*g, e.blend))
       continue;
-    all.add(boundsOf(*g));
+    const Box b = boundsOf(*g);
+    all.add(b);
     if (g->surface)
     {
       e.surfaces = true; // a surface needs no inside/outside state: not in `bounds`
       continue;
     }
     e.cellScalars = e.cellScalars || g->cellScalars;
-    bounds.push_back(boundsOf(*g));
+    bounds.push_back(b);
   }
   // Grids whose closed bounds touch may share faces: they take the generic
   // kernel, whose per-grid state orders coincident crossings safely.

@@ -42,7 +42,6 @@
 #include "vtkScanlineGroundTruth.h"
 #include "vtkScanlineVolumeMapper.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkFloatArray.h>
