@@ -138,7 +138,7 @@ bool Compositor::integrateWith(
     }
     return A >= Settings.earlyTerminationOpacity;
   }
-  compositePreIntegrated(Tf, *Pre, s0, s1, L, Cuts, C, A, tint);
+  compositePreIntegrated(Tf, *Pre, s0, s1, L, C, A, tint);
   return A >= Settings.earlyTerminationOpacity;
 }
 

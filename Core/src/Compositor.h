@@ -127,11 +127,10 @@ private:
   std::uint32_t Stamp = 0;
   std::vector<GridState> State;
   std::vector<std::uint32_t> Covering;
-  std::vector<std::int32_t> Next;   ///< next crossing of the same grid, -1 = none
-  std::vector<double> U;            ///< world distance of each crossing from the first
-  const PreIntegrationTable* Pre;   ///< for IntegrationMethod::PreIntegrated
-  mutable std::vector<double> Cuts; ///< scratch: a segment's pieces
-  IntegrationMethod Method;         ///< after its fallbacks (resolvedIntegration)
+  std::vector<std::int32_t> Next; ///< next crossing of the same grid, -1 = none
+  std::vector<double> U;          ///< world distance of each crossing from the first
+  const PreIntegrationTable* Pre; ///< for IntegrationMethod::PreIntegrated
+  IntegrationMethod Method;       ///< after its fallbacks (resolvedIntegration)
   bool ShadeOn = false, GradientOpacityOn = false; ///< the settings can change the image
   std::vector<unsigned char> IsSurface;            ///< per grid: Grid::surface set
 };

@@ -53,6 +53,8 @@ public:
     int depth = 0; // times inside: 2 where duplicated faces touch out of order
     double C[3] = { 0, 0, 0 }, A = 0;
     double u = 0; // distance of crossing k from the first (eqs. 3.4-3.5)
+    TransferTable::Entry back{};
+    std::size_t cached = n; // the crossing whose entry `back` holds
     for (std::size_t k = 0; k < n; ++k)
     {
       // The generic kernel's nesting count (Compositor::shade), for one grid.
@@ -75,7 +77,13 @@ public:
         if constexpr (Method == IntegrationMethod::Homogeneous)
           compositeHomogeneous(Tf.lookup(0.5 * (f[k].s + f[k + 1].s)), L, C, A);
         else
-          compositePreIntegrated(Tf, *Pre, f[k].s, f[k + 1].s, L, Cuts, C, A);
+        {
+          // The back entry serves as the next interval's front.
+          const TransferTable::Entry front = cached == k ? back : Tf.lookup(f[k].s);
+          back = Tf.lookup(f[k + 1].s);
+          cached = k + 1;
+          compositePreIntegrated(*Pre, f[k].s, front, f[k + 1].s, back, L, C, A);
+        }
         if (A >= Early)
           break;
       }
@@ -101,7 +109,6 @@ private:
   const TransferTable& Tf;
   const PreIntegrationTable* Pre;
   double Early;
-  std::vector<double> Cuts; // scratch of compositePreIntegrated
 };
 
 } // namespace slv

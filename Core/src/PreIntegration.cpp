@@ -121,12 +121,12 @@ std::shared_ptr<const PreIntegrationTable::PsiGrid> PreIntegrationTable::psiGrid
     for (int i = 0; i + 1 < size; ++i)
     {
       const double tf = tauOf(wAt(i + 0.5)), tb = tauOf(wAt(j + 0.5));
-      grid->error = std::max(grid->error, std::abs(probe.psi(tf, tb) - psiExact(tf, tb)));
+      grid->error = std::max(grid->error, std::abs(probe.psiTable(tf, tb) - psiExact(tf, tb)));
     }
   return slot;
 }
 
-double PreIntegrationTable::psi(double tf, double tb) const
+double PreIntegrationTable::psiTable(double tf, double tb) const
 {
   const double x = std::min(1.0, std::max(0.0, gammaOf(tf))) * (Size - 1);
   const double y = std::min(1.0, std::max(0.0, gammaOf(tb))) * (Size - 1);

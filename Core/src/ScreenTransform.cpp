@@ -119,15 +119,6 @@ double ScreenTransform::screenDepthOfViewDepth(double ze) const
   return K * (ze - Zc) / ze;
 }
 
-double ScreenTransform::viewDistance(double z1, double z2) const
-{
-  if (Parallel)
-    return z2 - z1;
-  // Eq. 3.4: z_e(z) = K z_c / (K - z), so the difference is
-  // K z_c (z2 - z1) / ((K - z2)(K - z1)), with z2 - z1 taken directly.
-  return K * Zc * (z2 - z1) / ((K - z2) * (K - z1));
-}
-
 void ScreenTransform::pixelRay(double px, double py, Vec3& o, Vec3& d) const
 {
   const double sx = (px - Cx) / Ex, sy = (py - Cy) / Ey;

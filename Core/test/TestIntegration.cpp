@@ -82,6 +82,33 @@ TEST(PreIntegration, PsiMatchesClosedFormsAndTheTableItsStatedError)
     PreIntegrationTable(kinkTable(0.2f, 0.5f, 0.9f), 512).statedError(), 0.6 * t.statedError());
 }
 
+TEST(PreIntegration, ThinPiecesUseTheSeriesWithinItsBound)
+{
+  // The series against quadrature over the whole region it serves
+  // ((tau_f + tau_b) / 2 <= kSeriesDepth, tau >= 0), within its remainder
+  // bound y^6 / 720, and psi() switching to it there.
+  const PreIntegrationTable t(kinkTable(0.2f, 0.5f, 0.9f), 16);
+  const double yMax = PreIntegrationTable::kSeriesDepth;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> g(0.0, 1.0);
+  double worst = 0;
+  for (int k = 0; k < 5000; ++k)
+  {
+    const double y = yMax * g(rng), split = g(rng);
+    const double tf = 2 * y * split, tb = 2 * y - tf;
+    const double exact = PreIntegrationTable::psiExact(tf, tb);
+    const double err = std::abs(PreIntegrationTable::psiSeries(tf, tb) - exact);
+    worst = std::max(worst, err);
+    EXPECT_LE(err, std::pow(y, 6) / 720 + 1e-13) << tf << " " << tb;
+    // A 16^2 table is far coarser: psi() must be the series here.
+    EXPECT_EQ(t.psi(tf, tb), PreIntegrationTable::psiSeries(tf, tb));
+  }
+  EXPECT_LT(worst, 1e-7);
+  // Just past the bound psi() is the table's.
+  EXPECT_EQ(t.psi(0.3, 0.2), t.psiTable(0.3, 0.2));
+  EXPECT_EQ(PreIntegrationTable::psiSeries(0, 0), 1.0);
+}
+
 TEST(PreIntegration, BreakpointsAreWhereTheSlopeChanges)
 {
   const PreIntegrationTable t(sigmaKinkTable(0.2f, 0.5f, 0.9f), 16);

@@ -58,7 +58,14 @@ public:
   double omega(double z) const { return OmegaA - OmegaB * z; }
   /// World length of the pixel ray between screen depths z1 and z2 (eqs.
   /// 3.4-3.5): rayFactor(px, py) * viewDistance(z1, z2).
-  double viewDistance(double z1, double z2) const;
+  double viewDistance(double z1, double z2) const
+  {
+    if (Parallel)
+      return z2 - z1;
+    // Eq. 3.4: z_e(z) = K z_c / (K - z), so the difference is
+    // K z_c (z2 - z1) / ((K - z2)(K - z1)), with z2 - z1 taken directly.
+    return K * Zc * (z2 - z1) / ((K - z2) * (K - z1));
+  }
   double rayFactor(double px, double py) const;
   /// The ray through pixel point (px, py) as o + t d with t its view depth
   /// (d . view direction = 1; for parallel projection d is the direction).
