@@ -22,22 +22,53 @@ double tauOf(double w)
 {
   return w < 1 ? 1.0 / ((1.0 - w) * (1.0 - w)) - 1.0 : HUGE_VAL;
 }
-/// Every entry strictly between i and j lies on the chord from i to j, to
-/// within tol in colour and extinction.
-bool onChord(const std::vector<TransferTable::Entry>& e, int i, int j, double tol)
+/// The chords from entry i that keep every entry between within tolerance
+/// of them: per channel, an interval of slopes (per entry index) that each
+/// interior entry narrows. Testing entry j is then O(1), so the greedy
+/// breakpoint search is linear in the table's size, not quadratic.
+class ChordCone
 {
-  for (int k = i + 1; k < j; ++k)
+public:
+  ChordCone(const std::vector<TransferTable::Entry>& e, int i, double tolColour, double tolSigma)
+    : E(e)
+    , I(i)
+    , Tol{ tolColour, tolColour, tolColour, tolSigma }
   {
-    const double t = double(k - i) / (j - i);
-    const auto lerp = [t](float a, float b) { return double(a) + (double(b) - a) * t; };
-    if (std::abs(lerp(e[i].r, e[j].r) - e[k].r) > tol ||
-        std::abs(lerp(e[i].g, e[j].g) - e[k].g) > tol ||
-        std::abs(lerp(e[i].b, e[j].b) - e[k].b) > tol ||
-        std::abs(lerp(e[i].sigma, e[j].sigma) - e[k].sigma) > tol)
-      return false;
   }
-  return true;
-}
+  /// Entry k (> i) must stay within tolerance of the chord.
+  void keep(int k)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double d = value(k, c) - value(I, c);
+      Lo[c] = std::max(Lo[c], (d - Tol[c]) / (k - I));
+      Hi[c] = std::min(Hi[c], (d + Tol[c]) / (k - I));
+    }
+  }
+  /// The chord from i to j keeps every entry kept so far.
+  bool admits(int j) const
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double slope = (value(j, c) - value(I, c)) / (j - I);
+      if (!(slope >= Lo[c] && slope <= Hi[c]))
+        return false;
+    }
+    return true;
+  }
+
+private:
+  double value(int k, int c) const
+  {
+    const TransferTable::Entry& x = E[k];
+    return c == 0 ? x.r : c == 1 ? x.g : c == 2 ? x.b : x.sigma;
+  }
+  const std::vector<TransferTable::Entry>& E;
+  int I;
+  double Tol[4];
+  double Lo[4] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  double Hi[4] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL };
+};
 } // namespace
 
 double PreIntegrationTable::psiExact(double tf, double tb)
@@ -70,19 +101,35 @@ PreIntegrationTable::PreIntegrationTable(const TransferTable& tf, int size)
 {
   // Breakpoints: the table's entries where its slope changes.
   const int n = static_cast<int>(tf.entries.size());
-  double scale = 0;
+  double colourScale = 0, sigmaScale = 0;
   for (const TransferTable::Entry& e : tf.entries)
-    scale = std::max({ scale, double(std::abs(e.r)), double(std::abs(e.g)), double(std::abs(e.b)),
-      double(std::abs(e.sigma)) });
-  const double tol = 1e-6 * std::max(scale, 1e-30);
+  {
+    colourScale = std::max(
+      { colourScale, double(std::abs(e.r)), double(std::abs(e.g)), double(std::abs(e.b)) });
+    sigmaScale = std::max(sigmaScale, double(std::abs(e.sigma)));
+  }
+  // A chord within 1e-4 of each channel's largest value: a fortieth of an
+  // 8-bit step in colour, and in extinction an optical-depth error of 1e-4
+  // of the densest material's over the same distance. Any curved function
+  // (extinction from a linear opacity ramp is a logarithm) would otherwise
+  // make every table entry a breakpoint and every fragment many pieces:
+  // against 1e-6, this made the combustor's frames 1.7x faster with its
+  // RMSE unchanged to two digits (Testing/Benchmarks/Anchors.md).
+  const double tolColour = 1e-4 * std::max(colourScale, 1e-30);
+  const double tolSigma = 1e-4 * std::max(sigmaScale, 1e-30);
   const auto at = [&](int k) { return n > 1 ? tf.lo + (tf.hi - tf.lo) * k / (n - 1) : tf.lo; };
   // Greedy: each breakpoint reaches as far as the entries stay on its chord.
   for (int i = 0; i < n;)
   {
     Breaks.push_back({ at(i), tf.entries[i] });
     int j = i + 1;
-    while (j + 1 < n && onChord(tf.entries, i, j + 1, tol))
-      ++j;
+    ChordCone cone(tf.entries, i, tolColour, tolSigma);
+    for (; j + 1 < n; ++j)
+    {
+      cone.keep(j);
+      if (!cone.admits(j + 1))
+        break;
+    }
     if (j >= n)
       break;
     if (j == n - 1)

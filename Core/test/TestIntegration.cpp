@@ -109,6 +109,52 @@ TEST(PreIntegration, ThinPiecesUseTheSeriesWithinItsBound)
   EXPECT_EQ(PreIntegrationTable::psiSeries(0, 0), 1.0);
 }
 
+TEST(PreIntegration, CurvedTablesReduceToFewBreakpointsWithinTolerance)
+{
+  // Extinction from a linear opacity ramp is a logarithm: curved everywhere.
+  // The breakpoints must reproduce every entry, interpolated linearly between
+  // them, within 1e-4 of the largest colour or extinction, with far fewer pieces
+  // than entries. A straight 65536-entry table is one piece (and the search
+  // is linear in the table's size).
+  for (int n : { 4096, 65536 })
+  {
+    TransferTable t;
+    t.lo = -1;
+    t.hi = 3;
+    for (int k = 0; k < n; ++k)
+    {
+      const float u = float(k) / (n - 1);
+      t.entries.push_back({ u, 1 - u, 0.5f * u * u, float(-std::log1p(-0.3 * u)) });
+    }
+    const PreIntegrationTable pre(t, 16);
+    const auto& br = pre.breakpoints();
+    ASSERT_GE(br.size(), 2u);
+    EXPECT_LT(br.size(), 200u) << n;
+    EXPECT_EQ(br.front().s, t.lo);
+    EXPECT_EQ(br.back().s, t.hi);
+    const double sigmaMax = -std::log1p(-0.3);
+    std::size_t b = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      const double s = t.lo + (t.hi - t.lo) * k / (n - 1);
+      while (b + 2 < br.size() && br[b + 1].s <= s)
+        ++b;
+      const double w = (s - br[b].s) / (br[b + 1].s - br[b].s);
+      const auto lerp = [w](float x, float y) { return x + (double(y) - x) * w; };
+      const TransferTable::Entry& e = t.entries[k];
+      EXPECT_LE(std::abs(lerp(br[b].e.r, br[b + 1].e.r) - e.r), 1.01e-4) << k;
+      EXPECT_LE(std::abs(lerp(br[b].e.g, br[b + 1].e.g) - e.g), 1.01e-4) << k;
+      EXPECT_LE(std::abs(lerp(br[b].e.b, br[b + 1].e.b) - e.b), 1.01e-4) << k;
+      EXPECT_LE(std::abs(lerp(br[b].e.sigma, br[b + 1].e.sigma) - e.sigma), 1.01e-4 * sigmaMax)
+        << k;
+    }
+  }
+  TransferTable straight;
+  for (int k = 0; k < 65536; ++k)
+    straight.entries.push_back({ 0.25f, 0.5f, 0.75f, float(k) / 65535 });
+  EXPECT_EQ(PreIntegrationTable(straight, 16).breakpoints().size(), 2u);
+}
+
 TEST(PreIntegration, BreakpointsAreWhereTheSlopeChanges)
 {
   const PreIntegrationTable t(sigmaKinkTable(0.2f, 0.5f, 0.9f), 16);

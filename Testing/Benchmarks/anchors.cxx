@@ -12,7 +12,11 @@
 //       this mapper's float image, VTK's 8-bit framebuffer, whose
 //       quantisation alone is about 1.1e-3 RMSE; the ground truth's step is
 //       1/(200 D) of the diagonal, --gt-divisor D, default 4 as in the
-//       accuracy report), and a note.
+//       accuracy report), a note, and for this mapper the scene's points,
+//       the mean fragments per covered pixel, the floor's nanoseconds per
+//       fragment (CompositingFloor.h, measured at that list length on the
+//       scene's transfer function) and the frame time over the floor
+//       (fragments x floor / cores).
 //   anchors --memory RENDERER --scene S [--size N] [--zoom Z] [--max-tets N]
 //       one CSV line: the resident set before the renderer (the scene
 //       loaded, its window open and drawn once) and the peak while it
@@ -38,6 +42,7 @@
 // run again: its one frame is its median, and the note says so. VTK mappers
 // are not run on more than --max-tets tetrahedra (default 6,000,000).
 #include "BenchmarkUtil.h"
+#include "CompositingFloor.h"
 #include "ScanlineReportScenes.h"
 #include "vtkScanlineGroundTruth.h"
 #include "vtkScanlineVolumeMapper.h"
@@ -63,6 +68,8 @@
 #include <vtkVolumeProperty.h>
 #include <vtkXMLMultiBlockDataWriter.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -263,6 +270,48 @@ slvbench::Errors errorsOf(const std::string& renderer, slvscenes::Scene& s, vtkV
   return slvbench::compare(img, truthOf(s, prop, zoom, n, o));
 }
 
+/// The scene's transfer function as the floor's table (1024 entries over
+/// its range, extinction from opacity per unit distance).
+slvbench::FloorTable floorTable(const slvscenes::Scene& s, vtkVolumeProperty* prop)
+{
+  slvbench::FloorTable t;
+  t.lo = s.range[0];
+  t.hi = s.range[1];
+  const int n = 1024;
+  std::vector<double> rgb(3 * n), alpha(n);
+  prop->GetRGBTransferFunction()->GetTable(t.lo, t.hi, n, rgb.data());
+  prop->GetScalarOpacity()->GetTable(t.lo, t.hi, n, alpha.data());
+  const double unit = std::max(1e-12, prop->GetScalarOpacityUnitDistance());
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = std::clamp(alpha[k], 0.0, 0.999999);
+    for (int c = 0; c < 3; ++c)
+      t.rgbs.push_back(float(rgb[3 * k + c]));
+    t.rgbs.push_back(float(-std::log1p(-a) / unit));
+  }
+  return t;
+}
+
+/// Pixels of this mapper's last image with any opacity.
+std::size_t coveredPixels(vtkScanlineVolumeMapper* m)
+{
+  vtkNew<vtkImageData> img;
+  if (!m->GetLastImage(img))
+    return 0;
+  vtkDataArray* a = img->GetPointData()->GetScalars();
+  std::size_t n = 0;
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+    n += a->GetComponent(i, 3) > 0;
+  return n;
+}
+
+double pointsOf(vtkDataObject* d)
+{
+  double n = 0;
+  slvscenes::forEachLeaf(d, [&](vtkDataSet* ds) { n += double(ds->GetNumberOfPoints()); });
+  return n;
+}
+
 /// Times every renderer on one scene, zoom and size; prints CSV lines.
 /// Returns the number of renderers that failed (errors, or nothing drawn).
 int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int size, const Options& o)
@@ -302,6 +351,7 @@ int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int siz
       if (!r.done)
         r.seconds.push_back(frame(r));
     }
+  double floorSeconds = std::nan("");
   for (auto& r : runs)
   {
     const double m = median(r->seconds);
@@ -313,21 +363,35 @@ int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int siz
     else if (!r->seconds.empty() && r->note.empty())
       prep += std::max(0.0, r->first - m);
     unsigned long long fragments = 0, triangles = 0;
-    double nsPerFragment = std::nan("");
+    double nsPerFragment = std::nan(""), points = std::nan(""), listLength = std::nan("");
+    double floorNs = std::nan(""), floorRatio = std::nan("");
     if (r->scan && !r->seconds.empty())
     {
       fragments = r->scan->GetLastFragmentCount();
       triangles = r->scan->GetLastTriangleCount();
+      points = pointsOf(s.data);
       const int cores = r->renderer == "scanline1" ? 1 : 2;
       if (fragments)
         nsPerFragment = 1e9 * m * cores / double(fragments);
+      const std::size_t covered = coveredPixels(r->scan);
+      if (fragments && covered)
+      {
+        listLength = double(fragments) / double(covered);
+        // Once per scene, zoom and size: both of this mapper's rows share it.
+        if (std::isnan(floorSeconds))
+          floorSeconds = slvbench::compositingFloorSeconds(
+            floorTable(s, prop), static_cast<int>(std::lround(listLength)));
+        floorNs = 1e9 * floorSeconds;
+        floorRatio = m * cores / (floorSeconds * double(fragments));
+      }
     }
     slvbench::Errors e = slvbench::compare({}, {});
     if (o.gtSize > 0 && !r->seconds.empty() && r->note.empty())
       e = errorsOf(r->renderer, s, prop, zoom, o.gtSize, o);
-    std::printf("%s,%g,%d,%s,%.6f,%.6f,%zu,%llu,%llu,%.2f,%.3g,%.3g,%s\n", s.name.c_str(), zoom,
-      size, r->renderer.c_str(), prep, m, r->seconds.size(), fragments, triangles, nsPerFragment,
-      e.rmse, e.maxErr, r->note.c_str());
+    std::printf("%s,%g,%d,%s,%.6f,%.6f,%zu,%llu,%llu,%.2f,%.3g,%.3g,%s,%.0f,%.2f,%.2f,%.2f\n",
+      s.name.c_str(), zoom, size, r->renderer.c_str(), prep, m, r->seconds.size(), fragments,
+      triangles, nsPerFragment, e.rmse, e.maxErr, r->note.c_str(), points, listLength, floorNs,
+      floorRatio);
     std::fflush(stdout);
   }
   return failed;
@@ -336,7 +400,8 @@ int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int siz
 int timeAll(const Options& o)
 {
   std::printf("scene,zoom,size,renderer,prep_s,median_s,frames,fragments,triangles,"
-              "ns_per_fragment_core,rmse,max_error,note\n");
+              "ns_per_fragment_core,rmse,max_error,note,points,list_length,"
+              "floor_ns_per_fragment,floor_ratio\n");
   int failed = 0;
   for (const std::string& name : o.scenes)
   {
