@@ -63,8 +63,8 @@ inline double compositingFloorSeconds(const FloorTable& t, int listLength, int r
       double C[3] = { 0, 0, 0 }, A = 0;
       for (int k = 0; k + 1 < m; ++k)
       {
-        const double x = std::clamp((0.5 * (f[k].s + f[k + 1].s) - t.lo) * perScalar, 0.0,
-          double(std::max(0, n - 1)));
+        const double x = std::clamp(
+          (0.5 * (f[k].s + f[k + 1].s) - t.lo) * perScalar, 0.0, double(std::max(0, n - 1)));
         const int i = std::min(static_cast<int>(x), std::max(0, n - 2));
         const float w = float(x - i);
         const float* a = &t.rgbs[4 * i];

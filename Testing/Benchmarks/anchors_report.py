@@ -5,8 +5,11 @@
 
 TIMES.csv: the lines of `anchors --time` (one header line, possibly
 repeated by several runs appended). MEMORY.csv: the lines of `anchors
---memory` (header lines skipped). Only the standard library is used, so
-that the smoke run in .ci/run needs nothing else.
+--memory` (header lines skipped). --growth GROWTH.csv: `anchors --time`
+lines of this mapper on scenes of growing size and on growing images,
+fitted by least squares (and plotted with --plot PNG where matplotlib is
+installed). Otherwise only the standard library is used, so that the smoke
+run in .ci/run needs nothing else.
 """
 import argparse
 import csv
@@ -57,6 +60,97 @@ def fmt_s(x):
     return "%.3f" % x if x < 10 else "%.1f" % x
 
 
+def field(r, k):
+    """Column k of a CSV row, "" where a shorter row (ParaView's) has none."""
+    return r[k] if k < len(r) else ""
+
+
+def fit(xs, ys):
+    """Least squares y = a + b x: (a, b, R^2)."""
+    n = len(xs)
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs)
+    if n < 2 or sxx == 0:
+        return math.nan, math.nan, math.nan
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+    a = my - b * mx
+    ss = sum((y - my) ** 2 for y in ys)
+    res = sum((y - a - b * x) ** 2 for x, y in zip(xs, ys))
+    return a, b, (1 - res / ss) if ss > 0 else math.nan
+
+
+def growth_section(w, rows, plot):
+    """Frame time against triangles (one image size, scenes of growing size)
+    and against image size (one scene), as the thesis's Figures 4.8 and 4.9."""
+    rows = [r for r in rows if not math.isnan(num(r[5]))]
+    sizes = {}
+    for r in rows:
+        sizes.setdefault(r[2], []).append(r)
+    scenes = {}
+    for r in rows:
+        scenes.setdefault(r[0], []).append(r)
+    by_tris = max(sizes.values(), key=lambda v: len({r[0] for r in v}), default=[])
+    by_size = max(scenes.values(), key=lambda v: len({r[2] for r in v}), default=[])
+    by_tris = list({r[0]: r for r in by_tris}.values())
+    by_size = list({r[2]: r for r in by_size}.values())
+    w("## Growth")
+    w("")
+    w("This mapper with 2 threads (medians of 3 frames): the frame time against the")
+    w("triangle count, on scenes of growing size at one image size, and against the")
+    w("image size on one scene, as in the thesis's Figures 4.8 and 4.9. Each is")
+    w("fitted by least squares, t = a + b x; R^2 near 1 means the cost grows")
+    w("linearly in x. The fragments column shows what the frames did.")
+    w("")
+    panels = []
+    for title, pts, xname, xof in (
+            ("against triangles", by_tris, "triangles", lambda r: num(r[8])),
+            ("against image size", by_size, "pixels", lambda r: float(r[2]) ** 2)):
+        if len(pts) < 2:
+            continue
+        pts = sorted(pts, key=xof)
+        where = ("%sx%s" % (pts[0][2], pts[0][2]) if xname == "triangles" else pts[0][0])
+        w("### %s (%s)" % (title.capitalize(), where))
+        w("")
+        w("| scene | size | triangles | fragments | points | median frame s | ns/fragment/core |")
+        w("|---|---|---|---|---|---|---|")
+        for r in pts:
+            w("| %s | %s | %s | %s | %s | %s | %s |" % (
+                r[0], r[2], r[8], r[7], field(r, 13) or "—", fmt_s(num(r[5])), r[9]))
+        w("")
+        xs = [xof(r) for r in pts]
+        ts = [num(r[5]) for r in pts]
+        fr = [num(r[7]) for r in pts]
+        a, b, r2 = fit(xs, ts)
+        fa, fb, fr2 = fit(fr, ts)
+        w("Fits: t = %.3g s + %.3g s x %s (R^2 = %.4f); t = %.3g s + %.3g ns x fragments"
+          " (R^2 = %.4f)." % (a, b, xname, r2, fa, fb * 1e9, fr2))
+        w("")
+        panels.append((title, xname, xs, ts, a, b))
+    if plot and panels:
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            w("(No plot: matplotlib is not installed.)")
+            w("")
+            return
+        fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4))
+        if len(panels) == 1:
+            axes = [axes]
+        for ax, (title, xname, xs, ts, a, b) in zip(axes, panels):
+            ax.plot(xs, ts, "o", label="measured")
+            ax.plot([0, max(xs)], [a, a + b * max(xs)], "-", label="least-squares line")
+            ax.set_xlabel(xname)
+            ax.set_ylabel("frame s (2 threads)")
+            ax.set_title("frame time " + title)
+            ax.legend()
+        fig.tight_layout()
+        fig.savefig(plot, dpi=90)
+        w("Plotted in `%s`." % os.path.basename(plot))
+        w("")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("times")
@@ -64,6 +158,8 @@ def main():
     ap.add_argument("--command", default="Testing/Benchmarks/run_anchors.sh")
     ap.add_argument("--minutes", type=float, default=math.nan)
     ap.add_argument("--smoke", action="store_true", help="leave out the hand-written notes")
+    ap.add_argument("--growth", help="anchors --time lines of the growth runs")
+    ap.add_argument("--plot", help="write the growth plot here (needs matplotlib)")
     a = ap.parse_args()
 
     times = read_rows(a.times, "scene")
@@ -187,6 +283,35 @@ def main():
             shuttle[0], "met" if shuttle[0] < 0.5 else "missed by %.1fx" % (shuttle[0] / 0.5)))
         w("")
 
+    floor_rows = [r for r in times if r[3] in ("scanline1", "scanline2")
+                  and not math.isnan(num(field(r, 16)))]
+    if floor_rows:
+        w("## Against the floor")
+        w("")
+        w("Issue 8 asks for frame times within 2x of a floor: the fragment count x")
+        w("the cost per fragment of the bare compositing loop on pre-sorted data,")
+        w("over the cores. The loop (`CompositingFloor.h`) is measured in the same")
+        w("run, once per scene and size, on that scene's transfer function, at its")
+        w("mean fragments per covered pixel (pixels with any opacity): one table")
+        w("lookup, one `expm1` and the accumulation per fragment, and nothing this")
+        w("mapper also does (triangles, spans, the per-pixel depth order, scalar")
+        w("interpolation, pre-integration). *ratio* = median frame x cores /")
+        w("(fragments x floor).")
+        w("")
+        w("| scene | scale | size | threads | fragments | per pixel | floor ns/fragment | "
+          "ns/fragment/core | ratio | within 2x |")
+        w("|---|---|---|---|---|---|---|---|---|---|")
+        for r in floor_rows:
+            ratio = num(field(r, 16))
+            w("| %s | %g | %s | %s | %s | %.1f | %.1f | %s | %.2f | %s |" % (
+                r[0], num(r[1]), r[2], "1" if r[3] == "scanline1" else "2", r[7],
+                num(field(r, 14)), num(field(r, 15)), r[9], ratio,
+                "yes" if ratio <= 2 else "no"))
+        w("")
+
+    if a.growth:
+        growth_section(w, read_rows(a.growth, "scene"), a.plot)
+
     if mem:
         w("## Peak memory")
         w("")
@@ -195,16 +320,17 @@ def main():
         w("*per triangle* divides this mapper's by its triangle count, *per tetrahedron*")
         w("VTK's by the tetrahedra they were given.")
         w("")
-        w("| scene | this mapper MiB | bytes per triangle | lowest VTK MiB | which | bytes per tetrahedron | ratio |")
-        w("|---|---|---|---|---|---|---|")
+        w("| scene | this mapper MiB | bytes per triangle | bytes per point | lowest VTK MiB | which | bytes per tetrahedron | ratio |")
+        w("|---|---|---|---|---|---|---|---|")
         scenes = []
         for (scene, _) in mem:
             if scene not in scenes:
                 scenes.append(scene)
-        tris = {}
-        for r in times:
-            if r[3] == "scanline2" and r[2] == "500":
+        tris, points = {}, {}
+        for r in sorted(times, key=lambda r: r[2] != "500"):  # 500x500 rows first
+            if r[3] == "scanline2" and num(r[8]) > 0:
                 tris.setdefault(r[0], num(r[8]))
+                points.setdefault(r[0], num(field(r, 13)))
         for scene in scenes:
             if (scene, "scanline2") not in mem:
                 continue
@@ -213,16 +339,18 @@ def main():
             vtk = [(max(0.0, mem[(scene, r)][1] - mem[(scene, r)][0]), r, mem[(scene, r)][2])
                    for r in VTK if (scene, r) in mem and not math.isnan(mem[(scene, r)][1])]
             per_tri = ours * 2**20 / tris[scene] if tris.get(scene) else math.nan
+            per_pt = ours * 2**20 / points[scene] if points.get(scene, 0) > 0 else math.nan
+            pt = "—" if math.isnan(per_pt) else "%.0f" % per_pt
             if vtk:
                 low, which, tets = min(vtk)
                 per_tet = low * 2**20 / tets if tets > 0 else math.nan
-                w("| %s | %.0f | %s | %.0f | %s | %s | %s |" % (
-                    scene, ours, "—" if math.isnan(per_tri) else "%.0f" % per_tri, low,
+                w("| %s | %.0f | %s | %s | %.0f | %s | %s | %s |" % (
+                    scene, ours, "—" if math.isnan(per_tri) else "%.0f" % per_tri, pt, low,
                     LABELS[which], "—" if math.isnan(per_tet) else "%.0f" % per_tet,
                     "%.2f" % (ours / low) if low > 0 else "—"))
             else:
-                w("| %s | %.0f | %s | — | — | — | — |" % (
-                    scene, ours, "—" if math.isnan(per_tri) else "%.0f" % per_tri))
+                w("| %s | %.0f | %s | %s | — | — | — | — |" % (
+                    scene, ours, "—" if math.isnan(per_tri) else "%.0f" % per_tri, pt))
         w("")
 
     w("## The thesis's figures (1996, SGI Onyx, 150 MHz processors)")

@@ -3,9 +3,10 @@
 # VTK's ZSweep, Bunyk and projected-tetrahedra mappers, and ParaView's stock
 # 'Volume' and 'Resample To Image' (anchors_paraview.py), on the report scenes
 # and the synthetic shuttle, frame times side by side (`anchors --time`),
-# peak memory per renderer (`anchors --memory`, one process each), and the
-# thesis's 1996 figures beside them. Not a test: nothing here decides pass
-# or fail on a time.
+# peak memory per renderer (`anchors --memory`, one process each), the
+# frame time against triangles and image size (growth, fitted; plotted in
+# Anchors-growth.png), and the thesis's 1996 figures beside them. Not a
+# test: nothing here decides pass or fail on a time.
 #
 # Usage: Testing/Benchmarks/run_anchors.sh [--smoke] [--runs N]
 #            [--scenes a,b,...] [--sizes 500,1024] [--no-shuttle]
@@ -58,6 +59,8 @@ paraview_rows() { # scene zoom size runs
 if [ $smoke = 1 ]; then
   out=${ANCHORS_OUT:-$tmp/Anchors.md}
   x "$tool" --smoke > "$tmp/times.csv"
+  # The growth section's code path, on two sizes of the tiny scene.
+  x "$tool" --time --runs 1 --sizes 32,48 --scenes tiny --renderers scanline2 > "$tmp/growth.csv"
   paraview_rows tiny 1 48 1
   x "$tool" --memory scanline2 --scene tiny --size 48 > "$tmp/memory.csv"
   x "$tool" --memory pt --scene tiny --size 48 | tail -n +2 >> "$tmp/memory.csv"
@@ -83,6 +86,14 @@ else
     x "$tool" --time --runs 3 --sizes 500,1024 --scenes shuttle10 \
       --renderers scanline1,scanline2 >> "$tmp/times.csv"
     memscenes=$memscenes,shuttle
+    # Growth (the thesis's Figures 4.8 and 4.9): this mapper's frame time
+    # against the triangle count, the shuttle refined to about 1, 2, 4, 6 and
+    # 10 times its points at 500x500, and against the image size on the
+    # shuttle.
+    x "$tool" --time --runs 3 --sizes 500 --scenes shuttle,shuttle2,shuttle4,shuttle6,shuttle10 \
+      --renderers scanline2 >> "$tmp/growth.csv"
+    x "$tool" --time --runs 3 --sizes 250,500,750,1000,1500 --scenes shuttle \
+      --renderers scanline2 >> "$tmp/growth.csv"
   fi
   echo "scene,renderer,rss_before_mib,peak_mib,tetrahedra,note" > "$tmp/memory.csv"
   for s in ${memscenes//,/ }; do
@@ -96,7 +107,10 @@ fi
 minutes=$(( (SECONDS - start + 30) / 60 ))
 python3 Testing/Benchmarks/anchors_report.py "$tmp/times.csv" "$tmp/memory.csv" \
   --command "Testing/Benchmarks/run_anchors.sh${args:+ $args}" --minutes "$minutes" \
-  $([ $smoke = 1 ] && echo --smoke) > "$out"
+  $([ $smoke = 1 ] && echo --smoke) $([ -s "$tmp/growth.csv" ] && echo --growth "$tmp/growth.csv") \
+  $([ $smoke = 0 ] && echo --plot Testing/Benchmarks/Anchors-growth.png) \
+  > "$out"
+[ -s "$tmp/growth.csv" ] && cp "$tmp/growth.csv" "${out%.md}-growth.csv"
 cp "$tmp/times.csv" "${out%.md}.csv"
 cp "$tmp/memory.csv" "${out%.md}-memory.csv"
 echo "wrote $out"

@@ -191,20 +191,26 @@ bool loadScene(const std::string& name, Scene& s)
     s.array = "Field";
     s.what = "overlapping demo grids at resolution 5 (smoke runs)";
   }
-  else if (name == "shuttle" || name == "shuttle10")
+  else if (name.rfind("shuttle", 0) == 0)
   {
-    // The thesis's Table 4.1 dimensions (941,159 points), or every grid
-    // dimension times 10^(1/3): about 10x the points.
+    // The thesis's Table 4.1 dimensions (941,159 points), or shuttleN (N in
+    // 2..40) with every grid dimension times N^(1/3): about N times the
+    // points (shuttle10 is the report's 10x shuttle; the others are the
+    // growth runs' steps).
+    const std::string tail = name.substr(7);
+    const int times = tail.empty() ? 1 : std::atoi(tail.c_str());
+    if (times < 1 || times > 40 || (!tail.empty() && std::to_string(times) != tail))
+      return false;
     vtkNew<vtkScanlineShuttleSource> src;
-    src->SetScale(name == "shuttle" ? 1.0 : std::cbrt(10.0));
+    src->SetScale(std::cbrt(double(times)));
     src->Update();
     s.data = src->GetOutputDataObject(0);
     s.array = "Density";
     s.azimuth = -35;
     s.elevation = 25;
-    s.what = name == "shuttle"
+    s.what = times == 1
                ? "synthetic shuttle (9 intersecting curvilinear grids, thesis Table 4.1), Density"
-               : "synthetic shuttle with every grid dimension x 10^(1/3), Density";
+               : "synthetic shuttle with every grid dimension x " + tail + "^(1/3), Density";
   }
   else if (name == "can")
   {
