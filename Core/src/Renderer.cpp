@@ -46,7 +46,6 @@ struct ScanState
   std::vector<Span> spans;
   XBuckets xBuckets;
   SpanList activeX;
-  std::vector<Fragment> fragments;
   std::vector<SpanGradient> spanGradients; ///< shading only
   std::vector<Vec3> gradients;             ///< per fragment, shading only
   std::vector<SpanColour> spanColours;     ///< surfaces only
@@ -165,11 +164,12 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
     const std::uint32_t* order = st.xBuckets.order.data();
     const std::uint32_t* first = order + st.xBuckets.offsets[i];
     const std::uint32_t* last = order + st.xBuckets.offsets[i + 1];
+    const ScreenTransform* perspective = Kernel::kPerspective ? &xf : nullptr;
     if constexpr (Kernel::kSorted)
-      st.activeX.advance(i, st.spans, first, last);
+      st.activeX.advance(i, st.spans, first, last, perspective);
     else
-      st.activeX.advanceUnsorted(i, st.spans, first, last);
-    const auto& list = st.activeX.entries();
+      st.activeX.advanceUnsorted(i, st.spans, first, last, perspective);
+    const SpanList& list = st.activeX;
     if (list.empty())
       continue;
     const double px = i + 0.5, py = line + 0.5;
@@ -185,20 +185,8 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
           zEnd = std::min(zEnd, xf.screenDepthOfViewDepth(ze));
       }
     }
-    st.fragments.resize(list.size());
-    for (std::size_t k = 0; k < list.size(); ++k)
-    {
-      const Span& s = st.spans[list[k].span];
-      Fragment& fr = st.fragments[k];
-      fr.z = list[k].z;
-      fr.s = s.q0 + s.dq * (px - s.x0);
-      if constexpr (Kernel::kPerspective)
-        fr.s /= xf.omega(fr.z);
-      fr.grid = s.grid;
-      fr.cellAfter = s.cellAfter;
-      fr.cellBefore = s.cellBefore;
-    }
     st.fragmentCount += list.size();
+    const Fragment* fragments = list.fragments();
     float* px4 = &out.rgba[4 * (static_cast<std::size_t>(line) * width + i)];
     if constexpr (Kernel::kAttributes)
     {
@@ -208,20 +196,19 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
       {
         values.resize(list.size());
         for (std::size_t k = 0; k < list.size(); ++k)
-          values[k] = (1.0 / xf.omega(st.fragments[k].z)) *
-                      spanValues[list[k].span].at(st.spans[list[k].span], px);
+          values[k] = (1.0 / xf.omega(fragments[k].z)) *
+                      spanValues[list.span(k)].at(st.spans[list.span(k)], px);
         return values.data();
       };
       if (shade)
         attributes.gradients = perFragment(st.spanGradients, st.gradients);
       if (surfaces)
         attributes.colours = perFragment(st.spanColours, st.colours);
-      st.stateErrors += st.kernel.shade(
-        st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4, attributes);
+      st.stateErrors +=
+        st.kernel.shade(fragments, list.size(), px, py, zBegin, zEnd, px4, attributes);
     }
     else
-      st.stateErrors +=
-        st.kernel.shade(st.fragments.data(), st.fragments.size(), px, py, zBegin, zEnd, px4);
+      st.stateErrors += st.kernel.shade(fragments, list.size(), px, py, zBegin, zEnd, px4);
   }
 }
 

@@ -29,12 +29,10 @@ inline bool sameSlope(double a, double b)
 }
 
 /// Depth order; ties as documented on Span.
-inline bool before(const SpanList::Entry& a, const SpanList::Entry& b, const std::vector<Span>& s)
+inline bool before(double za, const Span& sa, double zb, const Span& sb)
 {
-  if (a.z != b.z)
-    return a.z < b.z;
-  const Span& sa = s[a.span];
-  const Span& sb = s[b.span];
+  if (za != zb)
+    return za < zb;
   if (!sameSlope(sa.dzdx, sb.dzdx))
     return sa.dzdx < sb.dzdx;
   if (!sameSlope(sa.dzdy, sb.dzdy))
@@ -44,58 +42,86 @@ inline bool before(const SpanList::Entry& a, const SpanList::Entry& b, const std
     return exitA;
   return sa.key < sb.key;
 }
+
+/// Span s's fragment at pixel point px: depth and s * omega are affine
+/// along the span, taken from its left end (never accumulated).
+inline Fragment fragmentAt(const Span& s, double px, const ScreenTransform* perspective)
+{
+  Fragment f;
+  f.z = s.z0 + s.dz * (px - s.x0);
+  f.s = s.q0 + s.dq * (px - s.x0);
+  if (perspective)
+    f.s /= perspective->omega(f.z);
+  f.grid = s.grid;
+  f.cellAfter = s.cellAfter;
+  f.cellBefore = s.cellBefore;
+  return f;
+}
 } // namespace
 
-/// Moves List[k] down to its place among the sorted List[0..k).
-inline void sinkIntoPlace(
-  std::vector<SpanList::Entry>& list, std::size_t k, const std::vector<Span>& spans)
+void SpanList::sink(std::size_t k, const std::vector<Span>& spans)
 {
-  const SpanList::Entry e = list[k];
-  for (; k > 0 && before(e, list[k - 1], spans); --k)
-    list[k] = list[k - 1];
-  list[k] = e;
+  const Fragment f = Frags[k];
+  const std::uint32_t id = Ids[k];
+  const Span& s = spans[id];
+  for (; k > 0 && before(f.z, s, Frags[k - 1].z, spans[Ids[k - 1]]); --k)
+  {
+    Frags[k] = Frags[k - 1];
+    Ids[k] = Ids[k - 1];
+  }
+  Frags[k] = f;
+  Ids[k] = id;
 }
 
-void SpanList::update(int i, const std::vector<Span>& spans)
+void SpanList::update(int i, const std::vector<Span>& spans, const ScreenTransform* perspective)
 {
   const double px = i + 0.5;
   std::size_t n = 0;
-  for (std::size_t k = 0; k < List.size(); ++k)
+  for (std::size_t k = 0; k < Ids.size(); ++k)
   {
-    const Span& s = spans[List[k].span];
+    const Span& s = spans[Ids[k]];
     if (s.last < i)
       continue;
-    List[n].span = List[k].span;
-    List[n].z = s.z0 + s.dz * (px - s.x0);
+    Ids[n] = Ids[k];
+    Frags[n] = fragmentAt(s, px, perspective);
     ++n;
   }
-  List.resize(n);
+  Ids.resize(n);
+  Frags.resize(n);
+}
+
+void SpanList::append(
+  std::uint32_t id, const Span& s, double px, const ScreenTransform* perspective)
+{
+  Ids.push_back(id);
+  Frags.push_back(fragmentAt(s, px, perspective));
 }
 
 void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
-  const std::uint32_t* startLast)
+  const std::uint32_t* startLast, const ScreenTransform* perspective)
 {
-  update(i, spans);
+  update(i, spans, perspective);
   // Insertion sort: the order only changes where faces cross, so the list is
   // nearly sorted and this is linear in practice.
-  for (std::size_t k = 1; k < List.size(); ++k)
-    sinkIntoPlace(List, k, spans);
+  for (std::size_t k = 1; k < Ids.size(); ++k)
+    if (Frags[k].z <= Frags[k - 1].z) // else already in place
+      sink(k, spans);
   const double px = i + 0.5;
   for (const std::uint32_t* it = startFirst; it != startLast; ++it)
   {
-    const Span& s = spans[*it];
-    List.push_back({ s.z0 + s.dz * (px - s.x0), *it });
-    sinkIntoPlace(List, List.size() - 1, spans);
+    append(*it, spans[*it], px, perspective);
+    sink(Ids.size() - 1, spans);
   }
 }
 
 void SpanList::advanceUnsorted(int i, const std::vector<Span>& spans,
-  const std::uint32_t* startFirst, const std::uint32_t* startLast)
+  const std::uint32_t* startFirst, const std::uint32_t* startLast,
+  const ScreenTransform* perspective)
 {
-  update(i, spans);
+  update(i, spans, perspective);
   const double px = i + 0.5;
   for (const std::uint32_t* it = startFirst; it != startLast; ++it)
-    List.push_back({ spans[*it].z0 + spans[*it].dz * (px - spans[*it].x0), *it });
+    append(*it, spans[*it], px, perspective);
 }
 
 } // namespace slv

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ActiveTriangleList.h"
+#include "Fragment.h"
 
 #include <cstdint>
 #include <vector>
@@ -25,31 +26,42 @@ private:
 /// (then by key) from pixel to pixel. Depth order changes only where faces
 /// cross, so after updating depths an insertion sort does O(n + swaps) work:
 /// the coherence the thesis gets from its linked list.
+/// The list holds each span's fragment at the pixel (depth, scalar, grid,
+/// cells) beside the span's index, so that a kernel reads the fragments in
+/// depth order straight from it: one pass over the spans per pixel.
 class SpanList
 {
 public:
-  struct Entry
+  void clear()
   {
-    double z;
-    std::uint32_t span;
-  };
-
-  void clear() { List.clear(); }
-  /// Move to pixel `i`: drop spans that ended, re-evaluate depths at the
-  /// pixel centre, restore the order, then insert the spans starting here.
+    Frags.clear();
+    Ids.clear();
+  }
+  /// Move to pixel `i`: drop spans that ended, re-evaluate the fragments at
+  /// the pixel centre, restore the order, then insert the spans starting
+  /// here. With `perspective`, scalars are divided by its omega(z) (the
+  /// spans interpolate s * omega).
   void advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
-    const std::uint32_t* startLast);
+    const std::uint32_t* startLast, const ScreenTransform* perspective);
   /// The same without restoring the depth order, for kernels that do not
   /// need it (maximum and minimum intensity).
   void advanceUnsorted(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
-    const std::uint32_t* startLast);
-  const std::vector<Entry>& entries() const { return List; }
-  bool empty() const { return List.empty(); }
+    const std::uint32_t* startLast, const ScreenTransform* perspective);
+  std::size_t size() const { return Frags.size(); }
+  bool empty() const { return Frags.empty(); }
+  /// The pixel's fragments, in depth order after advance().
+  const Fragment* fragments() const { return Frags.data(); }
+  /// The span of fragment k.
+  std::uint32_t span(std::size_t k) const { return Ids[k]; }
 
 private:
-  /// Drops the spans that ended before pixel i and re-evaluates the depths.
-  void update(int i, const std::vector<Span>& spans);
-  std::vector<Entry> List;
+  /// Drops the spans that ended before pixel i and re-evaluates the rest.
+  void update(int i, const std::vector<Span>& spans, const ScreenTransform* perspective);
+  void append(std::uint32_t id, const Span& s, double px, const ScreenTransform* perspective);
+  /// Moves entry k down to its place among the sorted entries [0, k).
+  void sink(std::size_t k, const std::vector<Span>& spans);
+  std::vector<Fragment> Frags;
+  std::vector<std::uint32_t> Ids;
 };
 
 } // namespace slv

@@ -149,12 +149,19 @@ TEST(ScanConversion, InsertionSortKeepsDepthOrderAcrossCrossings)
   SpanList list;
   for (int i = 0; i < 64; ++i)
   {
-    list.advance(i, spans, xb.order.data() + xb.offsets[i], xb.order.data() + xb.offsets[i + 1]);
+    list.advance(
+      i, spans, xb.order.data() + xb.offsets[i], xb.order.data() + xb.offsets[i + 1], nullptr);
     std::size_t expected = 0;
     for (const Span& s : spans)
       expected += (s.first <= i && i <= s.last);
-    ASSERT_EQ(list.entries().size(), expected);
-    for (std::size_t k = 1; k < list.entries().size(); ++k)
-      ASSERT_LE(list.entries()[k - 1].z, list.entries()[k].z) << "pixel " << i;
+    ASSERT_EQ(list.size(), expected);
+    for (std::size_t k = 0; k < list.size(); ++k)
+    {
+      // Each fragment is its span's at the pixel centre.
+      const Span& s = spans[list.span(k)];
+      EXPECT_EQ(list.fragments()[k].z, s.z0 + s.dz * (i + 0.5 - s.x0));
+      if (k > 0)
+        ASSERT_LE(list.fragments()[k - 1].z, list.fragments()[k].z) << "pixel " << i;
+    }
   }
 }
