@@ -17,6 +17,7 @@ struct Fragment
   std::uint32_t grid;
   std::int32_t cellAfter;  ///< cell the ray is in behind the face, -1 = outside
   std::int32_t cellBefore; ///< cell in front of the face, -1 = outside
+  std::uint32_t span;      ///< its span in the scan-line's spans (the active X list's)
 };
 
 /// What the generic kernel may get per fragment besides the Fragment, each

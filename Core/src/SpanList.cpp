@@ -29,10 +29,12 @@ inline bool sameSlope(double a, double b)
 }
 
 /// Depth order; ties as documented on Span.
-inline bool before(double za, const Span& sa, double zb, const Span& sb)
+inline bool before(const Fragment& a, const Fragment& b, const std::vector<Span>& spans)
 {
-  if (za != zb)
-    return za < zb;
+  if (a.z != b.z)
+    return a.z < b.z;
+  const Span& sa = spans[a.span];
+  const Span& sb = spans[b.span];
   if (!sameSlope(sa.dzdx, sb.dzdx))
     return sa.dzdx < sb.dzdx;
   if (!sameSlope(sa.dzdy, sb.dzdy))
@@ -43,9 +45,10 @@ inline bool before(double za, const Span& sa, double zb, const Span& sb)
   return sa.key < sb.key;
 }
 
-/// Span s's fragment at pixel point px: depth and s * omega are affine
+/// Span `id`'s fragment at pixel point px: depth and s * omega are affine
 /// along the span, taken from its left end (never accumulated).
-inline Fragment fragmentAt(const Span& s, double px, const ScreenTransform* perspective)
+inline Fragment fragmentAt(
+  std::uint32_t id, const Span& s, double px, const ScreenTransform* perspective)
 {
   Fragment f;
   f.z = s.z0 + s.dz * (px - s.x0);
@@ -55,6 +58,7 @@ inline Fragment fragmentAt(const Span& s, double px, const ScreenTransform* pers
   f.grid = s.grid;
   f.cellAfter = s.cellAfter;
   f.cellBefore = s.cellBefore;
+  f.span = id;
   return f;
 }
 } // namespace
@@ -62,39 +66,49 @@ inline Fragment fragmentAt(const Span& s, double px, const ScreenTransform* pers
 void SpanList::sink(std::size_t k, const std::vector<Span>& spans)
 {
   const Fragment f = Frags[k];
-  const std::uint32_t id = Ids[k];
-  const Span& s = spans[id];
-  for (; k > 0 && before(f.z, s, Frags[k - 1].z, spans[Ids[k - 1]]); --k)
-  {
+  for (; k > 0 && before(f, Frags[k - 1], spans); --k)
     Frags[k] = Frags[k - 1];
-    Ids[k] = Ids[k - 1];
-  }
   Frags[k] = f;
-  Ids[k] = id;
+}
+
+void SpanList::merge(std::size_t sorted, const std::vector<Span>& spans)
+{
+  // From the back: each new fragment finds its place among the old ones by
+  // binary search, and the old ones behind it move up in one block. With
+  // small triangles (the shuttle's) a span starts at nearly every pixel of a
+  // long list; walking it one comparison at a time made this list's upkeep
+  // the largest cost of a frame (issue 8's profile).
+  const auto cmp = [&](const Fragment& a, const Fragment& b) { return before(a, b, spans); };
+  Scratch.assign(Frags.begin() + sorted, Frags.end());
+  // Equal ones (never for distinct keys) keep their bucket order, as if
+  // inserted one by one; and go behind equal old ones (upper_bound).
+  std::sort(Scratch.begin(), Scratch.end(),
+    [&](const Fragment& a, const Fragment& b)
+    { return before(a, b, spans) || (!before(b, a, spans) && a.span < b.span); });
+  std::size_t end = sorted; // old fragments [0, end) not yet placed
+  for (std::size_t j = Scratch.size(); j-- > 0;)
+  {
+    const std::size_t pos =
+      std::upper_bound(Frags.begin(), Frags.begin() + end, Scratch[j], cmp) - Frags.begin();
+    std::move_backward(Frags.begin() + pos, Frags.begin() + end, Frags.begin() + end + j + 1);
+    Frags[pos + j] = Scratch[j];
+    end = pos;
+  }
 }
 
 void SpanList::update(int i, const std::vector<Span>& spans, const ScreenTransform* perspective)
 {
   const double px = i + 0.5;
   std::size_t n = 0;
-  for (std::size_t k = 0; k < Ids.size(); ++k)
+  for (std::size_t k = 0; k < Frags.size(); ++k)
   {
-    const Span& s = spans[Ids[k]];
+    const std::uint32_t id = Frags[k].span;
+    const Span& s = spans[id];
     if (s.last < i)
       continue;
-    Ids[n] = Ids[k];
-    Frags[n] = fragmentAt(s, px, perspective);
-    ++n;
+    Frags[n++] = fragmentAt(id, s, px, perspective);
   }
-  Ids.resize(n);
   Frags.resize(n);
-}
-
-void SpanList::append(
-  std::uint32_t id, const Span& s, double px, const ScreenTransform* perspective)
-{
-  Ids.push_back(id);
-  Frags.push_back(fragmentAt(s, px, perspective));
 }
 
 void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_t* startFirst,
@@ -103,15 +117,16 @@ void SpanList::advance(int i, const std::vector<Span>& spans, const std::uint32_
   update(i, spans, perspective);
   // Insertion sort: the order only changes where faces cross, so the list is
   // nearly sorted and this is linear in practice.
-  for (std::size_t k = 1; k < Ids.size(); ++k)
+  for (std::size_t k = 1; k < Frags.size(); ++k)
     if (Frags[k].z <= Frags[k - 1].z) // else already in place
       sink(k, spans);
+  if (startFirst == startLast)
+    return;
+  const std::size_t sorted = Frags.size();
   const double px = i + 0.5;
   for (const std::uint32_t* it = startFirst; it != startLast; ++it)
-  {
-    append(*it, spans[*it], px, perspective);
-    sink(Ids.size() - 1, spans);
-  }
+    Frags.push_back(fragmentAt(*it, spans[*it], px, perspective));
+  merge(sorted, spans);
 }
 
 void SpanList::advanceUnsorted(int i, const std::vector<Span>& spans,
@@ -121,7 +136,7 @@ void SpanList::advanceUnsorted(int i, const std::vector<Span>& spans,
   update(i, spans, perspective);
   const double px = i + 0.5;
   for (const std::uint32_t* it = startFirst; it != startLast; ++it)
-    append(*it, spans[*it], px, perspective);
+    Frags.push_back(fragmentAt(*it, spans[*it], px, perspective));
 }
 
 } // namespace slv

@@ -27,16 +27,12 @@ private:
 /// cross, so after updating depths an insertion sort does O(n + swaps) work:
 /// the coherence the thesis gets from its linked list.
 /// The list holds each span's fragment at the pixel (depth, scalar, grid,
-/// cells) beside the span's index, so that a kernel reads the fragments in
-/// depth order straight from it: one pass over the spans per pixel.
+/// cells, span), so that a kernel reads the fragments in depth order
+/// straight from it: one pass over the spans per pixel.
 class SpanList
 {
 public:
-  void clear()
-  {
-    Frags.clear();
-    Ids.clear();
-  }
+  void clear() { Frags.clear(); }
   /// Move to pixel `i`: drop spans that ended, re-evaluate the fragments at
   /// the pixel centre, restore the order, then insert the spans starting
   /// here. With `perspective`, scalars are divided by its omega(z) (the
@@ -52,16 +48,18 @@ public:
   /// The pixel's fragments, in depth order after advance().
   const Fragment* fragments() const { return Frags.data(); }
   /// The span of fragment k.
-  std::uint32_t span(std::size_t k) const { return Ids[k]; }
+  std::uint32_t span(std::size_t k) const { return Frags[k].span; }
 
 private:
   /// Drops the spans that ended before pixel i and re-evaluates the rest.
   void update(int i, const std::vector<Span>& spans, const ScreenTransform* perspective);
-  void append(std::uint32_t id, const Span& s, double px, const ScreenTransform* perspective);
   /// Moves entry k down to its place among the sorted entries [0, k).
   void sink(std::size_t k, const std::vector<Span>& spans);
+  /// Merges the fragments from `sorted` on (sorted among themselves) into
+  /// the sorted ones before it.
+  void merge(std::size_t sorted, const std::vector<Span>& spans);
   std::vector<Fragment> Frags;
-  std::vector<std::uint32_t> Ids;
+  std::vector<Fragment> Scratch;
 };
 
 } // namespace slv
