@@ -79,6 +79,15 @@ void SpanList::merge(std::size_t sorted, const std::vector<Span>& spans)
   // long list; walking it one comparison at a time made this list's upkeep
   // the largest cost of a frame (issue 8's profile).
   const auto cmp = [&](const Fragment& a, const Fragment& b) { return before(a, b, spans); };
+  if (sorted + 1 == Frags.size()) // one new span: the common case
+  {
+    const Fragment f = Frags.back();
+    const std::size_t pos =
+      std::upper_bound(Frags.begin(), Frags.begin() + sorted, f, cmp) - Frags.begin();
+    std::move_backward(Frags.begin() + pos, Frags.begin() + sorted, Frags.end());
+    Frags[pos] = f;
+    return;
+  }
   Scratch.assign(Frags.begin() + sorted, Frags.end());
   // Equal ones (never for distinct keys) keep their bucket order, as if
   // inserted one by one; and go behind equal old ones (upper_bound).

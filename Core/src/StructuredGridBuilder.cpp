@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace slv
 {
@@ -136,6 +137,11 @@ void StructuredFaceSet::quadCorners(std::size_t quad, std::uint32_t c[4]) const
 {
   int d, base[3];
   locate(quad, d, base);
+  corners(d, base, c);
+}
+
+void StructuredFaceSet::corners(int d, const int base[3], std::uint32_t c[4]) const
+{
   const int u = (d + 1) % 3, v = (d + 2) % 3;
   const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
   for (int k = 0; k < 4; ++k)
@@ -154,16 +160,27 @@ void StructuredFaceSet::locate(std::size_t quad, int& d, int base[3]) const
   int m[3];
   for (int e = 0; e < 3; ++e)
     m[e] = e == d ? Dims[e] : Dims[e] - 1;
-  std::size_t local = quad - FirstOfDir[d];
+  const std::size_t local = quad - FirstOfDir[d];
+  if (local <= UINT32_MAX)
+  {
+    // 32-bit division: this runs for every triangle of every frame, and a
+    // 64-bit one costs several times more on common CPUs.
+    const std::uint32_t l = static_cast<std::uint32_t>(local), m0 = m[0], m1 = m[1];
+    const std::uint32_t rest = l / m0;
+    base[0] = static_cast<int>(l - rest * m0);
+    base[1] = static_cast<int>(rest % m1);
+    base[2] = static_cast<int>(rest / m1);
+    return;
+  }
   base[0] = static_cast<int>(local % m[0]);
-  local /= m[0];
-  base[1] = static_cast<int>(local % m[1]);
-  base[2] = static_cast<int>(local / m[1]);
+  base[1] = static_cast<int>(local / m[0] % m[1]);
+  base[2] = static_cast<int>(local / m[0] / m[1]);
 }
 
 bool StructuredFaceSet::face(std::size_t id, Face& f) const
 {
-  const std::size_t quad = id / PerQuad;
+  const std::size_t quad = PerQuad == 4 ? id >> 2 : id >> 1;
+  const std::size_t part = id & static_cast<std::size_t>(PerQuad - 1);
   int d, base[3];
   locate(quad, d, base);
 
@@ -194,8 +211,7 @@ bool StructuredFaceSet::face(std::size_t id, Face& f) const
   // (0,1) in the in-plane axes cyclic after d, so the winding points along
   // +d in a right-handed cell.
   std::uint32_t c[4];
-  quadCorners(quad, c);
-  const std::size_t part = id % PerQuad;
+  corners(d, base, c);
   if (PerQuad == 4) // around the centre
     f.v[0] = c[part], f.v[1] = c[(part + 1) % 4],
     f.v[2] = static_cast<std::uint32_t>(CentreBase + quad);

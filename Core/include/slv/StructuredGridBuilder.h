@@ -48,6 +48,8 @@ public:
 private:
   /// The direction d of quad q and its lowest corner's (i, j, k).
   void locate(std::size_t quad, int& d, int base[3]) const;
+  /// The corners of the quad of direction d at base (quadCorners).
+  void corners(int d, const int base[3], std::uint32_t c[4]) const;
   std::array<int, 3> Dims;
   std::array<std::size_t, 3> FirstOfDir; ///< first quad index of each direction
   std::size_t Count = 0;
