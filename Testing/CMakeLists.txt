@@ -30,7 +30,7 @@ vtk_module_autoinit(TARGETS effect-costs MODULES VTK::RenderingOpenGL2
 add_executable(anchors Benchmarks/anchors.cxx)
 target_link_libraries(anchors PRIVATE ScanlineGroundTruth ScanlineReportScenes ScanlineVolume::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore
-  VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::IOXML)
+  VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::IOXML VTK::IOImage)
 vtk_module_autoinit(TARGETS anchors MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # Its smoke mode: the tiny scene, one frame per renderer, no timing asserted;
 # it fails only when a renderer errs or draws nothing.

@@ -25,6 +25,11 @@
 //       writes DIR/SCENE.vtm (the scene's blocks) and DIR/SCENE.json (its
 //       array, smooth transfer function and camera), from which
 //       anchors_paraview.py renders the same view in ParaView.
+//   anchors --compare-png FILE --scene S [--zoom Z] [--size N] [--gt-divisor D]
+//       one CSV line, rmse,max_error: the RGB of an 8-bit N x N PNG drawn on
+//       black (anchors_paraview.py --screenshots), which is the premultiplied
+//       colour, against the ground truth's premultiplied RGB (no alpha in
+//       the comparison: a screenshot has none).
 //   anchors --smoke
 //       the tiny scene, 48x48, one frame per renderer: every renderer must
 //       draw something without a VTK error (exit 1 otherwise), so that the
@@ -53,6 +58,7 @@
 #include <vtkImageData.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
+#include <vtkPNGReader.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkProjectedTetrahedraMapper.h>
@@ -478,6 +484,47 @@ int describe(const std::string& name, double zoom, const std::string& dir)
   return js ? 0 : 1;
 }
 
+/// A screenshot's RGB against the ground truth's (--compare-png).
+int comparePng(
+  const std::string& file, const std::string& name, int size, double zoom, const Options& o)
+{
+  slvscenes::Scene s;
+  if (!slvscenes::loadScene(name, s))
+  {
+    std::cerr << "anchors: cannot load scene " << name << "\n";
+    return 2;
+  }
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(file.c_str()))
+  {
+    std::cerr << "anchors: cannot read " << file << "\n";
+    return 2;
+  }
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkImageData* img = reader->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  vtkDataArray* px = img->GetPointData()->GetScalars();
+  if (dims[0] != size || dims[1] != size || !px || px->GetNumberOfComponents() < 3)
+  {
+    std::cerr << "anchors: " << file << " is not a " << size << "x" << size << " RGB image\n";
+    return 2;
+  }
+  auto prop = slvscenes::transferFunction(s, "smooth");
+  const std::vector<double>& truth = truthOf(s, prop, zoom, size, o);
+  std::vector<double> got, want;
+  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 3; ++c)
+    {
+      got.push_back(px->GetComponent(i, c) / 255.0);
+      want.push_back(truth[4 * static_cast<std::size_t>(i) + c]);
+    }
+  const slvbench::Errors e = slvbench::compare(got, want);
+  std::printf("rmse,max_error\n%.3g,%.3g\n", e.rmse, e.maxErr);
+  return 0;
+}
+
 int memory(
   const std::string& renderer, const std::string& name, int size, double zoom, const Options& o)
 {
@@ -524,6 +571,11 @@ int main(int argc, char** argv)
     }
     else if (k == "--out")
       dir = next();
+    else if (k == "--compare-png")
+    {
+      mode = k;
+      dir = next();
+    }
     else if (k == "--memory")
     {
       mode = k;
@@ -579,6 +631,8 @@ int main(int argc, char** argv)
     return timeAll(o);
   if (mode == "--describe")
     return describe(scene, zoom, dir);
+  if (mode == "--compare-png")
+    return comparePng(dir, scene, size, zoom, o);
   if (mode == "--memory" &&
       std::find(kRenderers.begin(), kRenderers.end(), renderer) != kRenderers.end())
     return memory(renderer, scene, size, zoom, o);
@@ -587,6 +641,7 @@ int main(int argc, char** argv)
                "[--gt-size N]\n"
                "       anchors --memory RENDERER --scene S [--size N] [--zoom Z]\n"
                "       anchors --describe SCENE [--zoom Z] [--out DIR]\n"
+               "       anchors --compare-png FILE --scene S [--zoom Z] [--size N]\n"
                "       anchors --smoke\n";
   return 2;
 }

@@ -27,7 +27,9 @@ LABELS = {
     "pv-volume": "ParaView 'Volume' of the merged blocks",
     "pv-resample": "ParaView 'Volume' of 'Resample To Image'",
 }
-VTK = ("zsweep", "bunyk", "pt", "pv-volume", "pv-resample")
+VTK_MAPPERS = ("zsweep", "bunyk", "pt")
+PARAVIEW = ("pv-volume", "pv-resample")
+VTK = VTK_MAPPERS + PARAVIEW
 
 # Tarantino 1996, Table 4.2 (elapsed seconds, shuttle, 500x500, SGI Onyx,
 # 150 MHz processors) and Table 4.5 (CPU seconds, one processor).
@@ -79,6 +81,31 @@ def fit(xs, ys):
     return a, b, (1 - res / ss) if ss > 0 else math.nan
 
 
+def fit2(xs, ys, ts):
+    """Least squares t = a + b x + c y: (a, b, c, R^2), or None."""
+    n = len(ts)
+    cols = [[1.0] * n, xs, ys]
+    m = [[sum(p * q for p, q in zip(ci, cj)) for cj in cols] for ci in cols]
+    v = [sum(p * t for p, t in zip(ci, ts)) for ci in cols]
+    # Gaussian elimination with partial pivoting on the 3x3 normal equations.
+    for i in range(3):
+        k = max(range(i, 3), key=lambda r: abs(m[r][i]))
+        if abs(m[k][i]) == 0:
+            return None
+        m[i], m[k], v[i], v[k] = m[k], m[i], v[k], v[i]
+        for r in range(i + 1, 3):
+            f = m[r][i] / m[i][i]
+            m[r] = [a - f * b for a, b in zip(m[r], m[i])]
+            v[r] -= f * v[i]
+    c = [0.0] * 3
+    for i in (2, 1, 0):
+        c[i] = (v[i] - sum(m[i][j] * c[j] for j in range(i + 1, 3))) / m[i][i]
+    mt = sum(ts) / n
+    ss = sum((t - mt) ** 2 for t in ts)
+    res = sum((t - c[0] - c[1] * x - c[2] * y) ** 2 for x, y, t in zip(xs, ys, ts))
+    return c[0], c[1], c[2], (1 - res / ss) if ss > 0 else math.nan
+
+
 def growth_section(w, rows, plot):
     """Frame time against triangles (one image size, scenes of growing size)
     and against image size (one scene), as the thesis's Figures 4.8 and 4.9."""
@@ -126,6 +153,15 @@ def growth_section(w, rows, plot):
           " (R^2 = %.4f)." % (a, b, xname, r2, fa, fb * 1e9, fr2))
         w("")
         panels.append((title, xname, xs, ts, a, b))
+    # Both sets together: the cost per triangle and per fragment at once.
+    both = list({(r[0], r[2]): r for r in by_tris + by_size}.values())
+    if len(both) >= 4:
+        c = fit2([num(r[8]) for r in both], [num(r[7]) for r in both], [num(r[5]) for r in both])
+        if c:
+            a0, bt, bf, r2 = c
+            w("Both sets together (%d frames): t = %.3g s + %.3g ns x triangles + %.3g ns x"
+              " fragments (R^2 = %.4f), on 2 threads." % (len(both), a0, bt * 1e9, bf * 1e9, r2))
+            w("")
     if plot and panels:
         try:
             import matplotlib
@@ -160,9 +196,25 @@ def main():
     ap.add_argument("--smoke", action="store_true", help="leave out the hand-written notes")
     ap.add_argument("--growth", help="anchors --time lines of the growth runs")
     ap.add_argument("--plot", help="write the growth plot here (needs matplotlib)")
+    ap.add_argument("--paraview-errors",
+                    help="scene,zoom,size,renderer,rmse,max_error of ParaView's screenshots")
     a = ap.parse_args()
 
     times = read_rows(a.times, "scene")
+    if a.paraview_errors:
+        # ParaView's rows get the errors of their screenshots (RGB only) in the
+        # first run of each scene, the one whose other rows have errors (the
+        # 500x500 runs; the smoke run's only one).
+        pv = {}
+        for r in read_rows(a.paraview_errors, "scene"):
+            pv[(r[0], num(r[1]), r[3])] = (r[4], r[5])
+        for r in times:
+            key = (r[0], num(r[1]), r[3])
+            if key in pv:
+                r[:] = (r + [""] * 13)[:13]
+                r[10], r[11] = pv[key]
+                r[12] = "RMSE over RGB only (a screenshot)"
+                del pv[key]
     mem = {}
     if a.memory:
         for r in read_rows(a.memory, "scene"):
@@ -192,9 +244,8 @@ def main():
     w("")
     w("Columns: *preprocessing*, seconds once per dataset (this mapper: its scene")
     w("build and pre-integration table as it times them, `GetLastSceneBuildTime` +")
-    w("`GetLastPreIntegrationBuildTime`; runs before that change took the first frame's")
-    w("extra over the median, which reads 0 where the first frame was not slower);")
-    w("*median frame*,")
+    w("`GetLastPreIntegrationBuildTime`; the psi table is built once per process and")
+    w("size, so only the first scene's row shows it); *median frame*,")
     w("seconds; *ratio*, the renderer's frame time over this mapper's with 2 threads,")
     w("measured side by side; *fragments* and *ns/fragment/core*, this mapper's")
     w("pixel-face crossings and frame time x cores / fragments; *peak MiB*, the")
@@ -203,7 +254,8 @@ def main():
     w("tetrahedralised copy); *RMSE* and *max error*, of the renderer's image")
     w("against the ground truth (`Testing/GroundTruth`, dense sampling of the data's")
     w("own interpolant, step 1/800 of the diagonal) at 128x128 in the 500x500 runs (16x16")
-    w("in the smoke run), over premultiplied RGBA in [0, 1], each renderer's defaults")
+    w("in the smoke run), over premultiplied RGBA in [0, 1] (ParaView's rows: over RGB")
+    w("only, from their screenshots on black), each renderer's defaults")
     w("(this mapper stops a ray at opacity 0.99):")
     w("this mapper's float image, VTK's 8-bit framebuffer (quantisation alone about")
     w("1.1e-3 RMSE). On overlapping grids VTK's mappers see the merged cells, whose")
@@ -245,31 +297,38 @@ def main():
                 frags if frags not in ("", "0") else "—",
                 err(nsf), peak, err(rmse), err(maxe), note))
         w("")
-        vtk = [num(r[5]) for r in rows if r[3] in VTK and not math.isnan(num(r[5]))]
+        vtk = [num(r[5]) for r in rows if r[3] in VTK_MAPPERS and not math.isnan(num(r[5]))]
+        pvr = [num(r[5]) for r in rows if r[3] in PARAVIEW and not math.isnan(num(r[5]))]
         ours_err = next((num((r + [""] * 13)[10]) for r in rows if r[3] == "scanline2"), math.nan)
-        vtk_err = [num((r + [""] * 13)[10]) for r in rows if r[3] in VTK]
+        vtk_err = [num((r + [""] * 13)[10]) for r in rows if r[3] in VTK_MAPPERS]
         vtk_err = [e for e in vtk_err if not math.isnan(e)]
         lower = "—" if math.isnan(ours_err) or not vtk_err else (
             "yes (%.2g against %.2g and up)" % (ours_err, min(vtk_err))
             if ours_err <= min(vtk_err) else "no (%.2g against %.2g)" % (ours_err, min(vtk_err)))
         if vtk and ours > 0:
-            summary.append((scene, zoom, size, min(vtk) / ours, lower))
+            summary.append((scene, zoom, size, min(vtk) / ours,
+                            min(pvr) / ours if pvr else math.nan, lower))
 
     if summary:
         w("## Speed against the fastest anchor")
         w("")
-        w("The target of issue 8 is 5x faster than the fastest VTK mapper on every")
-        w("scene; below 2x is a miss to explain. *speed-up* = the fastest anchor's (VTK")
-        w("mapper or ParaView row) median frame / this mapper's (2 threads).")
+        w("The target of issue 8 is 5x faster than the fastest VTK mapper run here")
+        w("(ZSweep, Bunyk, projected tetrahedra) on every scene; below 2x is a miss to")
+        w("explain. *speed-up* = that mapper's median frame / this mapper's (2")
+        w("threads). *against ParaView* is the same against the faster of ParaView's two")
+        w("rows, where they ran ('Resample To Image' trades the cells for a")
+        w("resampled image: see its RMSE in the scene tables).")
         w("")
         w("Also asked: faster than every VTK mapper (speed-up > 1) with an RMSE no")
         w("larger than theirs (where errors were measured).")
         w("")
-        w("| scene | scale | size | speed-up | 5x target | lower RMSE than every VTK mapper |")
-        w("|---|---|---|---|---|---|")
-        for scene, zoom, size, s, lower in summary:
+        w("| scene | scale | size | speed-up | 5x target | against ParaView | "
+          "lower RMSE than every VTK mapper |")
+        w("|---|---|---|---|---|---|---|")
+        for scene, zoom, size, s, spv, lower in summary:
             verdict = "met (>= 5)" if s >= 5 else ("short of 5, >= 2" if s >= 2 else "missed (< 2)")
-            w("| %s | %g | %d | %.2f | %s | %s |" % (scene, zoom, size, s, verdict, lower))
+            w("| %s | %g | %d | %.2f | %s | %s | %s |" % (
+                scene, zoom, size, s, verdict, "—" if math.isnan(spv) else "%.2f" % spv, lower))
         w("")
 
     shuttle = [(num(r[5])) for r in times

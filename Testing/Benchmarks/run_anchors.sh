@@ -56,12 +56,24 @@ paraview_rows() { # scene zoom size runs
       --runs "$4" 2>"$tmp/pvpython.err" | grep "^$1," >> "$tmp/times.csv" ||
     { echo "run_anchors.sh: the ParaView rows of $1 failed:" >&2; cat "$tmp/pvpython.err" >&2; }
 }
+# Their errors: each row's screenshot at N x N (RGB on black, the
+# premultiplied colour) against the ground truth's RGB (`anchors --compare-png`).
+paraview_errors() { # scene zoom n
+  command -v pvpython >/dev/null || return 0
+  x pvpython Testing/Benchmarks/anchors_paraview.py "$tmp" "$1" --zoom "$2" --size "$3" \
+    --runs 1 --screenshots "$tmp/pv-$1" >/dev/null 2>"$tmp/pvpython.err" || return 0
+  for r in pv-volume pv-resample; do
+    e=$(x "$tool" --compare-png "$tmp/pv-$1-$r.png" --scene "$1" --zoom "$2" --size "$3" |
+      tail -n 1) && echo "$1,$2,$3,$r,$e" >> "$tmp/pv-errors.csv"
+  done
+}
 if [ $smoke = 1 ]; then
   out=${ANCHORS_OUT:-$tmp/Anchors.md}
   x "$tool" --smoke > "$tmp/times.csv"
   # The growth section's code path, on two sizes of the tiny scene.
   x "$tool" --time --runs 1 --sizes 32,48 --scenes tiny --renderers scanline2 > "$tmp/growth.csv"
   paraview_rows tiny 1 48 1
+  paraview_errors tiny 1 16
   x "$tool" --memory scanline2 --scene tiny --size 48 > "$tmp/memory.csv"
   x "$tool" --memory pt --scene tiny --size 48 | tail -n +2 >> "$tmp/memory.csv"
 else
@@ -73,13 +85,17 @@ else
     [ "$size" = 500 ] && gt="--gt-size 128" # errors once per scene, at 128x128
     x "$tool" --time --runs "$runs" --sizes "$size" --scenes "$scenes" \
       --renderers "$renderers" $gt >> "$tmp/times.csv"
-    for s in ${scenes//,/ }; do paraview_rows "$s" 1 "$size" "$runs"; done
+    for s in ${scenes//,/ }; do
+      paraview_rows "$s" 1 "$size" "$runs"
+      if [ "$size" = 500 ]; then paraview_errors "$s" 1 128; fi
+    done
   done
   memscenes=$scenes
   if [ $shuttle = 1 ]; then
     x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1 \
       --renderers scanline1,scanline2,bunyk,pt --gt-size 128 >> "$tmp/times.csv"
     paraview_rows shuttle 1 500 "$runs"
+    paraview_errors shuttle 1 128
     x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1.73,2.99,5.16 \
       --renderers scanline1,scanline2,bunyk,pt >> "$tmp/times.csv"
     # About 10x the points: VTK's mappers would need some 50 million tetrahedra.
@@ -108,9 +124,11 @@ minutes=$(( (SECONDS - start + 30) / 60 ))
 python3 Testing/Benchmarks/anchors_report.py "$tmp/times.csv" "$tmp/memory.csv" \
   --command "Testing/Benchmarks/run_anchors.sh${args:+ $args}" --minutes "$minutes" \
   $([ $smoke = 1 ] && echo --smoke) $([ -s "$tmp/growth.csv" ] && echo --growth "$tmp/growth.csv") \
+  $([ -s "$tmp/pv-errors.csv" ] && echo --paraview-errors "$tmp/pv-errors.csv") \
   $([ $smoke = 0 ] && echo --plot Testing/Benchmarks/Anchors-growth.png) \
   > "$out"
 [ -s "$tmp/growth.csv" ] && cp "$tmp/growth.csv" "${out%.md}-growth.csv"
+[ -s "$tmp/pv-errors.csv" ] && cp "$tmp/pv-errors.csv" "${out%.md}-paraview-errors.csv"
 cp "$tmp/times.csv" "${out%.md}.csv"
 cp "$tmp/memory.csv" "${out%.md}-memory.csv"
 echo "wrote $out"
