@@ -108,12 +108,11 @@ void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std:
       continue;
     Span s;
     const double w = R.x - L.x; // > 0: a pixel centre lies in [L.x, R.x)
-    const double perPixel = 1.0 / w;
     s.x0 = L.x;
     s.z0 = L.z;
-    s.dz = (R.z - L.z) * perPixel;
+    s.dz = (R.z - L.z) / w;
     s.q0 = L.q;
-    s.dq = (R.q - L.q) * perPixel;
+    s.dq = (R.q - L.q) / w;
     s.first = first;
     s.last = last;
     s.grid = t.grid;
@@ -127,7 +126,7 @@ void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std:
     {
       const Vec3 gl = interpolateEdgeGradient(frame, l0, l1, y);
       const Vec3 gr = interpolateEdgeGradient(frame, r0, r1, y);
-      gradients->push_back({ gl, perPixel * (gr - gl) });
+      gradients->push_back({ gl, (1.0 / w) * (gr - gl) });
     }
     if (colours)
     {
@@ -136,7 +135,7 @@ void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std:
       {
         const Rgba cl = interpolateEdgeColour(frame, l0, l1, y);
         const Rgba cr = interpolateEdgeColour(frame, r0, r1, y);
-        c = { cl, perPixel * (cr - cl) };
+        c = { cl, (1.0 / w) * (cr - cl) };
       }
       colours->push_back(c);
     }

@@ -117,6 +117,25 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
   }
 }
 
+/// The lights as the shading formulas need them: a unit direction and a
+/// finite, non-negative colour (NaN as 0, at most 1e6 per channel). A light
+/// without a usable direction adds nothing. Unchecked, an infinite colour
+/// times a sample's zero weight turned pixels NaN (a fuzzer find).
+std::vector<Light> usableLights(const std::vector<Light>& lights)
+{
+  std::vector<Light> out;
+  for (const Light& l : lights)
+  {
+    const double len = std::sqrt(dot(l.direction, l.direction));
+    if (!(len > 0 && len < std::numeric_limits<double>::infinity()))
+      continue;
+    const auto channel = [](double c) { return c > 0 ? std::min(c, 1e6) : 0.0; };
+    out.push_back({ { l.direction.x / len, l.direction.y / len, l.direction.z / len },
+      { channel(l.colour.x), channel(l.colour.y), channel(l.colour.z) } });
+  }
+  return out;
+}
+
 /// Leaves the triangles of surfaces that cannot show (Effects::hidden) out of
 /// the frame, as if culled.
 void hideSurfaces(const RenderSettings& settings, FrameData& frame)
@@ -374,6 +393,7 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
 {
   stats = RenderStats{};
   RenderSettings settings = requested;
+  settings.lights = usableLights(requested.lights);
   std::unique_ptr<PreIntegrationTable> ownTable; // only when the caller has none
   if (settings.integration == IntegrationMethod::PreIntegrated && !settings.preIntegration &&
       !tf.entries.empty())

@@ -264,3 +264,35 @@ TEST(Shading, NonFiniteGradientOpacityFactorsAreClamped)
   for (float v : nan.rgba)
     ASSERT_EQ(v, 0.0f);
 }
+
+// Lights with non-finite colours or unusable directions (a fuzzer find: an
+// infinite colour times a transparent sample's zero weight made NaN
+// pixels): a colour channel counts as 0 if NaN or negative and at most 1e6,
+// a light without a finite non-zero direction as no light, and a direction
+// counts as its unit vector. No pixel is NaN.
+TEST(Shading, NonFiniteLightsAreMadeUsable)
+{
+  ShadedScene sc;
+  const Camera c = slvtest::orthoCamera();
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  RenderSettings base = shaded(0.2, 0.7, 0.5, 12);
+  base.lights = { { { 0.6, 0.0, 0.8 }, { 0.5, 1e6, 0.0 } } };
+  const Image want = slvtest::renderGrids({ &sc.grid }, c, 16, 16, sc.tf, base);
+  RenderSettings rs = base;
+  rs.lights = { { { 3.0, 0.0, 4.0 }, { 0.5, inf, nan } }, { { nan, 0, 1 }, { 1, 1, 1 } },
+    { { 0, 0, 0 }, { 1, 1, 1 } }, { { inf, 0, 0 }, { 1, 1, 1 } } };
+  const Image got = slvtest::renderGrids({ &sc.grid }, c, 16, 16, sc.tf, rs);
+  EXPECT_EQ(got.rgba, want.rgba);
+  bool lit = false;
+  for (float v : got.rgba)
+  {
+    ASSERT_TRUE(v >= 0 && v <= 1) << v;
+    lit = lit || v > 0;
+  }
+  EXPECT_TRUE(lit);
+  // A transparent volume under an infinite light stays black, not NaN.
+  RenderSettings clear = rs;
+  const TransferTable none = slvtest::constantTable(0.0f);
+  for (float v : slvtest::renderGrids({ &sc.grid }, c, 16, 16, none, clear).rgba)
+    ASSERT_EQ(v, 0.0f);
+}
