@@ -29,6 +29,7 @@ vtk_module_autoinit(TARGETS effect-costs MODULES VTK::RenderingOpenGL2
 # mapper against VTK's ZSweep, Bunyk and projected-tetrahedra mappers.
 add_executable(anchors Benchmarks/anchors.cxx)
 target_link_libraries(anchors PRIVATE ScanlineGroundTruth ScanlineReportScenes ScanlineVolume::Rendering
+  ScanlineVolumeCore
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore
   VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::IOXML VTK::IOImage)
 vtk_module_autoinit(TARGETS anchors MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

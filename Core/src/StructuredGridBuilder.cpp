@@ -160,21 +160,15 @@ void StructuredFaceSet::locate(std::size_t quad, int& d, int base[3]) const
   int m[3];
   for (int e = 0; e < 3; ++e)
     m[e] = e == d ? Dims[e] : Dims[e] - 1;
-  const std::size_t local = quad - FirstOfDir[d];
-  if (local <= UINT32_MAX)
-  {
-    // 32-bit division: this runs for every triangle of every frame, and a
-    // 64-bit one costs several times more on common CPUs.
-    const std::uint32_t l = static_cast<std::uint32_t>(local), m0 = m[0], m1 = m[1];
-    const std::uint32_t rest = l / m0;
-    base[0] = static_cast<int>(l - rest * m0);
-    base[1] = static_cast<int>(rest % m1);
-    base[2] = static_cast<int>(rest / m1);
-    return;
-  }
-  base[0] = static_cast<int>(local % m[0]);
-  base[1] = static_cast<int>(local / m[0] % m[1]);
-  base[2] = static_cast<int>(local / m[0] / m[1]);
+  // 32-bit division: this runs for every triangle of every frame, and a
+  // 64-bit one costs several times more on common CPUs. A direction has no
+  // more quads than the grid has points, which the builder keeps below 2^32.
+  const std::uint32_t l = static_cast<std::uint32_t>(quad - FirstOfDir[d]);
+  const std::uint32_t m0 = m[0], m1 = m[1];
+  const std::uint32_t rest = l / m0;
+  base[0] = static_cast<int>(l - rest * m0);
+  base[1] = static_cast<int>(rest % m1);
+  base[2] = static_cast<int>(rest / m1);
 }
 
 bool StructuredFaceSet::face(std::size_t id, Face& f) const

@@ -2,9 +2,12 @@
 // fragments are already sorted, with nothing else a renderer does (no
 // triangles, spans, per-pixel lists, scalar interpolation or
 // pre-integration). A frame cannot cost less than fragments x this / cores.
-// VTK-free, so that the loop is plainly the bare one.
+// VTK-free, so that the loop is plainly the bare one; the table is the
+// core's, its lookup written out here with the per-scalar factor hoisted.
 #ifndef ScanlineCompositingFloor_h
 #define ScanlineCompositingFloor_h
+
+#include "slv/TransferTable.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,20 +19,13 @@
 namespace slvbench
 {
 
-/// A transfer table: n entries of (r, g, b, extinction) over [lo, hi].
-struct FloorTable
-{
-  double lo = 0, hi = 1;
-  std::vector<float> rgbs; ///< 4 per entry
-};
-
 /// Seconds per fragment of the bare front-to-back loop (one table lookup at
 /// the interval's mid-scalar, one expm1, the accumulation; no early ray
 /// termination) over pre-sorted lists of `listLength` fragments: about 2^21
 /// fragments in all, so that they stream from memory as a frame's do. The
 /// depths and scalars are random (fixed seed), the scalars spread over the
 /// table's range. The median of `runs` passes, on this thread.
-inline double compositingFloorSeconds(const FloorTable& t, int listLength, int runs = 5)
+inline double compositingFloorSeconds(const slv::TransferTable& t, int listLength, int runs = 5)
 {
   struct Frag
   {
@@ -50,7 +46,7 @@ inline double compositingFloorSeconds(const FloorTable& t, int listLength, int r
       frags[p * m + k] = { z, float(scalar(rng)) };
     }
   }
-  const int n = static_cast<int>(t.rgbs.size() / 4);
+  const int n = static_cast<int>(t.entries.size());
   const double perScalar = n > 1 && t.hi > t.lo ? (n - 1) / (t.hi - t.lo) : 0.0;
   std::vector<float> out(pixels * 4);
   std::vector<double> seconds;
@@ -67,14 +63,14 @@ inline double compositingFloorSeconds(const FloorTable& t, int listLength, int r
           (0.5 * (f[k].s + f[k + 1].s) - t.lo) * perScalar, 0.0, double(std::max(0, n - 1)));
         const int i = std::min(static_cast<int>(x), std::max(0, n - 2));
         const float w = float(x - i);
-        const float* a = &t.rgbs[4 * i];
-        const float* b = n > 1 ? a + 4 : a;
-        const double sigma = a[3] + w * (b[3] - a[3]);
+        const slv::TransferTable::Entry& a = t.entries[i];
+        const slv::TransferTable::Entry& b = n > 1 ? t.entries[i + 1] : a;
+        const double sigma = a.sigma + w * (b.sigma - a.sigma);
         const double alpha = -std::expm1(-sigma * (f[k + 1].z - f[k].z));
         const double weight = (1 - A) * alpha;
-        C[0] += weight * (a[0] + w * (b[0] - a[0]));
-        C[1] += weight * (a[1] + w * (b[1] - a[1]));
-        C[2] += weight * (a[2] + w * (b[2] - a[2]));
+        C[0] += weight * (a.r + w * (b.r - a.r));
+        C[1] += weight * (a.g + w * (b.g - a.g));
+        C[2] += weight * (a.b + w * (b.b - a.b));
         A += weight;
       }
       float* o = &out[4 * p];

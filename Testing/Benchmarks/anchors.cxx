@@ -48,6 +48,7 @@
 // are not run on more than --max-tets tetrahedra (default 6,000,000).
 #include "BenchmarkUtil.h"
 #include "CompositingFloor.h"
+#include "CoreTable.h"
 #include "ScanlineReportScenes.h"
 #include "vtkScanlineGroundTruth.h"
 #include "vtkScanlineVolumeMapper.h"
@@ -276,28 +277,6 @@ slvbench::Errors errorsOf(const std::string& renderer, slvscenes::Scene& s, vtkV
   return slvbench::compare(img, truthOf(s, prop, zoom, n, o));
 }
 
-/// The scene's transfer function as the floor's table (1024 entries over
-/// its range, extinction from opacity per unit distance).
-slvbench::FloorTable floorTable(const slvscenes::Scene& s, vtkVolumeProperty* prop)
-{
-  slvbench::FloorTable t;
-  t.lo = s.range[0];
-  t.hi = s.range[1];
-  const int n = 1024;
-  std::vector<double> rgb(3 * n), alpha(n);
-  prop->GetRGBTransferFunction()->GetTable(t.lo, t.hi, n, rgb.data());
-  prop->GetScalarOpacity()->GetTable(t.lo, t.hi, n, alpha.data());
-  const double unit = std::max(1e-12, prop->GetScalarOpacityUnitDistance());
-  for (int k = 0; k < n; ++k)
-  {
-    const double a = std::clamp(alpha[k], 0.0, 0.999999);
-    for (int c = 0; c < 3; ++c)
-      t.rgbs.push_back(float(rgb[3 * k + c]));
-    t.rgbs.push_back(float(-std::log1p(-a) / unit));
-  }
-  return t;
-}
-
 /// Pixels of this mapper's last image with any opacity.
 std::size_t coveredPixels(vtkScanlineVolumeMapper* m)
 {
@@ -386,7 +365,7 @@ int timeScene(slvscenes::Scene& s, vtkVolumeProperty* prop, double zoom, int siz
         // Once per scene, zoom and size: both of this mapper's rows share it.
         if (std::isnan(floorSeconds))
           floorSeconds = slvbench::compositingFloorSeconds(
-            floorTable(s, prop), static_cast<int>(std::lround(listLength)));
+            slvbench::coreTable(prop, 1024), static_cast<int>(std::lround(listLength)));
         floorNs = 1e9 * floorSeconds;
         floorRatio = m * cores / (floorSeconds * double(fragments));
       }

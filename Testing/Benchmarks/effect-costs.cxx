@@ -16,6 +16,7 @@
 //       tool checks that its image equals the mapper's bit for bit.
 // Testing/Benchmarks/effect_costs.sh runs both and writes EffectCosts.md.
 #include "BenchmarkUtil.h"
+#include "CoreTable.h"
 #include "ScanlineReportScenes.h"
 
 #include "vtkScanlineVolumeMapper.h"
@@ -232,24 +233,6 @@ int timeRows(const std::vector<std::string>& scenes, int runs, int size)
   return 0;
 }
 
-/// The core's table from the property, sampled as the mapper samples it
-/// (vtkScanlineVolumeMapper, TransferFunctionSamples entries over the union
-/// of the colour and opacity ranges).
-slv::TransferTable coreTable(vtkVolumeProperty* prop, int n)
-{
-  vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
-  vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
-  double range[2];
-  opacity->GetRange(range);
-  range[0] = std::min(range[0], color->GetRange()[0]);
-  range[1] = std::max(range[1], color->GetRange()[1]);
-  std::vector<float> rgb(3 * n), alpha(n);
-  color->GetTable(range[0], range[1], n, rgb.data());
-  opacity->GetTable(range[0], range[1], n, alpha.data());
-  return slv::TransferTable::fromSamples(
-    range[0], range[1], rgb.data(), alpha.data(), n, prop->GetScalarOpacityUnitDistance(0));
-}
-
 /// The scene's structured blocks as core grids (the two scenes of this
 /// report have no blanking): the core builders on the same points and
 /// scalars, so the same triangles.
@@ -318,7 +301,7 @@ int countOneFrame(const std::string& row, const std::string& name, int size)
     ptrs.push_back(&g);
     bounds.add(g.bounds);
   }
-  const slv::TransferTable tf = coreTable(prop, f.mapper->GetTransferFunctionSamples());
+  const slv::TransferTable tf = slvbench::coreTable(prop, f.mapper->GetTransferFunctionSamples());
   const slv::PreIntegrationTable pre(tf, f.mapper->GetPreIntegrationTableSize());
   vtkCamera* cam = f.renderer->GetActiveCamera();
   slv::Camera c;
