@@ -193,6 +193,9 @@ def main():
     ap.add_argument("memory", nargs="?")
     ap.add_argument("--command", default="Testing/Benchmarks/run_anchors.sh")
     ap.add_argument("--minutes", type=float, default=math.nan)
+    ap.add_argument("--started", help="when the run started, e.g. '2026-12-13 15:40 UTC' "
+                    "(default: now, the report's own time)")
+    ap.add_argument("--commit", help="the commit the run measured")
     ap.add_argument("--smoke", action="store_true", help="leave out the hand-written notes")
     ap.add_argument("--growth", help="anchors --time lines of the growth runs")
     ap.add_argument("--plot", help="write the growth plot here (needs matplotlib)")
@@ -225,9 +228,10 @@ def main():
     w = out.append
     w("# Against the anchors: VTK's CPU volume mappers")
     w("")
-    when = datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC")
+    when = a.started or datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC")
     took = "" if math.isnan(a.minutes) else " (%.0f minutes)" % a.minutes
-    w("Made by `%s` on %s%s, on this project's shared" % (a.command, when, took))
+    at = " at commit %s" % a.commit if a.commit else ""
+    w("Made by `%s`%s, started %s%s, on this project's shared" % (a.command, at, when, took))
     w("2-core machine (Debian 12, ParaView 5.11's VTK, the `vtk-only` preset, Release;")
     w("offscreen windows on Mesa llvmpipe). Each renderer has its own window; the")
     w("renderers take turns round after round, in reverse order every other round,")

@@ -47,6 +47,8 @@ x() { # an X server for the offscreen windows, unless there is one already
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 start=$SECONDS
+started=$(date -u "+%Y-%m-%d %H:%M UTC")
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 # ParaView's stock 'Volume' (merged blocks) and 'Resample To Image' rows,
 # where pvpython is installed: the scene and its view exported by the tool.
 paraview_rows() { # scene zoom size runs
@@ -123,6 +125,7 @@ fi
 minutes=$(( (SECONDS - start + 30) / 60 ))
 python3 Testing/Benchmarks/anchors_report.py "$tmp/times.csv" "$tmp/memory.csv" \
   --command "Testing/Benchmarks/run_anchors.sh${args:+ $args}" --minutes "$minutes" \
+  --started "$started" --commit "$commit" \
   $([ $smoke = 1 ] && echo --smoke) $([ -s "$tmp/growth.csv" ] && echo --growth "$tmp/growth.csv") \
   $([ -s "$tmp/pv-errors.csv" ] && echo --paraview-errors "$tmp/pv-errors.csv") \
   $([ $smoke = 0 ] && echo --plot Testing/Benchmarks/Anchors-growth.png) \
