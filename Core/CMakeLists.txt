@@ -14,6 +14,10 @@ set(core_sources
   src/SpanList.cpp
   src/Compositor.cpp
   src/Renderer.cpp
+  src/GridSummary.cpp
+  src/BandPartition.cpp
+  src/TrianglePacket.cpp
+  src/SortFirst.cpp
   src/KdTree.cpp
   src/KdApproximation.cpp
   src/SceneIndex.cpp

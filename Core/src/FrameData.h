@@ -29,6 +29,7 @@ struct FrameData
   std::vector<std::size_t> triangleOffset; ///< first global triangle ID of each grid (+ total)
   // Per vertex, all grids one after the other. Plain arrays: every entry is
   // written by the parallel transform, so nothing is zeroed serially first.
+  std::size_t vertices = 0; ///< entries of each per-vertex array: the grids', then NearClip's
   std::unique_ptr<ScreenVertex[]> screen;
   std::unique_ptr<double[]> q;                ///< s * omega(z) (point scalars; else 0)
   std::unique_ptr<unsigned char[]> projected; ///< 0: vertex at or behind the near limit

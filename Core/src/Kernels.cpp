@@ -6,16 +6,6 @@ namespace slv
 {
 namespace
 {
-Box boundsOf(const Grid& g)
-{
-  if (!g.bounds.empty() || g.points.empty())
-    return g.bounds;
-  Box b; // a grid not made by the builders
-  for (const Vec3& p : g.points)
-    b.add(p);
-  return b;
-}
-
 /// Is some point of box b on the clipped side of plane p?
 bool cuts(const Plane& p, const Box& b)
 {
@@ -31,7 +21,12 @@ bool Effects::hidden(const Grid& g, BlendMode blend)
   return g.surface && (blend != BlendMode::Composite || !g.surface->visible());
 }
 
-Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+bool Effects::hidden(const GridSummary& g, BlendMode blend)
+{
+  return g.surface && (blend != BlendMode::Composite || !g.surfaceVisible);
+}
+
+Effects Effects::of(const std::vector<GridSummary>& grids, const ScreenTransform& xf,
   const RenderSettings& settings, const double* depthLimit)
 {
   Effects e;
@@ -39,19 +34,20 @@ Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform
   e.blend = settings.blend;
   std::vector<Box> bounds; // of the volume grids
   Box all;                 // of everything drawn
-  for (const Grid* g : grids)
+  bool gradients = false;
+  for (const GridSummary& g : grids)
   {
-    if (hidden(*g, e.blend))
+    if (hidden(g, e.blend))
       continue;
-    const Box b = boundsOf(*g);
-    all.add(b);
-    if (g->surface)
+    all.add(g.bounds);
+    if (g.surface)
     {
       e.surfaces = true; // a surface needs no inside/outside state: not in `bounds`
       continue;
     }
-    e.cellScalars = e.cellScalars || g->cellScalars;
-    bounds.push_back(b);
+    e.cellScalars = e.cellScalars || g.cellScalars;
+    gradients = gradients || g.gradients;
+    bounds.push_back(g.bounds);
   }
   // Grids whose closed bounds touch may share faces: they take the generic
   // kernel, whose per-grid state orders coincident crossings safely.
@@ -62,10 +58,6 @@ Effects Effects::of(const std::vector<const Grid*>& grids, const ScreenTransform
   for (const Plane& p : settings.clipPlanes)
     e.rayInterval = e.rayInterval || cuts(p, all);
   e.method = resolvedIntegration(settings);
-  bool gradients = false;
-  for (const Grid* g : grids)
-    gradients =
-      gradients || (!g->surface && !g->cellScalars && g->gradients.size() == g->points.size());
   const bool composite = e.blend == BlendMode::Composite;
   e.shade = composite && gradients && shadingActive(settings);
   e.gradientOpacity = composite && gradients && gradientOpacityActive(settings);

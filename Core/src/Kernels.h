@@ -2,6 +2,7 @@
 #pragma once
 
 #include "slv/Grid.h"
+#include "slv/GridSummary.h"
 #include "slv/Renderer.h"
 #include "slv/ScreenTransform.h"
 
@@ -41,7 +42,10 @@ struct Effects
   /// transparent, or a blend mode other than Composite)? Its triangles then
   /// never reach the Y-buckets, so that it changes nothing.
   static bool hidden(const Grid& g, BlendMode blend);
-  static Effects of(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  static bool hidden(const GridSummary& g, BlendMode blend);
+  /// From the summaries of all grids of the frame (GridSummary.h), held
+  /// here or not: every process rendering a part of one image decides alike.
+  static Effects of(const std::vector<GridSummary>& grids, const ScreenTransform& xf,
     const RenderSettings& settings, const double* depthLimit);
 };
 

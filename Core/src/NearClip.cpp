@@ -257,6 +257,7 @@ std::uint64_t clipAtNearPlane(const ScreenTransform& xf, int threads, FrameData&
     frame.lit = std::move(lit);
     frame.cq = std::move(cq);
   }
+  frame.vertices = nv + added;
   frame.screen = std::move(screen);
   frame.q = std::move(q);
   frame.projected = std::move(projected);

@@ -4,6 +4,7 @@
 #include "Compositor.h"
 #include "ExtremumKernel.h"
 #include "FrameData.h"
+#include "FramePipeline.h"
 #include "Kernels.h"
 #include "MinimalKernel.h"
 #include "NearClip.h"
@@ -74,6 +75,7 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
     frame.triangleOffset[g + 1] = frame.triangleOffset[g] + grids[g]->faces->size();
   }
   const std::size_t nv = frame.vertexOffset.back();
+  frame.vertices = nv;
   frame.screen.reset(new ScreenVertex[nv]);
   frame.q.reset(new double[nv]);
   frame.projected.reset(new unsigned char[nv]);
@@ -239,7 +241,7 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
   [[maybe_unused]] int threads, Image& out, RenderStats& stats)
 {
   const RayInterval interval(xf, settings);
-  const int bands = buckets.bands();
+  const int bands = static_cast<int>(order.size()); // those asked for
   std::uint64_t fragments = 0, stateErrors = 0;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
@@ -387,41 +389,40 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
 }
 } // namespace
 
-void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  const TransferTable& tf, const RenderSettings& requested, const double* depthLimit, Image& out,
-  RenderStats& stats) const
+void planFrame(const std::vector<GridSummary>& summaries, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& requested, const double* depthLimit,
+  FramePlan& plan)
 {
-  stats = RenderStats{};
-  RenderSettings settings = requested;
-  settings.lights = usableLights(requested.lights);
-  std::unique_ptr<PreIntegrationTable> ownTable; // only when the caller has none
-  if (settings.integration == IntegrationMethod::PreIntegrated && !settings.preIntegration &&
-      !tf.entries.empty())
+  plan.settings = requested;
+  plan.settings.lights = usableLights(requested.lights);
+  plan.ownTable.reset();
+  if (plan.settings.integration == IntegrationMethod::PreIntegrated &&
+      !plan.settings.preIntegration && !tf.entries.empty())
   {
-    ownTable = std::make_unique<PreIntegrationTable>(tf, 256);
-    settings.preIntegration = ownTable.get();
+    plan.ownTable = std::make_unique<PreIntegrationTable>(tf, 256);
+    plan.settings.preIntegration = plan.ownTable.get();
   }
-  out.width = xf.width();
-  out.height = xf.height();
-  out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);
-  if (grids.empty() || !xf.valid() || tf.entries.empty())
-    return;
-
-  const auto t0 = Clock::now();
-  FrameData frame;
 #ifdef _OPENMP
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  plan.threads = plan.settings.threads > 0 ? plan.settings.threads : omp_get_max_threads();
 #else
-  const int threads = 1;
+  plan.threads = 1;
 #endif
-  const Effects effects = Effects::of(grids, xf, settings, depthLimit);
-  transformVertices(
-    grids, xf, threads, effects.gradients(), effects.surfaces ? &settings.lights : nullptr, frame);
+  plan.effects = Effects::of(summaries, xf, plan.settings, depthLimit);
+}
+
+bool prepareFrame(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const FramePlan& plan, FrameData& frame, RenderStats& stats)
+{
+  const RenderSettings& settings = plan.settings;
+  const int threads = plan.threads;
+  const auto t0 = Clock::now();
+  transformVertices(grids, xf, threads, plan.effects.gradients(),
+    plan.effects.surfaces ? &settings.lights : nullptr, frame);
   stats.triangles = frame.triangleOffset.back();
   if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit
   {
     stats.tooManyTriangles = true;
-    return;
+    return false;
   }
   const auto t1 = Clock::now();
   if (settings.tree && settings.tree->elementCount() > stats.triangles)
@@ -436,12 +437,21 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   if (frame.triangleCount() >= UINT32_MAX)
   {
     stats.tooManyTriangles = true;
-    return;
+    return false;
   }
-  const auto tc = Clock::now();
+  stats.transformSeconds = seconds(t0, t1);
+  stats.cullSeconds = seconds(t1, Clock::now());
+  return true;
+}
 
+void scanFrame(const FrameData& frame, const ScreenTransform& xf, const TransferTable& tf,
+  const FramePlan& plan, const double* depthLimit, int firstLine, int lastLine, Image& out,
+  RenderStats& stats)
+{
+  const RenderSettings& settings = plan.settings;
+  const auto tc = Clock::now();
   YBuckets buckets;
-  buckets.build(frame, out.width, out.height, threads);
+  buckets.build(frame, out.width, out.height, plan.threads);
   stats.activeTriangles = buckets.ids.size();
   const auto t2 = Clock::now();
 
@@ -460,29 +470,33 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   const int bands = buckets.bands();
   stats.bucketSerialSeconds = buckets.serialSeconds;
   stats.bandSeconds.assign(bands, 0.0);
+  const int bandBegin = std::max(0, firstLine) / YBuckets::kBandLines;
+  const int bandEnd =
+    std::min(bands, (std::max(0, lastLine) + YBuckets::kBandLines - 1) / YBuckets::kBandLines);
   // Heaviest bands first (longest-processing-time order), estimated by the
   // triangles each band starts with or receives: the last band a thread
   // takes is then a light one, which shortens the tail where the other
   // threads idle. Bands are independent, so the order cannot change the
   // image.
-  std::vector<std::pair<std::size_t, int>> order(bands);
-  for (int band = 0; band < bands; ++band)
+  std::vector<std::pair<std::size_t, int>> order;
+  for (int band = bandBegin; band < bandEnd; ++band)
   {
     const int first = band * YBuckets::kBandLines;
     const int last = std::min(out.height, first + YBuckets::kBandLines);
     const std::size_t load = (buckets.carryOffsets[band + 1] - buckets.carryOffsets[band]) +
                              (buckets.end(last - 1) - buckets.begin(first));
-    order[band] = { load, band };
+    order.push_back({ load, band });
   }
   std::stable_sort(order.begin(), order.end(),
     [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b)
     { return a.first > b.first; });
-  const KernelKind kernel = chooseKernel(effects, settings);
+  const KernelKind kernel = chooseKernel(plan.effects, settings);
   stats.kernel = kernelName(kernel);
   const auto run = [&](auto tag)
   {
     using Kernel = typename decltype(tag)::type;
-    scanBands<Kernel>(frame, buckets, order, xf, tf, settings, depthLimit, threads, out, stats);
+    scanBands<Kernel>(
+      frame, buckets, order, xf, tf, settings, depthLimit, plan.threads, out, stats);
   };
   switch (kernel)
   {
@@ -508,11 +522,25 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
       run(Tag<Compositor>{});
       break;
   }
-  const auto t3 = Clock::now();
-  stats.transformSeconds = seconds(t0, t1);
-  stats.cullSeconds = seconds(t1, tc);
   stats.bucketSeconds = seconds(tc, t2);
-  stats.scanSeconds = seconds(t2, t3);
+  stats.scanSeconds = seconds(t2, Clock::now());
+}
+
+void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& requested, const double* depthLimit, Image& out,
+  RenderStats& stats) const
+{
+  stats = RenderStats{};
+  out.width = xf.width();
+  out.height = xf.height();
+  out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);
+  if (grids.empty() || !xf.valid() || tf.entries.empty())
+    return;
+  FramePlan plan;
+  planFrame(summarize(grids), xf, tf, requested, depthLimit, plan);
+  FrameData frame;
+  if (prepareFrame(grids, xf, plan, frame, stats))
+    scanFrame(frame, xf, tf, plan, depthLimit, 0, out.height, out, stats);
 }
 
 } // namespace slv

@@ -36,21 +36,9 @@ void classify(const FrameData& frame, int width, int height, std::size_t lo, std
     }
     else
       f = frame.clipped[t - gridTriangles];
-    // A face with a vertex on the eye's side of the near plane is drawn as
-    // NearClip's pieces instead.
-    if (!frame.projected[f.v[0]] || !frame.projected[f.v[1]] || !frame.projected[f.v[2]])
-      continue;
-    const ScreenVertex& A = frame.screen[f.v[0]];
-    const ScreenVertex& B = frame.screen[f.v[1]];
-    const ScreenVertex& C = frame.screen[f.v[2]];
-    const double ylo = std::min({ A.y, B.y, C.y }), yhi = std::max({ A.y, B.y, C.y });
-    const double xlo = std::min({ A.x, B.x, C.x }), xhi = std::max({ A.x, B.x, C.x });
-    const int j0 = std::max(0, firstCenterAtOrAbove(ylo));
-    const int j1 = std::min(height - 1, lastCenterBelow(yhi));
-    const int i0 = std::max(0, firstCenterAtOrAbove(xlo));
-    const int i1 = std::min(width - 1, lastCenterBelow(xhi));
-    if (j0 > j1 || i0 > i1)
-      continue; // crosses no scan-line or no pixel centre (3.1.1)
+    int j0, j1;
+    if (!coveredLines(frame, f, width, height, j0, j1))
+      continue; // crosses no scan-line or no pixel centre (3.1.1), or is clipped
     bucketOf[t] = j0;
     lastOf[t] = j1;
     ++lineCount[j0];

@@ -57,4 +57,24 @@ inline int lastCenterBelow(double hi)
   return static_cast<int>(std::ceil(clampForIndex(hi) - 0.5)) - 1;
 }
 
+/// The scan-lines [j0, j1] triangle f covers (3.1.1): false when it covers
+/// no pixel centre of the width x height image, or has a vertex on the
+/// eye's side of the near plane (then NearClip's pieces are drawn instead).
+inline bool coveredLines(
+  const FrameData& frame, const FrameTriangle& f, int width, int height, int& j0, int& j1)
+{
+  if (!frame.projected[f.v[0]] || !frame.projected[f.v[1]] || !frame.projected[f.v[2]])
+    return false;
+  const ScreenVertex& A = frame.screen[f.v[0]];
+  const ScreenVertex& B = frame.screen[f.v[1]];
+  const ScreenVertex& C = frame.screen[f.v[2]];
+  const double ylo = std::min({ A.y, B.y, C.y }), yhi = std::max({ A.y, B.y, C.y });
+  const double xlo = std::min({ A.x, B.x, C.x }), xhi = std::max({ A.x, B.x, C.x });
+  j0 = std::max(0, firstCenterAtOrAbove(ylo));
+  j1 = std::min(height - 1, lastCenterBelow(yhi));
+  const int i0 = std::max(0, firstCenterAtOrAbove(xlo));
+  const int i1 = std::min(width - 1, lastCenterBelow(xhi));
+  return j0 <= j1 && i0 <= i1;
+}
+
 } // namespace slv

@@ -7,6 +7,7 @@ add_executable(CoreTests
   TestUnstructuredGridBuilder.cpp
   TestScanConversion.cpp
   TestRenderer.cpp
+  TestSortFirst.cpp
   TestKdTree.cpp
   TestCropAndCulling.cpp
   TestPreview.cpp
