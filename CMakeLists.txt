@@ -27,7 +27,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 add_subdirectory(Core)
 
 set(scanline_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem ParallelCore
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
   InteractionStyle FiltersCore FiltersExtraction FiltersGeneral FiltersSources FiltersGeometry
   IOXML IOLegacy IOParallel IOExodus IOImage ImagingCore)

@@ -1,4 +1,5 @@
 set(classes
+  vtkScanlineBlockSource
   vtkScanlineKdTreeFilter
   vtkScanlineOverlapSource
   vtkScanlineShuttleSource)

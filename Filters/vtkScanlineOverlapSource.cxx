@@ -266,19 +266,23 @@ int vtkScanlineOverlapSource::RequestData(
   output->SetNumberOfBlocks(count + (this->EmbeddedSurface ? 1 : 0));
   for (int g = 0; g < count; ++g)
   {
+    // Every process keeps each block's place and name; its own are built.
+    const std::string name = "grid " + std::to_string(g);
+    output->GetMetaData(g)->Set(vtkCompositeDataSet::NAME(), name.c_str());
+    if (!this->GeneratesBlock(outputVector, g))
+      continue;
     const Domain& d = this->Mode == SINGLE ? single : overlap[g];
     vtkNew<vtkStructuredGrid> grid;
     this->BuildGrid(g, d.lo, d.hi, grid);
     output->SetBlock(g, grid);
-    const std::string name = "grid " + std::to_string(g);
-    output->GetMetaData(g)->Set(vtkCompositeDataSet::NAME(), name.c_str());
     this->UpdateProgress(static_cast<double>(g + 1) / count);
   }
   if (this->EmbeddedSurface)
   {
     const double c1[3] = { -0.35, -0.2, 0.1 }; // the field's main peak
-    output->SetBlock(count, Sphere(c1, 0.3, 32));
     output->GetMetaData(count)->Set(vtkCompositeDataSet::NAME(), "surface");
+    if (this->GeneratesBlock(outputVector, count))
+      output->SetBlock(count, Sphere(c1, 0.3, 32));
   }
   return 1;
 }

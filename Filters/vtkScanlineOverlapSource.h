@@ -45,15 +45,15 @@
 #define vtkScanlineOverlapSource_h
 
 #include "ScanlineVolumeFiltersModule.h" // For export macro
-#include "vtkMultiBlockDataSetAlgorithm.h"
+#include "vtkScanlineBlockSource.h"
 
 class vtkStructuredGrid;
 
-class SCANLINEVOLUMEFILTERS_EXPORT vtkScanlineOverlapSource : public vtkMultiBlockDataSetAlgorithm
+class SCANLINEVOLUMEFILTERS_EXPORT vtkScanlineOverlapSource : public vtkScanlineBlockSource
 {
 public:
   static vtkScanlineOverlapSource* New();
-  vtkTypeMacro(vtkScanlineOverlapSource, vtkMultiBlockDataSetAlgorithm);
+  vtkTypeMacro(vtkScanlineOverlapSource, vtkScanlineBlockSource);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Modes

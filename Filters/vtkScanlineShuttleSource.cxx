@@ -480,11 +480,14 @@ int vtkScanlineShuttleSource::RequestData(
   output->SetNumberOfBlocks(NumberOfGrids);
   for (int g = 0; g < NumberOfGrids; ++g)
   {
+    // Every process keeps each block's place and name; its own are built.
+    const std::string name = "grid " + std::to_string(g + 1);
+    output->GetMetaData(g)->Set(vtkCompositeDataSet::NAME(), name.c_str());
+    if (!this->GeneratesBlock(outputVector, g))
+      continue;
     vtkNew<vtkStructuredGrid> grid;
     this->BuildGrid(g, grid);
     output->SetBlock(g, grid);
-    const std::string name = "grid " + std::to_string(g + 1);
-    output->GetMetaData(g)->Set(vtkCompositeDataSet::NAME(), name.c_str());
     this->UpdateProgress(static_cast<double>(g + 1) / NumberOfGrids);
   }
   return 1;

@@ -57,15 +57,15 @@
 #define vtkScanlineShuttleSource_h
 
 #include "ScanlineVolumeFiltersModule.h" // For export macro
-#include "vtkMultiBlockDataSetAlgorithm.h"
+#include "vtkScanlineBlockSource.h"
 
 class vtkStructuredGrid;
 
-class SCANLINEVOLUMEFILTERS_EXPORT vtkScanlineShuttleSource : public vtkMultiBlockDataSetAlgorithm
+class SCANLINEVOLUMEFILTERS_EXPORT vtkScanlineShuttleSource : public vtkScanlineBlockSource
 {
 public:
   static vtkScanlineShuttleSource* New();
-  vtkTypeMacro(vtkScanlineShuttleSource, vtkMultiBlockDataSetAlgorithm);
+  vtkTypeMacro(vtkScanlineShuttleSource, vtkScanlineBlockSource);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

@@ -540,6 +540,60 @@
         <Documentation>1 if the last render used a k-d tree attached by the
         Scan-line K-d Tree filter, else 0.</Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderProcesses"
+                            information_only="1"
+                            name="LastRenderProcesses">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Processes the last render ran on: 1 in serial, the MPI processes in parallel (sort-first; see the mapper).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderNumberOfGrids"
+                            information_only="1"
+                            name="LastRenderNumberOfGrids">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Grids (blocks) this process held in the last render.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderFragmentCount"
+                            information_only="1"
+                            name="LastRenderFragmentCount">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Pixel-face crossings of the last render, the whole image's (summed over the processes in parallel).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderBytesSent"
+                            information_only="1"
+                            name="LastRenderBytesSent">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Parallel: bytes of screen-space triangles this process sent the other processes in the last render (0 in serial).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderBytesReceived"
+                            information_only="1"
+                            name="LastRenderBytesReceived">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Parallel: bytes of triangles this process received from the others in the last render (0 in serial).</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderDistributeTime"
+                            information_only="1"
+                            name="LastRenderDistributeTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Parallel: seconds this process spent transforming, culling and packing its triangles in the last render.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderExchangeTime"
+                            information_only="1"
+                            name="LastRenderExchangeTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Parallel: seconds of the triangle exchange in the last render.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderGatherTime"
+                            information_only="1"
+                            name="LastRenderGatherTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Parallel: seconds gathering the rows on process 0 in the last render.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderScanTime"
+                            information_only="1"
+                            name="LastRenderScanTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Seconds of scan conversion and compositing of this process's rows in the last render.</Documentation>
+      </DoubleVectorProperty>
       <!-- End of ScanlineVolumeRepresentation -->
     </RepresentationProxy>
 
@@ -623,6 +677,15 @@
             <Property name="LastRenderPreviewBoxCount" />
             <Property name="LastRenderPreviewError" />
             <Property name="LastRenderKdTreeInUse" />
+            <Property name="LastRenderProcesses" />
+            <Property name="LastRenderNumberOfGrids" />
+            <Property name="LastRenderFragmentCount" />
+            <Property name="LastRenderBytesSent" />
+            <Property name="LastRenderBytesReceived" />
+            <Property name="LastRenderDistributeTime" />
+            <Property name="LastRenderExchangeTime" />
+            <Property name="LastRenderGatherTime" />
+            <Property name="LastRenderScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -707,6 +770,15 @@
             <Property name="LastRenderPreviewBoxCount" />
             <Property name="LastRenderPreviewError" />
             <Property name="LastRenderKdTreeInUse" />
+            <Property name="LastRenderProcesses" />
+            <Property name="LastRenderNumberOfGrids" />
+            <Property name="LastRenderFragmentCount" />
+            <Property name="LastRenderBytesSent" />
+            <Property name="LastRenderBytesReceived" />
+            <Property name="LastRenderDistributeTime" />
+            <Property name="LastRenderExchangeTime" />
+            <Property name="LastRenderGatherTime" />
+            <Property name="LastRenderScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -791,6 +863,15 @@
             <Property name="LastRenderPreviewBoxCount" />
             <Property name="LastRenderPreviewError" />
             <Property name="LastRenderKdTreeInUse" />
+            <Property name="LastRenderProcesses" />
+            <Property name="LastRenderNumberOfGrids" />
+            <Property name="LastRenderFragmentCount" />
+            <Property name="LastRenderBytesSent" />
+            <Property name="LastRenderBytesReceived" />
+            <Property name="LastRenderDistributeTime" />
+            <Property name="LastRenderExchangeTime" />
+            <Property name="LastRenderGatherTime" />
+            <Property name="LastRenderScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -875,6 +956,15 @@
             <Property name="LastRenderPreviewBoxCount" />
             <Property name="LastRenderPreviewError" />
             <Property name="LastRenderKdTreeInUse" />
+            <Property name="LastRenderProcesses" />
+            <Property name="LastRenderNumberOfGrids" />
+            <Property name="LastRenderFragmentCount" />
+            <Property name="LastRenderBytesSent" />
+            <Property name="LastRenderBytesReceived" />
+            <Property name="LastRenderDistributeTime" />
+            <Property name="LastRenderExchangeTime" />
+            <Property name="LastRenderGatherTime" />
+            <Property name="LastRenderScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

@@ -49,6 +49,63 @@
           embedded surface. Default off.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BlockPieces"
+                         command="SetBlockPiece"
+                         set_number_command="SetNumberOfBlockPieces"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0"
+                         panel_visibility="advanced">
+        <Documentation>
+          In a parallel run (pvbatch or pvserver on MPI), the process that
+          generates each block: entry b is block b's process (modulo the
+          number of processes; -1: round robin). Empty (the default): block
+          b on process b modulo the number of processes. The other
+          processes keep the block's place and name with no data.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Scan-line Volume" />
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ScanlineShuttleSource"
+                 class="vtkScanlineShuttleSource"
+                 label="Scan-line Synthetic Shuttle">
+      <Documentation
+        short_help="The thesis's 9-grid shuttle dimensions, as intersecting synthetic grids."
+        long_help="Nine intersecting structured grids with the dimensions of Tarantino's Table 4.1 and an analytic Density field.">
+        Produces a multiblock dataset of nine vtkStructuredGrid blocks
+        ("grid 1" to "grid 9") with the dimensions of the thesis's Table 4.1
+        (941,159 points at Scale 1) and the float point array "Density".
+        The grids intersect: a test and benchmark scene for Scan-line Volume.
+      </Documentation>
+      <DoubleVectorProperty name="Scale"
+                            command="SetScale"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0.1" max="4.0" />
+        <Documentation>
+          Factor on every grid dimension (each rounded, at least 2). Default
+          1 (the thesis's dimensions), range 0.1..4; clamped.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BlockPieces"
+                         command="SetBlockPiece"
+                         set_number_command="SetNumberOfBlockPieces"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0"
+                         panel_visibility="advanced">
+        <Documentation>
+          In a parallel run (pvbatch or pvserver on MPI), the process that
+          generates each block: entry b is block b's process (modulo the
+          number of processes; -1: round robin). Empty (the default): block
+          b on process b modulo the number of processes. The other
+          processes keep the block's place and name with no data.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Scan-line Volume" />
       </Hints>

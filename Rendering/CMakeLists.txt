@@ -3,7 +3,8 @@ set(classes
   vtkScanlineVolumeMapper)
 set(private_classes
   vtkScanlineImageDrawer
-  vtkScanlineSceneBuilder)
+  vtkScanlineSceneBuilder
+  vtkScanlineSortFirst)
 
 vtk_module_add_module(ScanlineVolume::Rendering
   CLASSES ${classes}

@@ -22,13 +22,26 @@ const char* const kFragmentShader = "//VTK::System::Dec\n"
                                     "{\n"
                                     "  gl_FragData[0] = texture(image, texCoord);\n"
                                     "}\n";
+const char* const kDepthFragmentShader = "//VTK::System::Dec\n"
+                                         "in vec2 texCoord;\n"
+                                         "uniform sampler2D image;\n"
+                                         "//VTK::Output::Dec\n"
+                                         "void main()\n"
+                                         "{\n"
+                                         "  vec4 c = texture(image, texCoord);\n"
+                                         "  if (c == vec4(0.0))\n"
+                                         "    discard;\n"
+                                         "  gl_FragData[0] = c;\n"
+                                         "  gl_FragDepth = 0.0;\n"
+                                         "}\n";
 } // namespace
 
 vtkScanlineImageDrawer::vtkScanlineImageDrawer() = default;
 
 vtkScanlineImageDrawer::~vtkScanlineImageDrawer() = default;
 
-bool vtkScanlineImageDrawer::Draw(vtkRenderer* ren, int width, int height, const float* rgba)
+bool vtkScanlineImageDrawer::Draw(
+  vtkRenderer* ren, int width, int height, const float* rgba, bool writeDepth)
 {
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!win || width <= 0 || height <= 0)
@@ -41,25 +54,38 @@ bool vtkScanlineImageDrawer::Draw(vtkRenderer* ren, int width, int height, const
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   if (!this->Texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, const_cast<float*>(rgba)))
     return false;
-  if (!this->Quad)
-    this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, kFragmentShader, nullptr));
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad = writeDepth ? this->DepthQuad : this->Quad;
+  if (!quad)
+    quad.reset(new vtkOpenGLQuadHelper(
+      win, nullptr, writeDepth ? kDepthFragmentShader : kFragmentShader, nullptr));
   else
-    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
-  if (!this->Quad->Program)
+    win->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  if (!quad->Program)
     return false;
 
   vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDepthMask(GL_FALSE);
+  if (writeDepth)
+  {
+    // Depth writes need the test on; ALWAYS passes every fragment.
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+    state->vtkglDepthMask(GL_TRUE);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_FALSE);
+  }
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   this->Texture->Activate();
-  this->Quad->Program->SetUniformi("image", this->Texture->GetTextureUnit());
-  this->Quad->Render();
+  quad->Program->SetUniformi("image", this->Texture->GetTextureUnit());
+  quad->Render();
   this->Texture->Deactivate();
   return true;
 }
@@ -67,7 +93,10 @@ bool vtkScanlineImageDrawer::Draw(vtkRenderer* ren, int width, int height, const
 void vtkScanlineImageDrawer::ReleaseGraphicsResources(vtkWindow* win)
 {
   this->Texture->ReleaseGraphicsResources(win);
-  if (this->Quad)
-    this->Quad->ReleaseGraphicsResources(win);
-  this->Quad.reset();
+  for (std::unique_ptr<vtkOpenGLQuadHelper>* q : { &this->Quad, &this->DepthQuad })
+  {
+    if (*q)
+      (*q)->ReleaseGraphicsResources(win);
+    q->reset();
+  }
 }

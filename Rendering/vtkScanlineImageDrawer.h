@@ -33,7 +33,11 @@ public:
 
   /// Draw width x height premultiplied RGBA floats (row 0 at the bottom)
   /// over the renderer's viewport. Returns false without an OpenGL window.
-  bool Draw(vtkRenderer* ren, int width, int height, const float* rgba);
+  /// With `writeDepth`, every pixel the image covers (any channel non-zero)
+  /// also gets depth 0, the nearest: a depth compositor of several
+  /// processes' images then keeps it (parallel rendering, where the other
+  /// processes draw no volume).
+  bool Draw(vtkRenderer* ren, int width, int height, const float* rgba, bool writeDepth = false);
 
   void ReleaseGraphicsResources(vtkWindow* win);
 
@@ -47,6 +51,7 @@ private:
 
   vtkNew<vtkTextureObject> Texture;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad; ///< the same, writing depth
 };
 
 #endif

@@ -100,20 +100,23 @@ std::size_t vtkScanlineSceneBuilder::Build(
 {
   this->Grids.clear();
   this->Sources.clear();
+  this->Keys.clear();
   this->ArrayName.clear();
   this->CellScalars = false;
   this->Bounds[0] = this->Bounds[2] = this->Bounds[4] = VTK_DOUBLE_MAX;
   this->Bounds[1] = this->Bounds[3] = this->Bounds[5] = VTK_DOUBLE_MIN;
-  this->AddTree(input, "block", sel, owner);
+  this->AddTree(input, 0, "block", sel, owner);
   this->InputGrids = this->Grids.size();
   if (surfaces)
-    this->AddTree(surfaces, "surface input block", sel, owner);
+    this->AddTree(surfaces, 1, "surface input block", sel, owner);
   return this->Grids.size();
 }
 
 void vtkScanlineSceneBuilder::AddTree(
-  vtkDataObject* input, const std::string& prefix, const Selection& sel, vtkObject* owner)
+  vtkDataObject* input, int port, const std::string& prefix, const Selection& sel, vtkObject* owner)
 {
+  const auto keyOf = [port](unsigned flatIndex)
+  { return (static_cast<std::uint64_t>(port) << 32) | flatIndex; };
   const auto add = [&](vtkDataSet* ds, const std::string& name)
   {
     if (auto* pd = vtkPolyData::SafeDownCast(ds))
@@ -123,6 +126,7 @@ void vtkScanlineSceneBuilder::AddTree(
   };
   if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
+    this->CurrentKey = keyOf(0);
     add(ds, prefix + " 0");
   }
   else if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
@@ -145,6 +149,7 @@ void vtkScanlineSceneBuilder::AddTree(
                                          << "), skipped.");
         continue;
       }
+      this->CurrentKey = keyOf(it->GetCurrentFlatIndex());
       add(leaf, name.str());
     }
   }
@@ -251,6 +256,7 @@ void vtkScanlineSceneBuilder::Keep(slv::Grid grid, vtkDataObject* source)
   }
   this->Grids.push_back(std::move(grid));
   this->Sources.push_back(source);
+  this->Keys.push_back(this->CurrentKey);
 }
 
 bool vtkScanlineSceneBuilder::AddBlock(

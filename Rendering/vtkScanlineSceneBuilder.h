@@ -21,6 +21,7 @@
 
 #include "slv/Grid.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ public:
   std::size_t GetNumberOfInputGrids() const { return this->InputGrids; }
   /// The block each grid was built from (for per-block display attributes).
   const std::vector<vtkDataObject*>& GetSources() const { return this->Sources; }
+  /// Each grid's place in the scene, the same on every process of a
+  /// parallel run: input port << 32 | flat block index (0 for a dataset
+  /// input). Grids in key order are the grids in build order.
+  const std::vector<std::uint64_t>& GetKeys() const { return this->Keys; }
 
   const std::vector<slv::Grid>& GetGrids() const { return this->Grids; }
   /// For what the mapper adds to the built grids later (shading gradients).
@@ -82,12 +87,14 @@ private:
 
   bool AddBlock(vtkDataSet* ds, const std::string& name, const Selection& sel, vtkObject* owner);
   bool AddSurface(vtkPolyData* pd, const std::string& name, vtkObject* owner);
-  void AddTree(
-    vtkDataObject* input, const std::string& prefix, const Selection& sel, vtkObject* owner);
+  void AddTree(vtkDataObject* input, int port, const std::string& prefix, const Selection& sel,
+    vtkObject* owner);
   void Keep(slv::Grid grid, vtkDataObject* source);
 
   std::vector<slv::Grid> Grids;
   std::vector<vtkDataObject*> Sources;
+  std::vector<std::uint64_t> Keys;
+  std::uint64_t CurrentKey = 0;
   std::size_t InputGrids = 0;
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   std::string ArrayName;

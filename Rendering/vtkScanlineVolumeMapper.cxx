@@ -17,6 +17,7 @@
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPiecewiseFunction.h"
@@ -35,6 +36,7 @@
 #include "vtkScanlineImageDrawer.h"
 #include "vtkScanlineKdTreeArrays.h"
 #include "vtkScanlineSceneBuilder.h"
+#include "vtkScanlineSortFirst.h"
 
 #include "slv/Gradients.h"
 #include "slv/PreviewGrid.h"
@@ -51,6 +53,9 @@ struct vtkScanlineVolumeMapper::Internals
 {
   vtkNew<vtkScanlineSceneBuilder> Scene;
   vtkNew<vtkScanlineImageDrawer> Display;
+  vtkNew<vtkScanlineSortFirst> SortFirst; ///< parallel frames (SetController)
+  bool WarnedParallelDepth = false, WarnedParallelPreview = false;
+  double GlobalBounds[6] = { 0, -1, 0, -1, 0, -1 }; ///< all processes' (parallel)
   // What the scene was built from: the input object, its (deep) modification
   // time, and the array selection. A camera change touches none of these.
   vtkDataObject* BuiltFrom = nullptr;
@@ -252,6 +257,46 @@ int vtkScanlineVolumeMapper::GetNumberOfSurfaces() const
   return n;
 }
 
+void vtkScanlineVolumeMapper::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Impl->SortFirst->GetController() != controller)
+  {
+    this->Impl->SortFirst->SetController(controller);
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkScanlineVolumeMapper::GetController()
+{
+  return this->Impl->SortFirst->GetController();
+}
+
+void vtkScanlineVolumeMapper::SynchronizeParallelBounds()
+{
+  if (!this->IsParallel())
+    return;
+  Internals& d = *this->Impl;
+  this->UpdateScene();
+  if (d.SortFirst->ShareGrids(d.GridPointers, d.Scene->GetKeys(), d.Scene->GetBounds(), true))
+    this->KeepGlobalBounds();
+}
+
+void vtkScanlineVolumeMapper::KeepGlobalBounds()
+{
+  const slv::Box& all = this->Impl->SortFirst->GetGridList().bounds;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Impl->GlobalBounds[2 * a] = all.empty() ? 0 : all.lo[a];
+    this->Impl->GlobalBounds[2 * a + 1] = all.empty() ? -1 : all.hi[a];
+  }
+}
+
+bool vtkScanlineVolumeMapper::IsParallel()
+{
+  vtkMultiProcessController* c = this->Impl->SortFirst->GetController();
+  return c && c->GetNumberOfProcesses() > 1;
+}
+
 bool vtkScanlineVolumeMapper::UpdateScene()
 {
   if (auto* alg = this->GetInputAlgorithm())
@@ -372,6 +417,15 @@ int vtkScanlineVolumeMapper::GetNumberOfGrids() const
 
 double* vtkScanlineVolumeMapper::GetBounds()
 {
+  if (this->IsParallel())
+  {
+    // No collective step here: GetBounds is called at any time, by any
+    // process alone. The bounds come from the last one.
+    std::copy(this->Impl->GlobalBounds, this->Impl->GlobalBounds + 6, this->Bounds);
+    if (this->Bounds[0] > this->Bounds[1])
+      vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
   if (!this->UpdateScene())
   {
     vtkMath::UninitializeBounds(this->Bounds);
@@ -385,13 +439,27 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   double viewportH, int imageW, int imageH, const double* depthLimit)
 {
   Internals& d = *this->Impl;
-  if (!this->UpdateScene())
+  const bool parallel = this->IsParallel();
+  const bool haveScene = this->UpdateScene();
+  // In parallel every process takes part in each frame, with or without
+  // blocks of its own, and one that cannot render says so in the first
+  // collective step (ShareGrids): then all stop there, and none waits.
+  const auto fail = [&]()
+  {
+    if (parallel)
+    {
+      const double none[6] = { 0, -1, 0, -1, 0, -1 };
+      d.SortFirst->ShareGrids({}, {}, none, false);
+    }
+    return false;
+  };
+  if (!haveScene && !parallel)
     return false;
   vtkVolumeProperty* prop = vol->GetProperty();
   if (!prop)
   {
     vtkErrorMacro("The volume has no vtkVolumeProperty.");
-    return false;
+    return fail();
   }
   // The sampled transfer function follows the property, not the camera.
   if (d.TableProperty != prop || d.TableTime != prop->GetMTime() ||
@@ -424,17 +492,6 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     d.PreStale = false;
   }
 
-  const double* b = d.Scene->GetBounds();
-  const slv::Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const slv::ScreenTransform xf(
-    coreCamera(ren->GetActiveCamera()), viewportW, viewportH, imageW, imageH, centre);
-  if (!xf.valid())
-  {
-    vtkErrorMacro("The camera defines no projection (position on the focal point, view-up along "
-                  "the view direction, or a non-positive view angle or parallel scale); nothing "
-                  "rendered.");
-    return false;
-  }
   slv::RenderSettings rs;
   rs.overlap = static_cast<slv::OverlapPolicy>(this->OverlapPolicy);
   rs.priorityRule = static_cast<slv::PriorityRule>(this->PriorityRule);
@@ -450,7 +507,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
       vtkErrorMacro("CroppingRegionFlags " << this->CroppingRegionFlags
                                            << " are not supported: only VTK_CROP_SUBVOLUME (one "
                                               "restrict box); nothing rendered.");
-      return false;
+      return fail();
     }
     rs.crop = true;
     rs.cropBox = slv::Box::fromBounds(this->CroppingRegionPlanes);
@@ -463,7 +520,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
                     << this->CroppingRegionPlanes[0] << ", " << this->CroppingRegionPlanes[1]
                     << ", ...) are not "
                     << "a box (min > max or not finite); nothing rendered.");
-      return false;
+      return fail();
     }
   }
   if (d.TreeUsable)
@@ -473,7 +530,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     vtkErrorMacro("BlendMode " << this->BlendMode
                                << " is not supported (composite, maximum, minimum, average "
                                   "intensity and additive are); nothing rendered.");
-    return false;
+    return fail();
   }
   rs.blend = static_cast<slv::BlendMode>(this->BlendMode);
   if (!prop->GetDisableGradientOpacity(0))
@@ -530,7 +587,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
         vtkErrorMacro("Clipping plane " << i
                                         << " has no finite origin and non-zero normal; nothing "
                                            "rendered.");
-        return false;
+        return fail();
       }
       rs.clipPlanes.push_back({ { o[0], o[1], o[2] }, { nrm[0], nrm[1], nrm[2] } });
     }
@@ -538,7 +595,15 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
 
   // The preview (3.4.3): the tree's cut drawn as boxes, instead of the cells.
   const slv::KdApproximation* approx = nullptr;
-  if (this->PreviewDepth >= 0)
+  if (this->PreviewDepth >= 0 && parallel)
+  {
+    if (!d.WarnedParallelPreview)
+      vtkWarningMacro("PreviewDepth " << this->PreviewDepth
+                                      << ": previews are not drawn in parallel rendering; "
+                                         "rendering exactly.");
+    d.WarnedParallelPreview = true;
+  }
+  else if (this->PreviewDepth >= 0)
   {
     const std::string& name = d.Scene->GetArrayName();
     const auto& fields = d.Scene->GetCellScalars() ? d.Tree.cellFields : d.Tree.pointFields;
@@ -556,8 +621,53 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
       d.PreviewWarned = true;
     }
   }
+  // The depth centre: of the whole scene, over every process in parallel,
+  // so that all of them transform alike (and as one process would).
+  double b[6];
+  std::copy(d.Scene->GetBounds(), d.Scene->GetBounds() + 6, b);
+  if (parallel)
+  {
+    if (!d.SortFirst->ShareGrids(d.GridPointers, d.Scene->GetKeys(), b, true))
+      return false;
+    this->KeepGlobalBounds();
+    const slv::Box& all = d.SortFirst->GetGridList().bounds;
+    if (all.empty())
+      return false; // no process has a block: the same answer everywhere
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] = all.lo[a];
+      b[2 * a + 1] = all.hi[a];
+    }
+  }
+  const slv::Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const slv::ScreenTransform xf(
+    coreCamera(ren->GetActiveCamera()), viewportW, viewportH, imageW, imageH, centre);
+  if (!xf.valid())
+  {
+    vtkErrorMacro("The camera defines no projection (position on the focal point, view-up along "
+                  "the view direction, or a non-positive view angle or parallel scale); nothing "
+                  "rendered.");
+    if (!parallel)
+      return false;
+    // Every process finds the same: the exchange below then carries nothing.
+  }
   slv::RenderStats stats;
-  if (approx)
+  if (parallel)
+  {
+    const bool rendered = d.SortFirst->Render(xf, d.Table, rs, d.Image, stats, this);
+    this->LastBytesSent = d.SortFirst->GetLastBytesSent();
+    this->LastBytesReceived = d.SortFirst->GetLastBytesReceived();
+    this->LastDistributeTime = d.SortFirst->GetLastDistributeTime();
+    this->LastExchangeTime = d.SortFirst->GetLastExchangeTime();
+    this->LastGatherTime = d.SortFirst->GetLastGatherTime();
+    this->LastRows[0] = d.SortFirst->GetLastFirstRow();
+    this->LastRows[1] = d.SortFirst->GetLastEndRow();
+    this->LastPreviewBoxCount = 0;
+    this->LastPreviewError = 0;
+    if (!rendered || !xf.valid())
+      return false;
+  }
+  else if (approx)
   {
     if (d.PreviewSource != approx || d.PreviewDepth != this->PreviewDepth ||
         d.PreviewTolerance != this->PreviewTolerance || d.PreviewCrop != rs.crop ||
@@ -731,7 +841,14 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // depth with the camera's clipping range, sampled at each ray's pixel).
   std::vector<double> depth;
   vtkRenderWindow* win = ren->GetRenderWindow();
-  if (win && HasOpaqueProps(ren))
+  const bool parallel = this->IsParallel();
+  if (parallel && HasOpaqueProps(ren) && !this->Impl->WarnedParallelDepth)
+  {
+    vtkWarningMacro("Parallel rendering: opaque geometry does not end the rays (each process "
+                    "sees only its own); the volume is drawn over it.");
+    this->Impl->WarnedParallelDepth = true;
+  }
+  if (win && !parallel && HasOpaqueProps(ren))
   {
     std::vector<float> zbuf(static_cast<std::size_t>(vw) * vh, 1.0f);
     if (win->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, zbuf.data()) &&
@@ -759,8 +876,13 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!this->RenderCore(ren, vol, vw, vh, iw, ih, depth.empty() ? nullptr : depth.data()))
     return;
 
+  // In parallel process 0 holds the whole image and draws it, writing a
+  // depth where the volume shows, so that a depth compositor (ParaView's
+  // IceT) keeps it over the other processes' background; they draw nothing.
+  if (parallel && this->GetController()->GetLocalProcessId() != 0)
+    return;
   const slv::Image& im = this->Impl->Image;
-  if (!this->Impl->Display->Draw(ren, im.width, im.height, im.rgba.data()))
+  if (!this->Impl->Display->Draw(ren, im.width, im.height, im.rgba.data(), parallel))
     vtkErrorMacro("Cannot draw the volume image: the render window is not an OpenGL window.");
 }
 
@@ -844,4 +966,8 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "SurfaceProperty: " << this->Impl->SurfaceProperty.GetPointer() << "\n";
   os << indent << "CompositeDataDisplayAttributes: " << this->Impl->Attributes.GetPointer() << "\n";
+  os << indent << "Controller: " << this->Impl->SortFirst->GetController() << "\n";
+  os << indent << "LastBytesSent: " << this->LastBytesSent << "\n";
+  os << indent << "LastBytesReceived: " << this->LastBytesReceived << "\n";
+  os << indent << "LastRows: " << this->LastRows[0] << " " << this->LastRows[1] << "\n";
 }

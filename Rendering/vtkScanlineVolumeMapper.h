@@ -77,6 +77,19 @@
  * whose block signatures do not match the blocks rendered (other geometry,
  * or NaN/Inf in the chosen array blanking other cells) is ignored with a
  * warning.
+ *
+ * Parallel rendering (SetController): with a vtkMultiProcessController of
+ * several processes (pvbatch's or pvserver's MPI controller), each process
+ * holds some blocks and the image is rendered sort-first: the processes
+ * split it into row bands, every process sends each band's owner the
+ * screen-space triangles of its blocks that cover the band, and each owner
+ * renders its rows from all of them. Overlapping blocks on different
+ * processes are therefore rendered exactly, and the image is bitwise
+ * identical to one process rendering all blocks. Process 0 gathers the rows
+ * and draws the image; the others draw nothing. Every process must render
+ * every frame (the steps are collective). Not applied in parallel: opaque
+ * geometry ending the rays (they run to the end of the volume) and the k-d
+ * tree previews (the exact image is drawn; a warning says so once).
  */
 #ifndef vtkScanlineVolumeMapper_h
 #define vtkScanlineVolumeMapper_h
@@ -92,6 +105,7 @@ class vtkCompositeDataDisplayAttributes;
 class vtkDataObject;
 class vtkDoubleArray;
 class vtkImageData;
+class vtkMultiProcessController;
 class vtkProperty;
 class vtkRenderer;
 class vtkVolume;
@@ -430,9 +444,48 @@ public:
   ///@}
 
   /**
-   * Number of grids (blocks) the last build produced.
+   * Number of grids (blocks) the last build produced (this process's own).
    */
   int GetNumberOfGrids() const;
+
+  ///@{
+  /**
+   * The processes that render one image together (see the class
+   * description). Default: none (nullptr), this process renders alone, as
+   * with a controller of one process. All processes must have the same
+   * settings, camera and transfer functions, and all must render each frame.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
+  /**
+   * Parallel only (collective: every process calls it, before the frame):
+   * shares the processes' grids, so that GetBounds returns the bounds of
+   * all their blocks. In parallel GetBounds returns those from the last
+   * frame or call, and uninitialized bounds before the first. A depth
+   * compositor that crops each process's image to its props' bounds
+   * (ParaView's IceT) needs them, as process 0 draws every block.
+   * Does nothing in serial.
+   */
+  void SynchronizeParallelBounds();
+
+  ///@{
+  /**
+   * The last parallel frame (zero in serial): the bytes of triangles this
+   * process sent to the others and received from them, the seconds spent
+   * preparing them (transform, culling, packing), exchanging them and
+   * gathering the rows on process 0, and this process's rows [first, end).
+   * The fragment and triangle counts (GetLastFragmentCount, ...) are then
+   * the whole image's, summed over the processes.
+   */
+  vtkGetMacro(LastBytesSent, vtkTypeInt64);
+  vtkGetMacro(LastBytesReceived, vtkTypeInt64);
+  vtkGetMacro(LastDistributeTime, double);
+  vtkGetMacro(LastExchangeTime, double);
+  vtkGetMacro(LastGatherTime, double);
+  vtkGetVector2Macro(LastRows, int);
+  ///@}
 
   double* GetBounds() override;
   using vtkVolumeMapper::GetBounds;
@@ -481,6 +534,12 @@ protected:
   int SceneBuildCount = 0;
   double LastSceneBuildTime = 0;
   vtkTypeBool SurfaceScalarVisibility = 1;
+  vtkTypeInt64 LastBytesSent = 0;
+  vtkTypeInt64 LastBytesReceived = 0;
+  double LastDistributeTime = 0;
+  double LastExchangeTime = 0;
+  double LastGatherTime = 0;
+  int LastRows[2] = { 0, 0 };
 
 private:
   vtkScanlineVolumeMapper(const vtkScanlineVolumeMapper&) = delete;
@@ -492,6 +551,10 @@ private:
   bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
     int imageH, const double* depthLimit);
   bool UpdateScene();
+  /// A controller of more than one process is set.
+  bool IsParallel();
+  /// GetBounds' answer in parallel, from the last ShareGrids.
+  void KeepGlobalBounds();
   void UpdateTree(vtkDataObject* input);
   /// Grid gradients, once per scene build (shading, gradient opacity).
   void UpdateGradients();

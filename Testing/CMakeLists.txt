@@ -59,7 +59,7 @@ set(scanline_test_libs
   ScanlineVolume::Rendering ScanlineVolume::Filters ScanlineReference
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
-  VTK::IOXML VTK::IOImage VTK::IOLegacy VTK::IOParallel VTK::IOImage)
+  VTK::IOXML VTK::IOImage VTK::IOLegacy VTK::IOParallel VTK::IOImage VTK::ParallelCore)
 
 scanline_add_gtest(TestvtkScanlineVolumeMapper
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineVolumeMapper.cxx
@@ -69,6 +69,9 @@ scanline_add_gtest(TestvtkScanlineOverlapSource
   LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineKdTreeFilter
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineKdTreeFilter.cxx
+  LIBS ${scanline_test_libs})
+scanline_add_gtest(TestvtkScanlineBlockSource
+  SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineBlockSource.cxx
   LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineShuttleSource
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineShuttleSource.cxx

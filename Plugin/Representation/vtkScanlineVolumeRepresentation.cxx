@@ -13,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
@@ -146,6 +147,8 @@ vtkScanlineVolumeRepresentation::vtkScanlineVolumeRepresentation()
   // ranks); prop bounds would make vtkPVRenderView::Update query the mapper
   // before this process has its data delivered.
   this->Volume->SetUseBounds(false);
+  // pvbatch's and pvserver's MPI processes (one process elsewhere: serial).
+  this->Mapper->SetController(vtkMultiProcessController::GetGlobalController());
   this->Property->SetScalarOpacityUnitDistance(1.0);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
@@ -236,12 +239,12 @@ int vtkScanlineVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this,
       /*deliver_to_client=*/false, /*gather_before_delivery=*/false);
     vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
-    // Several ranks: let the view redistribute cells (kd-tree) and composite
-    // the ranks' images in depth order, as for unstructured volumes.
-    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
-    vtkPVRenderView::SetOrderedCompositingConfiguration(inInfo, this,
-      vtkPVRenderView::DATA_IS_REDISTRIBUTABLE | vtkPVRenderView::USE_DATA_FOR_LOAD_BALANCING);
-    vtkPVRenderView::SetRedistributionModeToUniquelyAssignBoundaryCells(inInfo, this);
+    // Several ranks: the blocks stay where they are and the mapper renders
+    // sort-first over all ranks, exact where blocks on different ranks
+    // overlap; no redistribution, no ordered compositing. Its steps are
+    // collective, so every rank must render every frame, with data or not:
+    // IceT's "render empty images".
+    outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
   }
   else if (request_type == vtkPVView::REQUEST_UPDATE_LOD())
@@ -260,7 +263,22 @@ int vtkScanlineVolumeRepresentation::ProcessViewRequest(
       delivered = producer->GetProducer()->GetOutputDataObject(producer->GetIndex());
     }
     const bool drawable = this->UpdateMapperParameters(inInfo, delivered);
+    // In parallel a rank without blocks of its own still renders (the
+    // mapper's steps are collective); UpdateMapperParameters then refuses
+    // only for reasons every rank shares (no colour array, wrong kind).
     this->Volume->SetVisibility(this->GetVisibility() && drawable ? 1 : 0);
+    vtkMultiProcessController* controller = this->Mapper->GetController();
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      // IceT takes from each rank only the pixels its props' bounds cover,
+      // and rank 0 draws every block: the volume's bounds are all ranks'
+      // (collective, as this request runs on every rank before the frame).
+      this->Volume->SetUseBounds(true);
+      if (this->Volume->GetVisibility())
+      {
+        this->Mapper->SynchronizeParallelBounds();
+      }
+    }
     this->UpdateRendererObservers();
   }
   return 1;
@@ -347,8 +365,12 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   const bool report = key != this->LastArrayMessageKey;
   this->LastArrayMessageKey = key;
 
+  // In parallel a rank may hold no blocks, or none with the array, while
+  // others do: only the reasons all ranks share stop the rendering.
+  const bool parallel =
+    this->Mapper->GetController() && this->Mapper->GetController()->GetNumberOfProcesses() > 1;
   const ArrayScan scan = scanArrays(delivered, name);
-  if (scan.leaves == 0)
+  if (scan.leaves == 0 && !parallel)
   {
     // ParaView's placeholder (a bare vtkDataObject) where the data is not,
     // e.g. on the client of a client-server session: silently nothing.
@@ -391,7 +413,7 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   }
   {
     const int found = cells ? scan.withCellArray : scan.withPointArray;
-    if (found == 0)
+    if (found == 0 && !parallel)
     {
       if (report)
       {
@@ -429,7 +451,9 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   // sample distance, when a tree is in use. GetBounds() brings the mapper's
   // scene (and tree) up to date for this data and array: built once, reused
   // by the render that follows.
-  if (interactive && this->InteractivePreviewDepth >= 0)
+  // Not in parallel: the mapper draws no previews there, and each rank's
+  // tree could change its own sample distance, not the others'.
+  if (interactive && this->InteractivePreviewDepth >= 0 && !parallel)
   {
     this->Mapper->GetBounds();
     if (this->Mapper->GetKdTreeInUse())
@@ -746,6 +770,53 @@ double vtkScanlineVolumeRepresentation::GetLastRenderPreviewError()
 int vtkScanlineVolumeRepresentation::GetLastRenderKdTreeInUse()
 {
   return this->Mapper->GetKdTreeInUse() ? 1 : 0;
+}
+
+//----------------------------------------------------------------------------
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderProcesses()
+{
+  vtkMultiProcessController* c = this->Mapper->GetController();
+  return c ? c->GetNumberOfProcesses() : 1;
+}
+
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderNumberOfGrids()
+{
+  return this->Mapper->GetNumberOfGrids();
+}
+
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderFragmentCount()
+{
+  return static_cast<vtkIdType>(this->Mapper->GetLastFragmentCount());
+}
+
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderBytesSent()
+{
+  return static_cast<vtkIdType>(this->Mapper->GetLastBytesSent());
+}
+
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderBytesReceived()
+{
+  return static_cast<vtkIdType>(this->Mapper->GetLastBytesReceived());
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderDistributeTime()
+{
+  return this->Mapper->GetLastDistributeTime();
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderExchangeTime()
+{
+  return this->Mapper->GetLastExchangeTime();
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderGatherTime()
+{
+  return this->Mapper->GetLastGatherTime();
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderScanTime()
+{
+  return this->Mapper->GetLastScanTime();
 }
 
 //----------------------------------------------------------------------------

@@ -269,6 +269,25 @@ public:
   int GetLastRenderKdTreeInUse();
   ///@}
 
+  ///@{
+  /**
+   * The mapper's last render on this process: the processes it ran on (1 in
+   * serial), the grids this process held, the whole image's fragments, and
+   * in parallel the bytes of triangles sent to and received from the other
+   * processes and the seconds spent preparing, exchanging and gathering
+   * (see vtkScanlineVolumeMapper::SetController); the scan seconds.
+   */
+  vtkIdType GetLastRenderProcesses();
+  vtkIdType GetLastRenderNumberOfGrids();
+  vtkIdType GetLastRenderFragmentCount();
+  vtkIdType GetLastRenderBytesSent();
+  vtkIdType GetLastRenderBytesReceived();
+  double GetLastRenderDistributeTime();
+  double GetLastRenderExchangeTime();
+  double GetLastRenderGatherTime();
+  double GetLastRenderScanTime();
+  ///@}
+
   /**
    * 1 if this representation switched the renderer's depth peeling for
    * volumes off for the last render of its view on this process (it was on

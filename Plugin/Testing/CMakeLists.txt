@@ -11,6 +11,7 @@
 #   ScanlineVolumePlugin.Interaction     interactive LOD sample distance, depth peeling, occlusion
 #   ScanlineVolumePlugin.KdTree          Scan-line K-d Tree filter, restrict box, previews, preview as LOD
 #   ScanlineVolumePlugin.ClientServer    pvserver + client
+#   ScanlineVolumePlugin.Parallel        mpirun -np 2/3 pvbatch, mpirun -np 2 pvserver: bitwise = serial
 #   ScanlineVolumePlugin.PluginPath      auto-load from PV_PLUGIN_PATH (build tree)
 #   ScanlineVolumePlugin.GUI             (d) paraview --dr --script=... under the caller's X server
 #   ScanlineVolumePlugin.Install         cmake --install into a scratch prefix, layout checked
@@ -73,6 +74,19 @@ scanline_plugin_test(KdTree TestScanlineVolumeKdTree.py)
 if(scanline_pvserver)
   scanline_plugin_test(ClientServer TestScanlineVolumeClientServer.py
     ENV "SCANLINE_PVSERVER=${scanline_pvserver}")
+endif()
+find_program(SCANLINE_MPIRUN NAMES mpirun mpiexec)
+if(TARGET ParaView::pvbatch)
+  set(scanline_pvbatch "$<TARGET_FILE:ParaView::pvbatch>")
+else()
+  find_program(SCANLINE_PVBATCH NAMES pvbatch)
+  set(scanline_pvbatch "${SCANLINE_PVBATCH}")
+endif()
+if(scanline_pvserver AND scanline_pvbatch AND SCANLINE_MPIRUN)
+  scanline_plugin_test(Parallel TestScanlineVolumeParallel.py
+    ENV "SCANLINE_PVSERVER=${scanline_pvserver}" "SCANLINE_PVBATCH=${scanline_pvbatch}"
+        "SCANLINE_MPIRUN=${SCANLINE_MPIRUN}")
+  set_tests_properties(ScanlineVolumePlugin.Parallel PROPERTIES TIMEOUT 900)
 endif()
 scanline_plugin_test(PluginPath TestScanlineVolumePluginPath.py
   PLUGIN_PATH "${scanline_plugin_dir}" EXPECT_DIR "${scanline_plugin_dir}")

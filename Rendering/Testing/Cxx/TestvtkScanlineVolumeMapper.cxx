@@ -7,6 +7,7 @@
 #include <vtkActor.h>
 #include <vtkAutoInit.h>
 #include <vtkCompositeDataDisplayAttributes.h>
+#include <vtkDummyController.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkPartitionedDataSet.h>
 #include <vtkPartitionedDataSetCollection.h>
@@ -406,6 +407,41 @@ TEST(vtkScanlineVolumeMapper, NumberOfThreadsNeverChangesTheImage)
   EXPECT_EQ(m->GetNumberOfThreads(), 0);
   m->SetNumberOfThreads(-4);
   EXPECT_EQ(m->GetNumberOfThreads(), 0);
+}
+
+// Issue 9: a controller of one process (a plain VTK app, pvbatch without
+// MPI) renders serially: the same image, nothing exchanged. The parallel
+// path itself is tested under mpirun (ScanlineVolumePlugin.Parallel).
+TEST(vtkScanlineVolumeMapper, OneProcessControllerRendersSerially)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 7, [](double x, double y, double z) { return 1 + x * y - z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  std::vector<float> serial;
+  for (bool controller : { false, true })
+  {
+    Render r;
+    r.renderer->GetActiveCamera()->SetPosition(1.5, 1.1, 2.2);
+    vtkNew<vtkDummyController> one;
+    if (controller)
+      r.mapper->SetController(one);
+    EXPECT_EQ(r.mapper->GetController(), controller ? one.GetPointer() : nullptr);
+    const auto& img = r.run(im, prop, 40, 33);
+    ASSERT_FALSE(img.empty());
+    if (!controller)
+      serial = img;
+    else
+      EXPECT_EQ(img, serial);
+    EXPECT_EQ(r.mapper->GetLastBytesSent(), 0);
+    EXPECT_EQ(r.mapper->GetLastBytesReceived(), 0);
+    // Serial bounds are the data's, in parallel (none here) too.
+    const double* b = r.mapper->GetBounds();
+    EXPECT_DOUBLE_EQ(b[0], lo[0]);
+    EXPECT_DOUBLE_EQ(b[5], hi[2]);
+    std::ostringstream os;
+    r.mapper->Print(os);
+    EXPECT_NE(os.str().find("Controller: "), std::string::npos);
+  }
 }
 
 // Issue 7: the kernel follows the effects the scene uses, through the VTK

@@ -1,0 +1,107 @@
+"""The scene of the parallel tests and benchmark (issue 9), for pvbatch run
+serially or under mpirun, and for a pvpython client of an MPI pvserver.
+
+As a script (pvbatch):
+  scanline_parallel_scene.py OUT_PREFIX [--pieces 0,1,0] [--source overlap|shuttle]
+      [--size W H] [--frames N]
+renders the overlap demo (or the synthetic shuttle) with block b generated
+on process pieces[b] (BlockPieces), saves OUT_PREFIX-<k>.png for each of two
+views and writes OUT_PREFIX.json: what rank 0's representation reported
+(processes, its grids, fragments, bytes, times) per view.
+
+FXAA is off: it filters the composited image of a parallel render, not the
+serial one, so with it the two differ at edges (measured: up to 5 of 255).
+"""
+import json
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scanline_test_utils as u
+from paraview.simple import *
+
+INFO = ["LastRenderProcesses", "LastRenderNumberOfGrids", "LastRenderFragmentCount",
+        "LastRenderBytesSent", "LastRenderBytesReceived", "LastRenderDistributeTime",
+        "LastRenderExchangeTime", "LastRenderGatherTime", "LastRenderScanTime"]
+
+VIEWS = [(30, 20), (-50, 35)]  # azimuth, elevation after a reset
+
+
+def build(pieces=None, source="overlap", size=(240, 200)):
+    """The view and representation of the scene, ready to render."""
+    view = u.make_view(size)
+    view.Background = [0.1, 0.2, 0.3]
+    view.UseFXAA = 0
+    if source == "shuttle":
+        src = ScanlineShuttleSource()
+        array = ("POINTS", "Density")
+    else:
+        src = ScanlineOverlapDemo()
+        src.Resolution = 17
+        array = ("POINTS", "Field")
+    if pieces:
+        src.BlockPieces = list(pieces)
+    rep = Show(src, view)
+    rep.SetRepresentationType("Scan-line Volume")
+    u.colour_volume(rep, array)
+    return view, rep
+
+
+def look(view, k):
+    view.ResetCamera()
+    cam = view.GetActiveCamera()
+    cam.Azimuth(VIEWS[k][0])
+    cam.Elevation(VIEWS[k][1])
+    cam.OrthogonalizeViewUp()
+    view.ResetCamera()
+
+
+def report(rep):
+    return {name: u.info(rep, name) for name in INFO}
+
+
+def main():
+    args = sys.argv[1:]
+    prefix = args[0]
+    pieces, source, size, frames = None, "overlap", (240, 200), 1
+    k = 1
+    while k < len(args):
+        if args[k] == "--pieces":
+            pieces = [int(p) for p in args[k + 1].split(",")]
+            k += 2
+        elif args[k] == "--source":
+            source = args[k + 1]
+            k += 2
+        elif args[k] == "--size":
+            size = (int(args[k + 1]), int(args[k + 2]))
+            k += 3
+        elif args[k] == "--frames":
+            frames = int(args[k + 1])
+            k += 2
+        else:
+            raise SystemExit("unknown argument %s" % args[k])
+    u.load_plugin(globals())
+    view, rep = build(pieces, source, size)
+    out = {"pieces": pieces, "source": source, "size": list(size), "views": []}
+    for v in range(len(VIEWS)):
+        look(view, v)
+        times = []
+        for _ in range(max(1, frames)):
+            view.StillRender()
+            t0 = time.perf_counter()
+            view.StillRender()  # the camera did not move: a whole frame again
+            times.append(time.perf_counter() - t0)
+        entry = report(rep)
+        entry["frame_seconds"] = sorted(times)[len(times) // 2]
+        entry["frames"] = len(times)
+        SaveScreenshot("%s-%d.png" % (prefix, v), view, ImageResolution=list(size),
+                       TransparentBackground=0)
+        out["views"].append(entry)
+    with open(prefix + ".json", "w") as f:
+        json.dump(out, f, indent=1)
+    print("wrote %s-*.png and %s.json" % (prefix, prefix), flush=True)
+
+
+if __name__ == "__main__":
+    main()
