@@ -594,6 +594,12 @@
         <SimpleDoubleInformationHelper />
         <Documentation>Seconds of scan conversion and compositing of this process's rows in the last render.</Documentation>
       </DoubleVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderTrianglesReused"
+                            information_only="1"
+                            name="LastRenderTrianglesReused">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Parallel: 1 when the last render exchanged no triangles, nothing they depend on (camera, data, array, culling, shading, surface lighting) having changed on any process, e.g. after a transfer function edit; else 0.</Documentation>
+      </IdTypeVectorProperty>
       <!-- End of ScanlineVolumeRepresentation -->
     </RepresentationProxy>
 
@@ -686,6 +692,7 @@
             <Property name="LastRenderExchangeTime" />
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
+            <Property name="LastRenderTrianglesReused" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -779,6 +786,7 @@
             <Property name="LastRenderExchangeTime" />
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
+            <Property name="LastRenderTrianglesReused" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -872,6 +880,7 @@
             <Property name="LastRenderExchangeTime" />
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
+            <Property name="LastRenderTrianglesReused" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -965,6 +974,7 @@
             <Property name="LastRenderExchangeTime" />
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
+            <Property name="LastRenderTrianglesReused" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

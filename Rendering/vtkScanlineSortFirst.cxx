@@ -115,13 +115,30 @@ bool vtkScanlineSortFirst::ShareGrids(const std::vector<const slv::Grid*>& grids
 }
 
 bool vtkScanlineSortFirst::Render(const slv::ScreenTransform& xf, const slv::TransferTable& tf,
-  const slv::RenderSettings& settings, slv::Image& out, slv::RenderStats& stats, vtkObject* owner)
+  const slv::RenderSettings& settings, const std::vector<double>& geometryKey, slv::Image& out,
+  slv::RenderStats& stats, vtkObject* owner)
 {
   vtkMultiProcessController* c = this->Controller;
   const int P = c->GetNumberOfProcesses();
   const int me = c->GetLocalProcessId();
-  const int height = xf.height(), width = xf.width();
+  const int height = xf.height();
   const auto start = Clock::now();
+
+  // Nothing the triangles depend on changed anywhere: render the rows again
+  // from the kept ones, exchanging nothing (bitwise equal to exchanging).
+  const bool same = !this->KeptKey.empty() && geometryKey == this->KeptKey &&
+                    this->Kept.processes() == P && this->Kept.height() == height;
+  int changed = same ? 0 : 1, anyChanged = 1;
+  c->AllReduce(&changed, &anyChanged, 1, vtkCommunicator::MAX_OP);
+  this->LastReused = anyChanged == 0;
+  if (this->LastReused)
+  {
+    this->LastBytesSent = this->LastBytesReceived = 0;
+    this->LastDistributeTime = this->LastExchangeTime = 0;
+    return this->Finish(xf, tf, settings, this->Kept, out, stats, this->KeptCounts, owner);
+  }
+  this->KeptKey.clear();
+  this->KeptPackets.clear();
 
   // Last frame's band times balance this frame's bands (the same on every
   // process: they were summed over all of them).
@@ -214,15 +231,31 @@ bool vtkScanlineSortFirst::Render(const slv::ScreenTransform& xf, const slv::Tra
   if (!this->AllOk(!packets.empty()))
     return false;
 
+  this->KeptPackets = std::move(packets);
+  this->Kept = bands;
+  this->KeptCounts = sent;
+  if (!this->Finish(xf, tf, settings, bands, out, stats, sent, owner))
+    return false;
+  this->KeptKey = geometryKey;
+  return true;
+}
+
+bool vtkScanlineSortFirst::Finish(const slv::ScreenTransform& xf, const slv::TransferTable& tf,
+  const slv::RenderSettings& settings, const slv::BandPartition& bands, slv::Image& out,
+  slv::RenderStats& stats, const slv::RenderStats& sent, vtkObject* owner)
+{
+  vtkMultiProcessController* c = this->Controller;
+  const int P = c->GetNumberOfProcesses();
+  const int me = c->GetLocalProcessId();
+  const int height = xf.height(), width = xf.width();
   std::vector<const slv::TrianglePacket*> in;
-  for (const slv::TrianglePacket& p : packets)
+  for (const slv::TrianglePacket& p : this->KeptPackets)
     in.push_back(&p);
   this->LastFirstRow = bands.first[me];
   this->LastEndRow = bands.first[me + 1];
   slv::Image rows;
   slv::SortFirst::renderRows(
     this->List.summaries, in, xf, tf, settings, this->LastFirstRow, this->LastEndRow, rows, stats);
-  packets.clear();
   if (stats.tooManyTriangles)
     vtkErrorWithObjectMacro(owner, "Parallel rendering: process "
                                      << me << " received " << stats.triangles
@@ -234,6 +267,7 @@ bool vtkScanlineSortFirst::Render(const slv::ScreenTransform& xf, const slv::Tra
   // straight into place on process 0.
   const auto gatherStart = Clock::now();
   const std::size_t row = 4 * static_cast<std::size_t>(width);
+  std::vector<vtkIdType> lengths(P), offsets(P);
   for (int p = 0; p < P; ++p)
   {
     lengths[p] = static_cast<vtkIdType>(row * (bands.first[p + 1] - bands.first[p]));

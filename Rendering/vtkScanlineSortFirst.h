@@ -60,9 +60,16 @@ public:
   /// Step 2. `settings.tree` indexes this process's own grids (in key
   /// order). On process 0 `out` is the whole image; on the others only
   /// their rows are set. False on every process when any fails.
+  /// `geometryKey` sums up what the triangles sent depend on (the view, the
+  /// scene and its build, the culling, what each vertex carries): when it
+  /// is the last frame's on every process (one AllReduce tells), nothing is
+  /// exchanged and each process renders its rows again from the triangles
+  /// it kept, e.g. after a transfer function edit.
   bool Render(const slv::ScreenTransform& xf, const slv::TransferTable& tf,
-    const slv::RenderSettings& settings, slv::Image& out, slv::RenderStats& stats,
-    vtkObject* owner);
+    const slv::RenderSettings& settings, const std::vector<double>& geometryKey, slv::Image& out,
+    slv::RenderStats& stats, vtkObject* owner);
+  /// Whether the last Render reused the kept triangles (no exchange).
+  bool GetLastReused() const { return this->LastReused; }
 
   ///@{
   /// The last Render's exchange: bytes this process sent to others and
@@ -86,13 +93,25 @@ private:
   void operator=(const vtkScanlineSortFirst&) = delete;
 
   bool AllOk(bool ok);
+  /// Renders this process's rows of `bands` from KeptPackets, gathers them
+  /// and sums the counters (`sent`: this process's distribution counts).
+  bool Finish(const slv::ScreenTransform& xf, const slv::TransferTable& tf,
+    const slv::RenderSettings& settings, const slv::BandPartition& bands, slv::Image& out,
+    slv::RenderStats& stats, const slv::RenderStats& sent, vtkObject* owner);
 
   vtkSmartPointer<vtkMultiProcessController> Controller;
   slv::GridList List;
   std::vector<const slv::Grid*> FrameGrids;
   std::vector<std::unique_ptr<slv::Grid>> Placeholders;
   std::vector<double> BandCost; ///< last frame's seconds per band, all processes
-  int BandCostHeight = -1;      ///< the image height BandCost is for
+  // The triangles this process received last, for the rows of Kept, and
+  // the key they were made for (empty: none kept).
+  std::vector<slv::TrianglePacket> KeptPackets;
+  slv::BandPartition Kept;
+  std::vector<double> KeptKey;
+  slv::RenderStats KeptCounts; ///< the distribution's counts for Kept
+  bool LastReused = false;
+  int BandCostHeight = -1; ///< the image height BandCost is for
   vtkTypeInt64 LastBytesSent = 0, LastBytesReceived = 0;
   double LastExchangeTime = 0, LastGatherTime = 0, LastDistributeTime = 0;
   int LastFirstRow = 0, LastEndRow = 0;

@@ -654,7 +654,40 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   slv::RenderStats stats;
   if (parallel)
   {
-    const bool rendered = d.SortFirst->Render(xf, d.Table, rs, d.Image, stats, this);
+    // What the triangles sent depend on (vtkScanlineSortFirst::Render): not
+    // the transfer function, the blend arithmetic or the thread count.
+    const slv::Camera cam = coreCamera(ren->GetActiveCamera());
+    std::vector<double> key = { cam.position.x, cam.position.y, cam.position.z, cam.focalPoint.x,
+      cam.focalPoint.y, cam.focalPoint.z, cam.viewUp.x, cam.viewUp.y, cam.viewUp.z, cam.viewAngle,
+      double(cam.parallel), cam.parallelScale, cam.nearClip, viewportW, viewportH, double(imageW),
+      double(imageH), centre.x, centre.y, centre.z, double(this->SceneBuildCount),
+      double(this->GradientBuildCount), double(rs.shading.enabled), rs.shading.ambient,
+      rs.shading.diffuse, rs.shading.specular, double(gradientOpacity), double(rs.blend),
+      double(rs.overlap == slv::OverlapPolicy::Priority &&
+             rs.priorityRule == slv::PriorityRule::FinestCell),
+      double(rs.crop), double(rs.tree != nullptr), double(surfaces) };
+    for (double v : rs.cropBox.lo)
+      key.push_back(rs.crop ? v : 0);
+    for (double v : rs.cropBox.hi)
+      key.push_back(rs.crop ? v : 0);
+    if (surfaces)
+    {
+      // Surfaces are lit per vertex before they are sent.
+      for (const slv::Light& l : rs.lights)
+        key.insert(key.end(),
+          { l.direction.x, l.direction.y, l.direction.z, l.colour.x, l.colour.y, l.colour.z });
+      for (const slv::Grid* g : d.GridPointers)
+        if (g->surface)
+        {
+          const slv::SurfaceMaterial& m = g->surface->material;
+          key.insert(
+            key.end(), { m.colour.r, m.colour.g, m.colour.b, m.colour.a, double(m.pointColours),
+                         m.opacity, m.ambient, m.diffuse, m.specular, m.specularPower,
+                         m.specularColour.x, m.specularColour.y, m.specularColour.z });
+        }
+    }
+    const bool rendered = d.SortFirst->Render(xf, d.Table, rs, key, d.Image, stats, this);
+    this->LastTrianglesReused = d.SortFirst->GetLastReused();
     this->LastBytesSent = d.SortFirst->GetLastBytesSent();
     this->LastBytesReceived = d.SortFirst->GetLastBytesReceived();
     this->LastDistributeTime = d.SortFirst->GetLastDistributeTime();

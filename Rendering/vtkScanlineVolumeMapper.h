@@ -487,6 +487,15 @@ public:
   vtkGetVector2Macro(LastRows, int);
   ///@}
 
+  /**
+   * Parallel: 1 when the last frame exchanged nothing, because nothing the
+   * screen-space triangles depend on had changed on any process (camera,
+   * viewport, data, array, culling, shading or surface lighting): e.g. a
+   * transfer function edit. Each process then rendered its rows again from
+   * the triangles it kept. 0 in serial.
+   */
+  vtkGetMacro(LastTrianglesReused, vtkTypeBool);
+
   double* GetBounds() override;
   using vtkVolumeMapper::GetBounds;
 
@@ -540,6 +549,7 @@ protected:
   double LastExchangeTime = 0;
   double LastGatherTime = 0;
   int LastRows[2] = { 0, 0 };
+  vtkTypeBool LastTrianglesReused = 0;
 
 private:
   vtkScanlineVolumeMapper(const vtkScanlineVolumeMapper&) = delete;

@@ -11,7 +11,7 @@ packages=(
   mpi-default-dev libdouble-conversion-dev liblz4-dev libtiff-dev libglew-dev
   libutfcpp-dev libeigen3-dev python3-dev
   libhdf5-dev libnetcdf-dev libx11-dev libgl1-mesa-dri
-  cmake ninja-build build-essential libgtest-dev xvfb xauth
+  cmake ninja-build build-essential libgtest-dev xvfb xauth openmpi-bin
   clang clang-format python3-matplotlib python3-numpy
 )
 missing=()

@@ -819,6 +819,11 @@ double vtkScanlineVolumeRepresentation::GetLastRenderScanTime()
   return this->Mapper->GetLastScanTime();
 }
 
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderTrianglesReused()
+{
+  return this->Mapper->GetLastTrianglesReused() ? 1 : 0;
+}
+
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
 {

@@ -275,7 +275,8 @@ public:
    * serial), the grids this process held, the whole image's fragments, and
    * in parallel the bytes of triangles sent to and received from the other
    * processes and the seconds spent preparing, exchanging and gathering
-   * (see vtkScanlineVolumeMapper::SetController); the scan seconds.
+   * (see vtkScanlineVolumeMapper::SetController), and 1 when no triangles
+   * had to be exchanged (GetLastTrianglesReused); the scan seconds.
    */
   vtkIdType GetLastRenderProcesses();
   vtkIdType GetLastRenderNumberOfGrids();
@@ -286,6 +287,7 @@ public:
   double GetLastRenderExchangeTime();
   double GetLastRenderGatherTime();
   double GetLastRenderScanTime();
+  vtkIdType GetLastRenderTrianglesReused();
   ///@}
 
   /**

@@ -102,6 +102,16 @@ for name, ranks, pieces, root_grids in [("np2", 2, "0,1,0", 2), ("np3", 3, "0,2,
         check(entry["LastRenderFragmentCount"] == ref["views"][v]["LastRenderFragmentCount"],
               "%s: the serial render's %d fragments (got %d)"
               % (what, ref["views"][v]["LastRenderFragmentCount"], entry["LastRenderFragmentCount"]))
+        # The second still render of an unchanged view exchanged nothing.
+        check(entry["LastRenderTrianglesReused"] == 0 and entry["repeat_reused"] == 1,
+              "%s: the frame after a camera move exchanged triangles, its repeat none" % what)
+    what = "%s (BlockPieces %s) after a transfer function edit" % (name, pieces)
+    same_image(u.output_path("serial-tf.png"), u.output_path("%s-tf.png" % name), what)
+    edited = got["edited"]
+    check(edited["LastRenderTrianglesReused"] == 1 and edited["LastRenderBytesSent"] == 0 and
+          edited["LastRenderBytesReceived"] == 0,
+          "%s: no triangles exchanged (sent %d, received %d bytes)"
+          % (what, edited["LastRenderBytesSent"], edited["LastRenderBytesReceived"]))
 
 # pvserver on two MPI ranks, this process as its client.
 sock = socket.socket()

@@ -23,7 +23,8 @@ from paraview.simple import *
 
 INFO = ["LastRenderProcesses", "LastRenderNumberOfGrids", "LastRenderFragmentCount",
         "LastRenderBytesSent", "LastRenderBytesReceived", "LastRenderDistributeTime",
-        "LastRenderExchangeTime", "LastRenderGatherTime", "LastRenderScanTime"]
+        "LastRenderExchangeTime", "LastRenderGatherTime", "LastRenderScanTime",
+        "LastRenderTrianglesReused"]
 
 VIEWS = [(30, 20), (-50, 35)]  # azimuth, elevation after a reset
 
@@ -49,8 +50,12 @@ def build(pieces=None, source="overlap", size=(240, 200)):
 
 
 def look(view, k):
-    view.ResetCamera()
+    """View k, the same however often it is set (from a fixed start)."""
     cam = view.GetActiveCamera()
+    cam.SetFocalPoint(0, 0, 0)
+    cam.SetPosition(0, 0, 1)
+    cam.SetViewUp(0, 1, 0)
+    view.ResetCamera()
     cam.Azimuth(VIEWS[k][0])
     cam.Elevation(VIEWS[k][1])
     cam.OrthogonalizeViewUp()
@@ -85,19 +90,37 @@ def main():
     view, rep = build(pieces, source, size)
     out = {"pieces": pieces, "source": source, "size": list(size), "views": []}
     for v in range(len(VIEWS)):
-        look(view, v)
+        # Timed frames: the camera turns by 0.01 degree and back, so every
+        # frame is a whole one (an unchanged view exchanges nothing).
+        cam = view.GetActiveCamera()
         times = []
-        for _ in range(max(1, frames)):
-            view.StillRender()
+        for f in range(max(1, frames)):
+            look(view, v)
+            if f % 2 == 0:
+                cam.Azimuth(0.01)
             t0 = time.perf_counter()
-            view.StillRender()  # the camera did not move: a whole frame again
+            view.StillRender()
             times.append(time.perf_counter() - t0)
+        look(view, v)
+        view.StillRender()
         entry = report(rep)
         entry["frame_seconds"] = sorted(times)[len(times) // 2]
         entry["frames"] = len(times)
+        t0 = time.perf_counter()
+        view.StillRender()  # nothing changed: the triangles are reused
+        entry["repeat_seconds"] = time.perf_counter() - t0
+        entry["repeat_reused"] = u.info(rep, "LastRenderTrianglesReused")
         SaveScreenshot("%s-%d.png" % (prefix, v), view, ImageResolution=list(size),
                        TransparentBackground=0)
         out["views"].append(entry)
+    # A transfer function edit at the last view: the triangles stay valid.
+    pwf = GetOpacityTransferFunction(rep.ColorArrayName[1])
+    points = list(pwf.Points)
+    points[5] = 0.4  # the top of the opacity ramp
+    pwf.Points = points
+    view.StillRender()
+    out["edited"] = report(rep)
+    SaveScreenshot("%s-tf.png" % prefix, view, ImageResolution=list(size), TransparentBackground=0)
     with open(prefix + ".json", "w") as f:
         json.dump(out, f, indent=1)
     print("wrote %s-*.png and %s.json" % (prefix, prefix), flush=True)
