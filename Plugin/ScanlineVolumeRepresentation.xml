@@ -600,6 +600,30 @@
         <SimpleIdTypeInformationHelper />
         <Documentation>Parallel: 1 when the last render exchanged no triangles, nothing they depend on (camera, data, array, culling, shading, surface lighting) having changed on any process, e.g. after a transfer function edit; else 0.</Documentation>
       </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastRenderBytesTotal"
+                            information_only="1"
+                            name="LastRenderBytesTotal">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Parallel: bytes of triangles all processes sent in the last render.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderMaxDistributeTime"
+                            information_only="1"
+                            name="LastRenderMaxDistributeTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Parallel: the largest seconds any process spent preparing its triangles in the last render.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderMaxExchangeTime"
+                            information_only="1"
+                            name="LastRenderMaxExchangeTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Parallel: the largest seconds any process spent in the triangle exchange in the last render.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="GetLastRenderMaxScanTime"
+                            information_only="1"
+                            name="LastRenderMaxScanTime">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Parallel: the largest seconds any process spent scanning its rows in the last render.</Documentation>
+      </DoubleVectorProperty>
       <!-- End of ScanlineVolumeRepresentation -->
     </RepresentationProxy>
 
@@ -693,6 +717,10 @@
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
             <Property name="LastRenderTrianglesReused" />
+            <Property name="LastRenderBytesTotal" />
+            <Property name="LastRenderMaxDistributeTime" />
+            <Property name="LastRenderMaxExchangeTime" />
+            <Property name="LastRenderMaxScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -787,6 +815,10 @@
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
             <Property name="LastRenderTrianglesReused" />
+            <Property name="LastRenderBytesTotal" />
+            <Property name="LastRenderMaxDistributeTime" />
+            <Property name="LastRenderMaxExchangeTime" />
+            <Property name="LastRenderMaxScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -881,6 +913,10 @@
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
             <Property name="LastRenderTrianglesReused" />
+            <Property name="LastRenderBytesTotal" />
+            <Property name="LastRenderMaxDistributeTime" />
+            <Property name="LastRenderMaxExchangeTime" />
+            <Property name="LastRenderMaxScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
@@ -975,6 +1011,10 @@
             <Property name="LastRenderGatherTime" />
             <Property name="LastRenderScanTime" />
             <Property name="LastRenderTrianglesReused" />
+            <Property name="LastRenderBytesTotal" />
+            <Property name="LastRenderMaxDistributeTime" />
+            <Property name="LastRenderMaxExchangeTime" />
+            <Property name="LastRenderMaxScanTime" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

@@ -149,13 +149,18 @@ bool vtkScanlineSortFirst::Render(const slv::ScreenTransform& xf, const slv::Tra
   slv::RenderStats sent;
   slv::SortFirst::distribute(
     this->FrameGrids, this->List.summaries, xf, tf, settings, bands, packets, sent);
+  // This process's own triangles stay as they are; the others' packets
+  // go out as bytes.
   std::vector<std::vector<unsigned char>> wire(P);
   std::vector<long long> mySizes(P);
+  slv::TrianglePacket own = std::move(packets[me]);
   for (int d = 0; d < P; ++d)
   {
+    if (d == me)
+      continue;
     packets[d].serialize(wire[d]);
     mySizes[d] = static_cast<long long>(wire[d].size());
-    std::vector<slv::PacketTriangle>().swap(packets[d].triangles); // the bytes are kept
+    packets[d].clear();
   }
   packets.clear();
   this->LastDistributeTime = since(start);
@@ -200,7 +205,8 @@ bool vtkScanlineSortFirst::Render(const slv::ScreenTransform& xf, const slv::Tra
     }
     if (d == me)
       received.assign(static_cast<std::size_t>(total) + 1, 0);
-    c->GatherV(wire[d].data(), d == me ? received.data() : nullptr,
+    unsigned char none = 0; // a valid address for an empty message
+    c->GatherV(wire[d].empty() ? &none : wire[d].data(), d == me ? received.data() : nullptr,
       static_cast<vtkIdType>(wire[d].size()), lengths.data(), offsets.data(), d);
     if (d != me)
       this->LastBytesSent += static_cast<vtkTypeInt64>(wire[d].size());
@@ -211,9 +217,12 @@ bool vtkScanlineSortFirst::Render(const slv::ScreenTransform& xf, const slv::Tra
         if (p != me)
           this->LastBytesReceived += static_cast<vtkTypeInt64>(lengths[p]);
       packets.resize(P);
+      packets[me] = std::move(own);
       bool readable = true;
       for (int p = 0; p < P && readable; ++p)
       {
+        if (p == me)
+          continue;
         std::string error;
         readable = packets[p].deserialize(received.data() + offsets[p],
           static_cast<std::size_t>(lengths[p]), this->List.summaries.size(), error);
@@ -294,12 +303,17 @@ bool vtkScanlineSortFirst::Finish(const slv::ScreenTransform& xf, const slv::Tra
       stats.bandSeconds.data(), this->BandCost.data(), bandCount, vtkCommunicator::SUM_OP);
   this->BandCostHeight = height;
   stats.bandSeconds = this->BandCost;
-  const long long counts[5] = { static_cast<long long>(sent.triangles),
+  const long long counts[6] = { static_cast<long long>(sent.triangles),
     static_cast<long long>(stats.activeTriangles), static_cast<long long>(stats.fragments),
-    static_cast<long long>(sent.culledTriangles),
-    static_cast<long long>(sent.nearClippedTriangles) };
-  long long sums[5] = { 0, 0, 0, 0, 0 };
-  c->AllReduce(counts, sums, 5, vtkCommunicator::SUM_OP);
+    static_cast<long long>(sent.culledTriangles), static_cast<long long>(sent.nearClippedTriangles),
+    static_cast<long long>(this->LastBytesSent) };
+  long long sums[6] = { 0, 0, 0, 0, 0, 0 };
+  c->AllReduce(counts, sums, 6, vtkCommunicator::SUM_OP);
+  this->LastBytesTotal = sums[5];
+  // The slowest process's phases: what a frame waits for.
+  const double phases[3] = { this->LastDistributeTime, this->LastExchangeTime,
+    stats.bucketSeconds + stats.scanSeconds };
+  c->AllReduce(phases, this->LastMaxTimes, 3, vtkCommunicator::MAX_OP);
   stats.triangles = static_cast<std::uint64_t>(sums[0]);
   stats.activeTriangles = static_cast<std::uint64_t>(sums[1]);
   stats.fragments = static_cast<std::uint64_t>(sums[2]);

@@ -82,6 +82,10 @@ public:
   double GetLastDistributeTime() const { return this->LastDistributeTime; }
   int GetLastFirstRow() const { return this->LastFirstRow; }
   int GetLastEndRow() const { return this->LastEndRow; }
+  /// All processes' bytes sent, and the largest distribution, exchange and
+  /// scan (Y-buckets and scan-lines) seconds of any process.
+  vtkTypeInt64 GetLastBytesTotal() const { return this->LastBytesTotal; }
+  const double* GetLastMaxTimes() const { return this->LastMaxTimes; }
   ///@}
 
 protected:
@@ -112,7 +116,8 @@ private:
   slv::RenderStats KeptCounts; ///< the distribution's counts for Kept
   bool LastReused = false;
   int BandCostHeight = -1; ///< the image height BandCost is for
-  vtkTypeInt64 LastBytesSent = 0, LastBytesReceived = 0;
+  vtkTypeInt64 LastBytesSent = 0, LastBytesReceived = 0, LastBytesTotal = 0;
+  double LastMaxTimes[3] = { 0, 0, 0 };
   double LastExchangeTime = 0, LastGatherTime = 0, LastDistributeTime = 0;
   int LastFirstRow = 0, LastEndRow = 0;
 };

@@ -688,6 +688,9 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     }
     const bool rendered = d.SortFirst->Render(xf, d.Table, rs, key, d.Image, stats, this);
     this->LastTrianglesReused = d.SortFirst->GetLastReused();
+    this->LastBytesTotal = d.SortFirst->GetLastBytesTotal();
+    std::copy(
+      d.SortFirst->GetLastMaxTimes(), d.SortFirst->GetLastMaxTimes() + 3, this->LastMaxPhaseTimes);
     this->LastBytesSent = d.SortFirst->GetLastBytesSent();
     this->LastBytesReceived = d.SortFirst->GetLastBytesReceived();
     this->LastDistributeTime = d.SortFirst->GetLastDistributeTime();

@@ -496,6 +496,16 @@ public:
    */
   vtkGetMacro(LastTrianglesReused, vtkTypeBool);
 
+  ///@{
+  /**
+   * Parallel: the bytes all processes sent in the last frame, and the
+   * largest seconds any process spent preparing its triangles, exchanging
+   * them, and scanning its rows (Y-buckets, scan-lines, compositing).
+   */
+  vtkGetMacro(LastBytesTotal, vtkTypeInt64);
+  vtkGetVector3Macro(LastMaxPhaseTimes, double);
+  ///@}
+
   double* GetBounds() override;
   using vtkVolumeMapper::GetBounds;
 
@@ -550,6 +560,8 @@ protected:
   double LastGatherTime = 0;
   int LastRows[2] = { 0, 0 };
   vtkTypeBool LastTrianglesReused = 0;
+  vtkTypeInt64 LastBytesTotal = 0;
+  double LastMaxPhaseTimes[3] = { 0, 0, 0 };
 
 private:
   vtkScanlineVolumeMapper(const vtkScanlineVolumeMapper&) = delete;

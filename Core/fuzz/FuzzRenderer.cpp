@@ -7,10 +7,13 @@
 // render. The run must not crash, hang, or trip ASan/UBSan, and every
 // pixel it writes must be finite and in [0, 1]; anything else aborts, which
 // libFuzzer reports with the input that caused it (Testing/Stability.md
-// says how such an input becomes a regression test).
+// says how such an input becomes a regression test). The same frame is
+// then rendered sort-first over simulated processes (issue 9), which must
+// give the same bits, and a packet with bytes changed is fed back in.
 #include "slv/Gradients.h"
 #include "slv/PreIntegration.h"
 #include "slv/Renderer.h"
+#include "slv/SortFirst.h"
 #include "slv/StructuredGridBuilder.h"
 #include "slv/SurfaceBuilder.h"
 #include "slv/UnstructuredGridBuilder.h"
@@ -23,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace
@@ -384,5 +388,81 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "pixel value %g outside [0, 1]\n", double(v));
       std::abort();
     }
+
+  // Issue 9: the same frame sort-first over 1 to 4 simulated processes,
+  // each grid on one of them, must give the same bits (without a depth
+  // buffer, which sort-first does not take); and a packet with bytes
+  // changed must be refused or render without harm.
+  const int processes = in.ConsumeIntegralInRange<int>(1, 4);
+  const std::vector<slv::GridSummary> summaries = slv::summarize(ptrs);
+  std::vector<std::unique_ptr<slv::Grid>> placeholders;
+  for (const slv::GridSummary& s : summaries)
+    placeholders.push_back(slv::placeholderGrid(s));
+  std::vector<int> holder(ptrs.size());
+  for (int& h : holder)
+    h = in.ConsumeIntegralInRange<int>(0, processes - 1);
+  const slv::BandPartition bands = slv::BandPartition::even(xf.height(), processes);
+  std::vector<std::vector<slv::TrianglePacket>> sent(processes);
+  for (int p = 0; p < processes; ++p)
+  {
+    std::vector<const slv::Grid*> mine;
+    for (std::size_t g = 0; g < ptrs.size(); ++g)
+      mine.push_back(holder[g] == p ? ptrs[g] : placeholders[g].get());
+    slv::RenderStats st;
+    slv::SortFirst::distribute(mine, summaries, xf, tf, rs, bands, sent[p], st);
+  }
+  const bool compare = depth.empty() && !stats.tooManyTriangles;
+  for (int d = 0; d < processes; ++d)
+  {
+    std::vector<slv::TrianglePacket> got(processes);
+    std::vector<const slv::TrianglePacket*> ptrsIn;
+    for (int p = 0; p < processes; ++p)
+    {
+      std::vector<unsigned char> bytes;
+      sent[p][d].serialize(bytes);
+      std::string error;
+      if (!got[p].deserialize(bytes.data(), bytes.size(), summaries.size(), error))
+      {
+        std::fprintf(stderr, "a packet of %d to %d does not read back: %s\n", p, d, error.c_str());
+        std::abort();
+      }
+      ptrsIn.push_back(&got[p]);
+    }
+    slv::Image rows;
+    slv::RenderStats st;
+    slv::SortFirst::renderRows(
+      summaries, ptrsIn, xf, tf, rs, bands.first[d], bands.first[d + 1], rows, st);
+    const std::size_t row = 4 * static_cast<std::size_t>(xf.width());
+    for (std::size_t k = row * bands.first[d]; compare && k < row * bands.first[d + 1]; ++k)
+      if (!(rows.rgba[k] == img.rgba[k]) && !(std::isnan(rows.rgba[k]) && std::isnan(img.rgba[k])))
+      {
+        std::fprintf(stderr, "sort-first over %d processes: value %zu is %.9g, one process %.9g\n",
+          processes, k, double(rows.rgba[k]), double(img.rgba[k]));
+        std::abort();
+      }
+  }
+  if (processes > 1 && !sent[0][processes - 1].empty())
+  {
+    std::vector<unsigned char> bytes;
+    sent[0][processes - 1].serialize(bytes);
+    for (int k = in.ConsumeIntegralInRange<int>(1, 8); k > 0; --k)
+      bytes[in.ConsumeIntegralInRange<std::size_t>(0, bytes.size() - 1)] =
+        in.ConsumeIntegral<unsigned char>();
+    bytes.resize(in.ConsumeIntegralInRange<std::size_t>(0, bytes.size()));
+    slv::TrianglePacket bad;
+    std::string error;
+    if (bad.deserialize(bytes.data(), bytes.size(), summaries.size(), error))
+    {
+      slv::Image rows;
+      slv::RenderStats st;
+      slv::SortFirst::renderRows(summaries, { &bad }, xf, tf, rs, 0, xf.height(), rows, st);
+      for (float v : rows.rgba)
+        if (!(v >= 0 && v <= 1))
+        {
+          std::fprintf(stderr, "a changed packet rendered %g, outside [0, 1]\n", double(v));
+          std::abort();
+        }
+    }
+  }
   return 0;
 }

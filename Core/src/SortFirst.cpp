@@ -254,10 +254,8 @@ void SortFirst::renderRows(const std::vector<GridSummary>& summaries,
     }
     base += n;
   }
-  // The order of arrival changes nothing (depth ties go by key), but a
-  // fixed order keeps the Y-buckets the same from run to run.
-  std::sort(frame.clipped.begin(), frame.clipped.end(),
-    [](const FrameTriangle& a, const FrameTriangle& b) { return a.key < b.key; });
+  // Packet after packet, in the caller's (process) order: a fixed order,
+  // though any would give the same image (depth ties go by key).
   const int first = std::max(0, firstLine), last = std::min(out.height, lastLine);
   if (first >= last)
     return;

@@ -824,6 +824,26 @@ vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderTrianglesReused()
   return this->Mapper->GetLastTrianglesReused() ? 1 : 0;
 }
 
+vtkIdType vtkScanlineVolumeRepresentation::GetLastRenderBytesTotal()
+{
+  return static_cast<vtkIdType>(this->Mapper->GetLastBytesTotal());
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderMaxDistributeTime()
+{
+  return this->Mapper->GetLastMaxPhaseTimes()[0];
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderMaxExchangeTime()
+{
+  return this->Mapper->GetLastMaxPhaseTimes()[1];
+}
+
+double vtkScanlineVolumeRepresentation::GetLastRenderMaxScanTime()
+{
+  return this->Mapper->GetLastMaxPhaseTimes()[2];
+}
+
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
 {

@@ -288,6 +288,11 @@ public:
   double GetLastRenderGatherTime();
   double GetLastRenderScanTime();
   vtkIdType GetLastRenderTrianglesReused();
+  /// Parallel: all processes' bytes sent; the slowest process's phases.
+  vtkIdType GetLastRenderBytesTotal();
+  double GetLastRenderMaxDistributeTime();
+  double GetLastRenderMaxExchangeTime();
+  double GetLastRenderMaxScanTime();
   ///@}
 
   /**

@@ -24,7 +24,8 @@ from paraview.simple import *
 INFO = ["LastRenderProcesses", "LastRenderNumberOfGrids", "LastRenderFragmentCount",
         "LastRenderBytesSent", "LastRenderBytesReceived", "LastRenderDistributeTime",
         "LastRenderExchangeTime", "LastRenderGatherTime", "LastRenderScanTime",
-        "LastRenderTrianglesReused"]
+        "LastRenderTrianglesReused", "LastRenderBytesTotal", "LastRenderMaxDistributeTime",
+        "LastRenderMaxExchangeTime", "LastRenderMaxScanTime"]
 
 VIEWS = [(30, 20), (-50, 35)]  # azimuth, elevation after a reset
 

@@ -1,0 +1,175 @@
+"""Writes Parallel.md from the CSV files of Testing/Benchmarks/parallel.sh.
+
+  parallel_report.py Parallel.csv Parallel-errors.csv --command CMD --started T
+      --commit C --minutes M > Parallel.md
+
+Parallel.csv: one line per (renderer, ranks, threads): scene, ranks, size,
+renderer, prep_s, median_s, frames, rank 0's information properties of the
+last frame (Scan-line rows), threads. Parallel-errors.csv: renderer, rmse,
+max_error of each renderer's 128x128 screenshot on 2 ranks.
+"""
+import argparse
+import csv
+import math
+
+# Measured in Anchors.md (Anchors-growth.csv): the shuttle and the 10x
+# shuttle at 500x500 on one process with 2 threads, and their triangle IDs.
+SHUTTLE_FRAME_S, SHUTTLE10_FRAME_S = 1.123121, 5.811224
+SHUTTLE_TRIANGLES, SHUTTLE10_TRIANGLES = 5423584, 55353392
+BAND_LINES = 8  # YBuckets::kBandLines: the smallest unit of rows a rank owns
+
+
+def num(s):
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("times")
+    ap.add_argument("errors")
+    ap.add_argument("--command", default="Testing/Benchmarks/parallel.sh")
+    ap.add_argument("--started", default="")
+    ap.add_argument("--commit", default="")
+    ap.add_argument("--minutes", type=float, default=math.nan)
+    a = ap.parse_args()
+    header = ["scene", "ranks", "size", "renderer", "prep_s", "median_s", "frames", "fragments",
+              "bytes_total", "bytes_sent", "bytes_received", "max_distribute_s",
+              "max_exchange_s", "max_scan_s", "gather_s", "reused", "threads"]
+    rows = [dict(zip(header, r)) for r in csv.reader(open(a.times)) if r]
+    errors = {r[0]: (num(r[1]), num(r[2])) for r in csv.reader(open(a.errors)) if len(r) >= 3}
+    out = []
+    w = out.append
+    size = rows[0]["size"] if rows else "?"
+    scene = rows[0]["scene"] if rows else "?"
+    w("# Parallel rendering on MPI (issue 9)")
+    w("")
+    w("Made by `%s` at commit %s, started %s (%.0f minutes), on this project's shared"
+      % (a.command, a.commit, a.started, a.minutes))
+    w("2-core machine: Debian 12, ParaView 5.11 (pvbatch, Open MPI 4.1 over shared memory),")
+    w("Mesa llvmpipe. Scene `%s` (the synthetic shuttle, 9 intersecting grids, %d"
+      % (scene, SHUTTLE_TRIANGLES))
+    w("triangle IDs) at %sx%s, read from one `.vtm` by ParaView's reader, which spreads the" % (size, size))
+    w("blocks over the ranks; the anchors' camera and transfer function (`anchors --describe`).")
+    w("Frame times are medians of whole frames: each frame turns the camera by 0.01 degree")
+    w("and back (an unchanged view would exchange nothing), renderers taking turns, FXAA off.")
+    w("The statistics are rank 0's information properties of the last frame: bytes all")
+    w("ranks sent, and the slowest rank's phases.")
+    w("")
+    w("## Frame time")
+    w("")
+    base = next((num(r["median_s"]) for r in rows
+                 if r["renderer"] == "scanline" and r["ranks"] == "1" and r["threads"] == "2"),
+                math.nan)
+    w("| renderer | ranks | threads per rank | preprocessing s | median frame s | frames | ratio to Scan-line, 1 rank, 2 threads |")
+    w("|---|---|---|---|---|---|---|")
+    names = {"scanline": "Scan-line Volume", "pv-volume": "ParaView 'Volume' of the merged blocks"}
+    for r in rows:
+        m = num(r["median_s"])
+        w("| %s | %s | %s | %.3f | %.3f | %s | %.2f |" % (
+            names.get(r["renderer"], r["renderer"]), r["ranks"], r["threads"], num(r["prep_s"]),
+            m, r["frames"], m / base if base > 0 else math.nan))
+    w("")
+    w("## What a frame exchanges, and where its time goes (Scan-line Volume)")
+    w("")
+    w("| ranks | threads | fragments | bytes all ranks sent | bytes per triangle ID | slowest prepare s | slowest exchange s | slowest scan s | gather s | exchange / scan |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    two = None
+    for r in rows:
+        if r["renderer"] != "scanline":
+            continue
+        b = num(r["bytes_total"])
+        x, s = num(r["max_exchange_s"]), num(r["max_scan_s"])
+        w("| %s | %s | %s | %d | %.1f | %.3f | %.3f | %.3f | %.4f | %.2f |" % (
+            r["ranks"], r["threads"], r["fragments"], b, b / SHUTTLE_TRIANGLES,
+            num(r["max_distribute_s"]), x, s, num(r["gather_s"]), x / s if s > 0 else math.nan))
+        if r["ranks"] == "2":
+            two = r
+    w("")
+    w("In serial (1 rank) nothing is exchanged: the mapper renders as before")
+    w("(side by side, 5 runs at 500x500, one thread: post_tets, combustor and")
+    w("overlap within 3 % of the previous commit, in both directions).")
+    w("")
+    w("## Errors against the ground truth (2 ranks, 128x128 screenshots, RGB)")
+    w("")
+    w("| renderer | RMSE | max error |")
+    w("|---|---|---|")
+    for k, (rmse, mx) in errors.items():
+        w("| %s | %.3g | %.3g |" % (names.get(k, k), rmse, mx))
+    w("")
+    w("Scan-line Volume's image on 2 ranks is bitwise its 1-rank image (the")
+    w("`ScanlineVolumePlugin.Parallel` test); ParaView's Volume renders the")
+    w("merged cells, whose overlaps it cannot resolve, after redistributing them.")
+    w("")
+    if two:
+        model(w, two, size)
+    print("\n".join(out))
+
+
+def model(w, two, size):
+    """Time at P ranks for the 10x shuttle, from the 2-rank measurement."""
+    P2 = 2
+    height = int(size)
+    bands = (height + BAND_LINES - 1) // BAND_LINES
+    dist2, exch2, scan2 = (num(two["max_distribute_s"]), num(two["max_exchange_s"]),
+                           num(two["max_scan_s"]))
+    bytes2 = num(two["bytes_total"])
+    gather2 = num(two["gather_s"])
+    # Per-triangle-ID preparation, one thread: the slowest rank's time times
+    # the ranks over the IDs.
+    d = dist2 * P2 / SHUTTLE_TRIANGLES
+    # Exchange: bytes per triangle ID, and the bandwidth the slowest rank saw
+    # (its received share of the bytes over its exchange time).
+    beta = bytes2 / SHUTTLE_TRIANGLES
+    bw = (bytes2 / P2) / exch2 if exch2 > 0 else math.nan
+    # Scan: the 1-rank scan work, grown to the 10x shuttle by the measured
+    # frame-time ratio, split over the ranks that own bands.
+    growth = SHUTTLE10_FRAME_S / SHUTTLE_FRAME_S
+    scan_work = scan2 * P2
+    w("## A model for the 10x shuttle at 16 and 256 ranks")
+    w("")
+    w("From the 2-rank row above (%sx%s, one thread per rank), for %d triangle IDs:"
+      % (size, size, SHUTTLE10_TRIANGLES))
+    w("")
+    w("- prepare: %.1f ns per triangle ID on one thread (slowest rank x 2 / IDs), split over" % (d * 1e9))
+    w("  the ranks: `t_prep = %.3g s x N / P`;" % d)
+    w("- exchange: %.1f bytes per triangle ID (an upper bound for the 10x shuttle, whose smaller"
+      % beta)
+    w("  triangles cover fewer pixel centres), a rank receiving its 1/P share at the %.2f GB/s"
+      % (bw / 1e9))
+    w("  this machine's ranks saw (shared memory: a network's differs; the model scales it as")
+    w("  measured), plus one collective per rank per frame (not measured apart; counted as 0):")
+    w("  `t_exch = beta N / (P bw)`;")
+    w("- scan: the 2-rank scan work (%.3f s on each of 2 ranks) times %.2f, the measured ratio of"
+      % (scan2, growth))
+    w("  the 10x to the 1x shuttle's frame (Anchors.md, 2 threads, 500x500), over the ranks that")
+    w("  own rows: a rank owns whole 8-row bands, so at most %d of them at %d rows:" % (bands, height))
+    w("  `t_scan = %.3f s x %.2f / min(P, %d)`;" % (scan_work, growth, bands))
+    w("- gather: the rows to rank 0, the whole image's floats at the same bandwidth: %.4f s"
+      % gather2)
+    w("  measured, constant in P.")
+    w("")
+    w("| ranks | prepare s | exchange s | scan s | gather s | frame s (sum) | ranks owning rows |")
+    w("|---|---|---|---|---|---|---|")
+    for P in (2, 16, 256):
+        tp = d * SHUTTLE10_TRIANGLES / P
+        tx = beta * SHUTTLE10_TRIANGLES / (P * bw)
+        owners = min(P, bands)
+        ts = scan_work * growth / owners
+        tg = gather2
+        w("| %d | %.3f | %.3f | %.3f | %.4f | %.3f | %d |" % (P, tp, tx, ts, tg, tp + tx + ts + tg,
+                                                           owners))
+    w("")
+    w("Limits the model shows: beyond %d ranks at %d rows the scan stops shrinking (8-row"
+      % (bands, height))
+    w("bands); the ranks beyond it only prepare and send. Band imbalance within a frame is in the")
+    w("measured scan time at 2 ranks only; the next frame's bands follow the last one's times.")
+    w("The model assumes every rank's triangles are spread evenly over the image, as the")
+    w("reader's block assignment gives here.")
+    w("")
+
+
+if __name__ == "__main__":
+    main()
