@@ -736,6 +736,13 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     this->LastPreviewBoxCount = 0;
     this->LastPreviewError = 0;
   }
+  if (!parallel)
+  {
+    // The serial frame's phases, in the parallel ones' terms.
+    this->LastMaxPhaseTimes[0] = stats.transformSeconds + stats.cullSeconds;
+    this->LastMaxPhaseTimes[1] = 0;
+    this->LastMaxPhaseTimes[2] = stats.bucketSeconds + stats.scanSeconds;
+  }
   this->LastBucketSerialTime = stats.bucketSerialSeconds;
   d.BandTimes = stats.bandSeconds;
   this->LastCulledTriangleCount = stats.culledTriangles;

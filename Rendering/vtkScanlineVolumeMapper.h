@@ -500,7 +500,9 @@ public:
   /**
    * Parallel: the bytes all processes sent in the last frame, and the
    * largest seconds any process spent preparing its triangles, exchanging
-   * them, and scanning its rows (Y-buckets, scan-lines, compositing).
+   * them, and scanning its rows (Y-buckets, scan-lines, compositing). In
+   * serial: 0 bytes, and the frame's transform and culling, 0, and its
+   * Y-buckets and scan.
    */
   vtkGetMacro(LastBytesTotal, vtkTypeInt64);
   vtkGetVector3Macro(LastMaxPhaseTimes, double);

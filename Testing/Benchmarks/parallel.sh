@@ -40,16 +40,26 @@ start=$SECONDS
 started=$(date -u "+%Y-%m-%d %H:%M UTC")
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 x "$tool" --describe "$scene" --zoom 1 --out "$tmp" > /dev/null
-bench() { # threads launcher... ; appends CSV rows with a threads column
-  local threads=$1
+# The shuttle's blocks by size over two ranks (greedy, largest first).
+balanced=1,1,0,0,0,1,1,0,0
+bench() { # threads launcher... [--pieces-balanced]; appends CSV rows: threads, spread
+  local threads=$1 spread=reader extra=()
   shift
+  if [ "${*: -1}" = --pieces-balanced ]; then
+    set -- "${@:1:$#-1}"
+    spread=balanced extra=(--pieces "$balanced")
+  fi
   OMP_NUM_THREADS=$threads x "$@" Testing/Benchmarks/parallel_paraview.py "$tmp" "$scene" \
-    --plugin "$plugin" --size "$size" --runs "$runs" |
-    awk -v t="$threads" -F, '/^scene,/ {next} /^[a-z]/ && NF > 6 {print $0 "," t}' >> "$tmp/times.csv"
+    --plugin "$plugin" --size "$size" --runs "$runs" "${extra[@]}" |
+    awk -v t="$threads" -v s="$spread" -F, '/^scene,/ {next} /^[a-z]/ && NF > 6 {print $0 "," t "," s}' \
+      >> "$tmp/times.csv"
 }
 bench 2 pvbatch
 bench 1 pvbatch
 bench 1 mpirun -np 2 pvbatch
+# The reader spreads the blocks by their count, not their size; the source
+# can balance them by size (475,832 and 465,327 points).
+[ "$scene" = shuttle ] && bench 1 mpirun -np 2 pvbatch --pieces-balanced
 # Errors against the ground truth, both renderers on 2 ranks, at 128x128.
 OMP_NUM_THREADS=1 x mpirun -np 2 pvbatch Testing/Benchmarks/parallel_paraview.py "$tmp" "$scene" \
   --plugin "$plugin" --size 128 --runs 1 --screenshots "$tmp/shot" > /dev/null

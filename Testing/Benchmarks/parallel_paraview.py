@@ -11,6 +11,8 @@ reader spreads the blocks over the ranks. Rows, each in its own view, taking
 turns frame after frame:
 
 - scanline: the blocks as 'Scan-line Volume' (sort-first over the ranks);
+With --pieces the shuttle source itself spreads the blocks as chosen.
+
 - pv-volume: the blocks merged (MergeBlocks, per rank) and shown as 'Volume'
   with ParaView's default mapper: ParaView redistributes the cells over the
   ranks for its ordered compositing.
@@ -51,13 +53,21 @@ def main(argv):
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--renderers", default="scanline,pv-volume")
     p.add_argument("--screenshots")
+    p.add_argument("--pieces", help="scene shuttle only: the shuttle source itself, block b "
+                   "on rank pieces[b] (BlockPieces), instead of the reader's spread")
     a = p.parse_args(argv)
     LoadPlugin(a.plugin, remote=False, ns=globals())
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     with open(os.path.join(a.dir, a.scene + ".json")) as f:
         d = json.load(f)
     assoc = "CELLS" if d["cellData"] else "POINTS"
-    reader = XMLMultiBlockDataReader(FileName=[os.path.join(a.dir, a.scene + ".vtm")])
+    if a.pieces:
+        # The same blocks as the .vtm (anchors' scene "shuttle" is this
+        # source at scale 1), spread over the ranks as chosen.
+        reader = ScanlineSyntheticShuttle(Scale=1.0)
+        reader.BlockPieces = [int(x) for x in a.pieces.split(",")]
+    else:
+        reader = XMLMultiBlockDataReader(FileName=[os.path.join(a.dir, a.scene + ".vtm")])
     reader.UpdatePipeline()
     rows = []
     for name in a.renderers.split(","):

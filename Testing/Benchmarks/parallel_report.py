@@ -19,6 +19,13 @@ SHUTTLE_TRIANGLES, SHUTTLE10_TRIANGLES = 5423584, 55353392
 BAND_LINES = 8  # YBuckets::kBandLines: the smallest unit of rows a rank owns
 
 
+def spread_name(r):
+    if r.get("ranks") == "1":
+        return "—"
+    return {"reader": "the reader (count)", "balanced": "size (BlockPieces)"}.get(
+        r.get("spread", ""), r.get("spread", ""))
+
+
 def num(s):
     try:
         return float(s)
@@ -37,7 +44,7 @@ def main():
     a = ap.parse_args()
     header = ["scene", "ranks", "size", "renderer", "prep_s", "median_s", "frames", "fragments",
               "bytes_total", "bytes_sent", "bytes_received", "max_distribute_s",
-              "max_exchange_s", "max_scan_s", "gather_s", "reused", "threads"]
+              "max_exchange_s", "max_scan_s", "gather_s", "reused", "threads", "spread"]
     rows = [dict(zip(header, r)) for r in csv.reader(open(a.times)) if r]
     errors = {r[0]: (num(r[1]), num(r[2])) for r in csv.reader(open(a.errors)) if len(r) >= 3}
     out = []
@@ -63,30 +70,35 @@ def main():
     base = next((num(r["median_s"]) for r in rows
                  if r["renderer"] == "scanline" and r["ranks"] == "1" and r["threads"] == "2"),
                 math.nan)
-    w("| renderer | ranks | threads per rank | preprocessing s | median frame s | frames | ratio to Scan-line, 1 rank, 2 threads |")
-    w("|---|---|---|---|---|---|---|")
+    w("| renderer | ranks | threads per rank | blocks spread by | preprocessing s | median frame s | frames | ratio to Scan-line, 1 rank, 2 threads |")
+    w("|---|---|---|---|---|---|---|---|")
     names = {"scanline": "Scan-line Volume", "pv-volume": "ParaView 'Volume' of the merged blocks"}
     for r in rows:
         m = num(r["median_s"])
-        w("| %s | %s | %s | %.3f | %.3f | %s | %.2f |" % (
-            names.get(r["renderer"], r["renderer"]), r["ranks"], r["threads"], num(r["prep_s"]),
-            m, r["frames"], m / base if base > 0 else math.nan))
+        w("| %s | %s | %s | %s | %.3f | %.3f | %s | %.2f |" % (
+            names.get(r["renderer"], r["renderer"]), r["ranks"], r["threads"], spread_name(r),
+            num(r["prep_s"]), m, r["frames"], m / base if base > 0 else math.nan))
     w("")
     w("## What a frame exchanges, and where its time goes (Scan-line Volume)")
     w("")
-    w("| ranks | threads | fragments | bytes all ranks sent | bytes per triangle ID | slowest prepare s | slowest exchange s | slowest scan s | gather s | exchange / scan |")
-    w("|---|---|---|---|---|---|---|---|---|---|")
+    w("| ranks | threads | blocks spread by | fragments | bytes all ranks sent | rank 0 sent | rank 0 received | bytes per triangle ID | slowest prepare s | slowest exchange s | slowest scan s | gather s | exchange / scan |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     two = None
     for r in rows:
         if r["renderer"] != "scanline":
             continue
         b = num(r["bytes_total"])
         x, s = num(r["max_exchange_s"]), num(r["max_scan_s"])
-        w("| %s | %s | %s | %d | %.1f | %.3f | %.3f | %.3f | %.4f | %.2f |" % (
-            r["ranks"], r["threads"], r["fragments"], b, b / SHUTTLE_TRIANGLES,
-            num(r["max_distribute_s"]), x, s, num(r["gather_s"]), x / s if s > 0 else math.nan))
-        if r["ranks"] == "2":
+        w("| %s | %s | %s | %s | %d | %d | %d | %.1f | %.3f | %.3f | %.3f | %.4f | %.2f |" % (
+            r["ranks"], r["threads"], spread_name(r), r["fragments"], b, num(r["bytes_sent"]),
+            num(r["bytes_received"]), b / SHUTTLE_TRIANGLES, num(r["max_distribute_s"]), x, s,
+            num(r["gather_s"]), x / s if s > 0 and r["ranks"] != "1" else math.nan))
+        if r["ranks"] == "2" and (two is None or r.get("spread") == "balanced"):
             two = r
+    w("")
+    w("On one rank *prepare* is the frame's vertex transform and culling and *scan* its")
+    w("Y-buckets and scan-lines (the Y-buckets decode every triangle there; in parallel that")
+    w("decoding is in *prepare*, and *scan* buckets only the triangles received).")
     w("")
     w("In serial (1 rank) nothing is exchanged: the mapper renders as before")
     w("(side by side, 5 runs at 500x500, one thread: post_tets, combustor and")
@@ -130,8 +142,9 @@ def model(w, two, size):
     scan_work = scan2 * P2
     w("## A model for the 10x shuttle at 16 and 256 ranks")
     w("")
-    w("From the 2-rank row above (%sx%s, one thread per rank), for %d triangle IDs:"
-      % (size, size, SHUTTLE10_TRIANGLES))
+    w("From the 2-rank row above with the blocks spread by size (%sx%s, one thread per rank),"
+      % (size, size))
+    w("for the 10x shuttle's %d triangle IDs:" % SHUTTLE10_TRIANGLES)
     w("")
     w("- prepare: %.1f ns per triangle ID on one thread (slowest rank x 2 / IDs), split over" % (d * 1e9))
     w("  the ranks: `t_prep = %.3g s x N / P`;" % d)
@@ -166,8 +179,9 @@ def model(w, two, size):
       % (bands, height))
     w("bands); the ranks beyond it only prepare and send. Band imbalance within a frame is in the")
     w("measured scan time at 2 ranks only; the next frame's bands follow the last one's times.")
-    w("The model assumes every rank's triangles are spread evenly over the image, as the")
-    w("reader's block assignment gives here.")
+    w("The model assumes blocks spread over the ranks by size and every rank's triangles")
+    w("spread over the image; the measured rows by the reader's spread show what an uneven")
+    w("spread costs (the slowest rank's preparation).")
     w("")
 
 

@@ -36,7 +36,7 @@ def build(pieces=None, source="overlap", size=(240, 200)):
     view.Background = [0.1, 0.2, 0.3]
     view.UseFXAA = 0
     if source == "shuttle":
-        src = ScanlineShuttleSource()
+        src = ScanlineSyntheticShuttle()
         array = ("POINTS", "Density")
     else:
         src = ScanlineOverlapDemo()
