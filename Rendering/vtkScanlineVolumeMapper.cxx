@@ -885,13 +885,7 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   std::vector<double> depth;
   vtkRenderWindow* win = ren->GetRenderWindow();
   const bool parallel = this->IsParallel();
-  if (parallel && HasOpaqueProps(ren) && !this->Impl->WarnedParallelDepth)
-  {
-    vtkWarningMacro("Parallel rendering: opaque geometry does not end the rays (each process "
-                    "sees only its own); the volume is drawn over it.");
-    this->Impl->WarnedParallelDepth = true;
-  }
-  if (win && !parallel && HasOpaqueProps(ren))
+  if (win && (!parallel || !this->Impl->WarnedParallelDepth) && HasOpaqueProps(ren))
   {
     std::vector<float> zbuf(static_cast<std::size_t>(vw) * vh, 1.0f);
     if (win->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, zbuf.data()) &&
@@ -915,6 +909,15 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
             parallel ? n + zb * (f - n) : 2 * n * f / ((f + n) - (2 * zb - 1) * (f - n));
         }
     }
+  }
+  if (parallel && !depth.empty())
+  {
+    // Only this process's geometry is in its depth buffer: rays cut by it
+    // would differ from process to process.
+    vtkWarningMacro("Parallel rendering: opaque geometry does not end the rays (each process "
+                    "sees only its own); the volume is drawn over it.");
+    this->Impl->WarnedParallelDepth = true;
+    depth.clear();
   }
   if (!this->RenderCore(ren, vol, vw, vh, iw, ih, depth.empty() ? nullptr : depth.data()))
     return;

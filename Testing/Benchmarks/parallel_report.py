@@ -58,8 +58,10 @@ def main():
     w("2-core machine: Debian 12, ParaView 5.11 (pvbatch, Open MPI 4.1 over shared memory),")
     w("Mesa llvmpipe. Scene `%s` (the synthetic shuttle, 9 intersecting grids, %d"
       % (scene, SHUTTLE_TRIANGLES))
-    w("triangle IDs) at %sx%s, read from one `.vtm` by ParaView's reader, which spreads the" % (size, size))
-    w("blocks over the ranks; the anchors' camera and transfer function (`anchors --describe`).")
+    w("triangle IDs) at %sx%s, with the anchors' camera and transfer function (`anchors" % (size, size))
+    w("--describe`). The blocks come from one `.vtm` through ParaView's reader, which spreads")
+    w("them over the ranks by their count, or (rows *size (BlockPieces)*) from the shuttle")
+    w("source itself, which puts blocks of about equal total size on each rank.")
     w("Frame times are medians of whole frames: each frame turns the camera by 0.01 degree")
     w("and back (an unchanged view would exchange nothing), renderers taking turns, FXAA off.")
     w("The statistics are rank 0's information properties of the last frame: bytes all")
@@ -115,9 +117,120 @@ def main():
     w("`ScanlineVolumePlugin.Parallel` test); ParaView's Volume renders the")
     w("merged cells, whose overlaps it cannot resolve, after redistributing them.")
     w("")
+    summary(w, rows, errors)
     if two:
         model(w, two, size)
+    design(w)
     print("\n".join(out))
+
+
+def design(w):
+    """The design as built, and why (issue 9 asks for it, or a better one)."""
+    for line in """## The design as built, and why
+
+The issue's sort-first design, on ParaView's own `vtkMultiProcessController`
+(Core: `slv/SortFirst.h`, `slv/TrianglePacket.h`, `slv/BandPartition.h`,
+`slv/GridSummary.h`; VTK: `vtkScanlineSortFirst`, private to the mapper).
+
+1. **Grid list.** Every rank tells the others its grids' summaries (bounds,
+   cell or point scalars, gradients, surface and whether it can show) and
+   keys (input port and flat block index) with one AllGatherV of a few dozen
+   bytes per grid. All ranks then have the same grid list, in the order of
+   one process: a rank puts a placeholder (no points, no triangles) where
+   another holds the grid, so grid indices, depth-tie keys and each grid's
+   inside/outside state are those of one process, and every rank picks the
+   same kernel (`Effects::of` reads the summaries, not the grids).
+2. **Prepare.** Each rank transforms, culls and near-clips its own
+   triangles as one process would (the same code: `Core/src/FramePipeline.h`)
+   and sends each triangle to the ranks whose rows it covers, by the
+   Y-bucket test itself. A triangle carries three vertex indices into its
+   packet's vertex table (a vertex shared by a packet's triangles goes once:
+   screen x, y, depth and scalar times omega; the gradient and the lit
+   surface colour times omega only when the frame shades or draws
+   surfaces), its grid index, its two cells renumbered within the packet
+   (with their size only under the finest-cell priority and their scalar
+   only for cell-scalar grids), and its depth-tie key: 32 bytes, plus
+   32 bytes per vertex. The wire format is versioned and checked: a
+   truncated or corrupt packet is refused, never read out of bounds (tests,
+   and the fuzz target feeds it changed bytes).
+3. **Exchange.** One GatherV per band owner: P collectives, each
+   deadlock-free with blocking MPI and variable sizes, through
+   `vtkMultiProcessController` only (it has no all-to-all). A rank's own
+   triangles skip the wire. Messages above 2^31 - 1 bytes (MPI's int counts)
+   make every rank refuse the frame with an error.
+4. **Scan.** Each rank renders its rows from the triangles every rank sent
+   it, with the one-process kernels; the bands are those of one process
+   (8 rows, `YBuckets::kBandLines`), so each row comes out bitwise as one
+   process renders it.
+5. **Display.** The rows are gathered on rank 0 (a GatherV of floats straight
+   into the image), which draws the image as in serial and also writes
+   depth 0 where it shows; the others draw nothing. ParaView's IceT then
+   composites by depth. Two things the representation must do for IceT:
+   ask for "render empty images" (every rank renders every frame, data or
+   not: the steps above are collective), and give the volume the bounds of
+   all ranks' blocks (IceT keeps from each rank only the pixels its props'
+   bounds cover, and rank 0 draws every block). It asks for neither
+   redistribution nor ordered compositing.
+
+Also:
+- **Balance.** The next frame's bands split the summed per-band times of
+  the last frame evenly (`BandPartition::balanced`); the image does not
+  depend on the split (tested).
+- **What a camera change did not invalidate.** When nothing the triangles
+  depend on changed on any rank (camera, viewport, data, array, culling,
+  shading, surface lighting), one AllReduce says so and each rank renders
+  its rows again from the triangles it kept, exchanging nothing: a transfer
+  function edit or a repeated render (tested: bitwise the serial image,
+  0 bytes).
+- **Serial.** With one process (or no controller) none of this runs.
+- **Failures.** A rank that cannot render says so at the next collective
+  step, and every rank stops there, so none waits for another.
+
+Not done in parallel: opaque geometry ending the rays (each rank sees only
+its own; the volume is drawn over it) and the k-d tree previews (the exact
+image is drawn, with a warning). A rank owns whole 8-row bands, which caps
+the ranks that scan at the image height / 8.
+""".splitlines():
+        w(line)
+
+
+def summary(w, rows, errors):
+    """What the measured rows say, in numbers taken from them."""
+    def find(renderer, ranks, threads, spread=None):
+        for r in rows:
+            if (r["renderer"], r["ranks"], r["threads"]) == (renderer, ranks, threads) and \
+                    (spread is None or r.get("spread") == spread):
+                return r
+        return None
+    one2, one1 = find("scanline", "1", "2"), find("scanline", "1", "1")
+    two = find("scanline", "2", "1", "balanced") or find("scanline", "2", "1")
+    pv2 = find("pv-volume", "2", "1", two.get("spread") if two else None)
+    if not (one2 and one1 and two):
+        return
+    t2, t11, t12 = num(two["median_s"]), num(one1["median_s"]), num(one2["median_s"])
+    over = num(two["max_distribute_s"]) + num(two["max_exchange_s"])
+    w("## What this shows")
+    w("")
+    w("- Two ranks of one thread take %.3f s a frame: %.2fx faster than one rank of one thread"
+      % (t2, t11 / t2))
+    w("  (%.3f s), and %.2fx the time of one rank with both threads (%.3f s). On one machine"
+      % (t11, t2 / t12, t12))
+    w("  threads share the triangles; ranks must prepare and send them: the slowest rank's")
+    w("  preparation and exchange, %.3f s, come on top of its half of the scan (%.3f s), and"
+      % (over, num(two["max_scan_s"])))
+    w("  the receivers bucket the triangles again. Ranks pay off where one machine's memory")
+    w("  or cores run out, the case the issue is about.")
+    if pv2:
+        pe, se = errors.get("pv-volume"), errors.get("scanline")
+        w("- ParaView's stock Volume on the same two ranks takes %.3f s a frame (%.2fx Scan-line"
+          % (num(pv2["median_s"]), num(pv2["median_s"]) / t2))
+        w("  Volume's), after %.1f s of merging and redistribution," % num(pv2["prep_s"]))
+        if pe and se:
+            w("  with %.0fx the RMSE against the ground truth (%.3g against %.3g)."
+              % (pe[0] / se[0], pe[0], se[0]))
+    w("- The exchange is %.0f%% of the slowest rank's scan time (shared memory here)."
+      % (100 * num(two["max_exchange_s"]) / num(two["max_scan_s"])))
+    w("")
 
 
 def model(w, two, size):

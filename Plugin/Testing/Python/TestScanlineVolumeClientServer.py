@@ -5,7 +5,6 @@ Reset Camera (bounds from the server) and the LOD switch on the server; then
 the Scan-line K-d Tree filter with a restrict box and the interactive preview.
 """
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -17,10 +16,7 @@ from paraview.simple import *
 check = u.check
 pvserver = os.environ.get("SCANLINE_PVSERVER", "pvserver")
 
-sock = socket.socket()
-sock.bind(("localhost", 0))
-port = sock.getsockname()[1]
-sock.close()
+port = u.free_port()
 server_log_path = u.output_path("pvserver.log")
 server_log = open(server_log_path, "w")
 u.log("starting %s --server-port=%d (log %s)" % (pvserver, port, server_log_path))

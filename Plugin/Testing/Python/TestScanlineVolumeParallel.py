@@ -17,7 +17,6 @@ programs), besides the usual SCANLINE_PLUGIN and SCANLINE_TEST_OUTPUT.
 """
 import json
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -114,10 +113,7 @@ for name, ranks, pieces, root_grids in [("np2", 2, "0,1,0", 2), ("np3", 3, "0,2,
           % (what, edited["LastRenderBytesSent"], edited["LastRenderBytesReceived"]))
 
 # pvserver on two MPI ranks, this process as its client.
-sock = socket.socket()
-sock.bind(("localhost", 0))
-port = sock.getsockname()[1]
-sock.close()
+port = u.free_port()
 server_log_path = u.output_path("pvserver-np2.log")
 server_log = open(server_log_path, "w")
 server_command = [mpirun, "-np", "2", pvserver, "--server-port=%d" % port, "--timeout=5"]

@@ -97,6 +97,16 @@ def output_path(name):
     return os.path.join(output_dir(), name)
 
 
+def free_port():
+    """A TCP port on localhost that was free a moment ago (for pvserver)."""
+    import socket
+    sock = socket.socket()
+    sock.bind(("localhost", 0))
+    port = sock.getsockname()[1]
+    sock.close()
+    return port
+
+
 def plugin_path():
     p = os.environ.get("SCANLINE_PLUGIN")
     if not p or not os.path.isfile(p):
