@@ -8,7 +8,8 @@ ranks, must give screenshots bitwise identical to the serial render:
 - mpirun -np 2 pvserver with this pvpython as the client, block 1 on rank 0
   and blocks 0 and 2 on rank 1.
 Each at two views (the second frame's bands are balanced by the first's
-band times). Also checked: the fragments equal the serial ones, rank 0 held
+band times); the 2-rank pvbatch case also with the Scan-line K-d Tree
+filter and a restrict box (each rank culls with the tree of its own blocks). Also checked: the fragments equal the serial ones, rank 0 held
 the blocks it was given and received triangles from the others, and the
 serial render exchanged nothing.
 
@@ -111,6 +112,22 @@ for name, ranks, pieces, root_grids in [("np2", 2, "0,1,0", 2), ("np3", 3, "0,2,
           edited["LastRenderBytesReceived"] == 0,
           "%s: no triangles exchanged (sent %d, received %d bytes)"
           % (what, edited["LastRenderBytesSent"], edited["LastRenderBytesReceived"]))
+
+# Each rank culls its own triangles with the k-d tree of its own blocks
+# (the Scan-line K-d Tree filter upstream, a restrict box): the same bits.
+ref_kd = run("serial-kd", [pvbatch], ["--kdtree"])
+got_kd = run("np2-kd", [mpirun, "-np", "2", pvbatch], ["--kdtree", "--pieces", "0,1,0"])
+if ref_kd and got_kd:
+    for v, entry in enumerate(got_kd["views"]):
+        what = "np2 (BlockPieces 0,1,0) with k-d trees and a restrict box, view %d" % v
+        same_image(u.output_path("serial-kd-%d.png" % v), u.output_path("np2-kd-%d.png" % v),
+                   what)
+        check(entry["LastRenderKdTreeInUse"] == 1 and entry["LastRenderCulledTriangleCount"] > 0,
+              "%s: rank 0's tree in use, %d triangles culled over the ranks"
+              % (what, entry["LastRenderCulledTriangleCount"]))
+        check(ref_kd["views"][v]["LastRenderCulledTriangleCount"] > 0,
+              "serial view %d with the tree culls (%d)"
+              % (v, ref_kd["views"][v]["LastRenderCulledTriangleCount"]))
 
 # pvserver on two MPI ranks, this process as its client.
 port = u.free_port()

@@ -3,7 +3,7 @@ serially or under mpirun, and for a pvpython client of an MPI pvserver.
 
 As a script (pvbatch):
   scanline_parallel_scene.py OUT_PREFIX [--pieces 0,1,0] [--source overlap|shuttle]
-      [--size W H] [--frames N]
+      [--size W H] [--frames N] [--kdtree]
 renders the overlap demo (or the synthetic shuttle) with block b generated
 on process pieces[b] (BlockPieces), saves OUT_PREFIX-<k>.png for each of two
 views and writes OUT_PREFIX.json: what rank 0's representation reported
@@ -24,14 +24,17 @@ from paraview.simple import *
 INFO = ["LastRenderProcesses", "LastRenderNumberOfGrids", "LastRenderFragmentCount",
         "LastRenderBytesSent", "LastRenderBytesReceived", "LastRenderDistributeTime",
         "LastRenderExchangeTime", "LastRenderGatherTime", "LastRenderScanTime",
-        "LastRenderTrianglesReused", "LastRenderBytesTotal", "LastRenderMaxDistributeTime",
+        "LastRenderTrianglesReused", "LastRenderCulledTriangleCount", "LastRenderKdTreeInUse",
+        "LastRenderBytesTotal", "LastRenderMaxDistributeTime",
         "LastRenderMaxExchangeTime", "LastRenderMaxScanTime"]
 
 VIEWS = [(30, 20), (-50, 35)]  # azimuth, elevation after a reset
 
 
-def build(pieces=None, source="overlap", size=(240, 200)):
-    """The view and representation of the scene, ready to render."""
+def build(pieces=None, source="overlap", size=(240, 200), kdtree=False):
+    """The view and representation of the scene, ready to render. With
+    `kdtree`, through the Scan-line K-d Tree filter (each rank builds the
+    tree of its own blocks) and with a restrict box the tree culls to."""
     view = u.make_view(size)
     view.Background = [0.1, 0.2, 0.3]
     view.UseFXAA = 0
@@ -44,9 +47,14 @@ def build(pieces=None, source="overlap", size=(240, 200)):
         array = ("POINTS", "Field")
     if pieces:
         src.BlockPieces = list(pieces)
-    rep = Show(src, view)
+    shown = ScanlineKdTree(Input=src) if kdtree else src
+    rep = Show(shown, view)
     rep.SetRepresentationType("Scan-line Volume")
     u.colour_volume(rep, array)
+    if kdtree:
+        rep.UseRestrictBox = 1
+        rep.RestrictBoxPosition = [-0.8, -0.9, -0.7]
+        rep.RestrictBoxScale = [1.3, 1.5, 1.6]
     return view, rep
 
 
@@ -70,7 +78,7 @@ def report(rep):
 def main():
     args = sys.argv[1:]
     prefix = args[0]
-    pieces, source, size, frames = None, "overlap", (240, 200), 1
+    pieces, source, size, frames, kdtree = None, "overlap", (240, 200), 1, False
     k = 1
     while k < len(args):
         if args[k] == "--pieces":
@@ -85,10 +93,13 @@ def main():
         elif args[k] == "--frames":
             frames = int(args[k + 1])
             k += 2
+        elif args[k] == "--kdtree":
+            kdtree = True
+            k += 1
         else:
             raise SystemExit("unknown argument %s" % args[k])
     u.load_plugin(globals())
-    view, rep = build(pieces, source, size)
+    view, rep = build(pieces, source, size, kdtree)
     out = {"pieces": pieces, "source": source, "size": list(size), "views": []}
     for v in range(len(VIEWS)):
         # Timed frames: the camera turns by 0.01 degree and back, so every
