@@ -33,6 +33,12 @@ void vtkScanlineSortFirst::SetController(vtkMultiProcessController* c)
     this->Controller = c;
     this->BandCost.clear();
     this->BandCostHeight = -1;
+    this->KeptKey.clear();
+    this->KeptPackets.clear();
+    this->LastReused = false;
+    this->LastBytesSent = this->LastBytesReceived = this->LastBytesTotal = 0;
+    this->LastExchangeTime = this->LastGatherTime = this->LastDistributeTime = 0;
+    this->LastFirstRow = this->LastEndRow = 0;
     this->Modified();
   }
 }
@@ -286,12 +292,12 @@ bool vtkScanlineSortFirst::Finish(const slv::ScreenTransform& xf, const slv::Tra
   out.height = height;
   if (me == 0)
     out.rgba.assign(row * height, 0.0f);
-  else
-    out.rgba = rows.rgba;
   float dummy = 0;
   const float* mine = rows.rgba.empty() ? &dummy : rows.rgba.data() + offsets[me];
   c->GatherV(
     mine, me == 0 ? out.rgba.data() : nullptr, lengths[me], lengths.data(), offsets.data(), 0);
+  if (me != 0)
+    out.rgba = std::move(rows.rgba); // its own rows, the others zero
   this->LastGatherTime = since(gatherStart);
 
   // Every process's band times, summed (each band has one owner), balance

@@ -291,6 +291,49 @@ void vtkScanlineVolumeMapper::KeepGlobalBounds()
   }
 }
 
+// The last parallel frame's exchange, as vtkScanlineSortFirst keeps it (0
+// before any, and after SetController, which starts it afresh).
+vtkTypeInt64 vtkScanlineVolumeMapper::GetLastBytesSent() const
+{
+  return this->Impl->SortFirst->GetLastBytesSent();
+}
+
+vtkTypeInt64 vtkScanlineVolumeMapper::GetLastBytesReceived() const
+{
+  return this->Impl->SortFirst->GetLastBytesReceived();
+}
+
+vtkTypeInt64 vtkScanlineVolumeMapper::GetLastBytesTotal() const
+{
+  return this->Impl->SortFirst->GetLastBytesTotal();
+}
+
+double vtkScanlineVolumeMapper::GetLastDistributeTime() const
+{
+  return this->Impl->SortFirst->GetLastDistributeTime();
+}
+
+double vtkScanlineVolumeMapper::GetLastExchangeTime() const
+{
+  return this->Impl->SortFirst->GetLastExchangeTime();
+}
+
+double vtkScanlineVolumeMapper::GetLastGatherTime() const
+{
+  return this->Impl->SortFirst->GetLastGatherTime();
+}
+
+void vtkScanlineVolumeMapper::GetLastRows(int rows[2]) const
+{
+  rows[0] = this->Impl->SortFirst->GetLastFirstRow();
+  rows[1] = this->Impl->SortFirst->GetLastEndRow();
+}
+
+vtkTypeBool vtkScanlineVolumeMapper::GetLastTrianglesReused() const
+{
+  return this->Impl->SortFirst->GetLastReused() ? 1 : 0;
+}
+
 bool vtkScanlineVolumeMapper::IsParallel()
 {
   vtkMultiProcessController* c = this->Impl->SortFirst->GetController();
@@ -687,17 +730,8 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
         }
     }
     const bool rendered = d.SortFirst->Render(xf, d.Table, rs, key, d.Image, stats, this);
-    this->LastTrianglesReused = d.SortFirst->GetLastReused();
-    this->LastBytesTotal = d.SortFirst->GetLastBytesTotal();
     std::copy(
       d.SortFirst->GetLastMaxTimes(), d.SortFirst->GetLastMaxTimes() + 3, this->LastMaxPhaseTimes);
-    this->LastBytesSent = d.SortFirst->GetLastBytesSent();
-    this->LastBytesReceived = d.SortFirst->GetLastBytesReceived();
-    this->LastDistributeTime = d.SortFirst->GetLastDistributeTime();
-    this->LastExchangeTime = d.SortFirst->GetLastExchangeTime();
-    this->LastGatherTime = d.SortFirst->GetLastGatherTime();
-    this->LastRows[0] = d.SortFirst->GetLastFirstRow();
-    this->LastRows[1] = d.SortFirst->GetLastEndRow();
     this->LastPreviewBoxCount = 0;
     this->LastPreviewError = 0;
     if (!rendered || !xf.valid())
@@ -1013,7 +1047,9 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SurfaceProperty: " << this->Impl->SurfaceProperty.GetPointer() << "\n";
   os << indent << "CompositeDataDisplayAttributes: " << this->Impl->Attributes.GetPointer() << "\n";
   os << indent << "Controller: " << this->Impl->SortFirst->GetController() << "\n";
-  os << indent << "LastBytesSent: " << this->LastBytesSent << "\n";
-  os << indent << "LastBytesReceived: " << this->LastBytesReceived << "\n";
-  os << indent << "LastRows: " << this->LastRows[0] << " " << this->LastRows[1] << "\n";
+  int rows[2];
+  this->GetLastRows(rows);
+  os << indent << "LastBytesSent: " << this->GetLastBytesSent() << "\n";
+  os << indent << "LastBytesReceived: " << this->GetLastBytesReceived() << "\n";
+  os << indent << "LastRows: " << rows[0] << " " << rows[1] << "\n";
 }

@@ -479,12 +479,12 @@ public:
    * The fragment and triangle counts (GetLastFragmentCount, ...) are then
    * the whole image's, summed over the processes.
    */
-  vtkGetMacro(LastBytesSent, vtkTypeInt64);
-  vtkGetMacro(LastBytesReceived, vtkTypeInt64);
-  vtkGetMacro(LastDistributeTime, double);
-  vtkGetMacro(LastExchangeTime, double);
-  vtkGetMacro(LastGatherTime, double);
-  vtkGetVector2Macro(LastRows, int);
+  vtkTypeInt64 GetLastBytesSent() const;
+  vtkTypeInt64 GetLastBytesReceived() const;
+  double GetLastDistributeTime() const;
+  double GetLastExchangeTime() const;
+  double GetLastGatherTime() const;
+  void GetLastRows(int rows[2]) const;
   ///@}
 
   /**
@@ -494,7 +494,7 @@ public:
    * transfer function edit. Each process then rendered its rows again from
    * the triangles it kept. 0 in serial.
    */
-  vtkGetMacro(LastTrianglesReused, vtkTypeBool);
+  vtkTypeBool GetLastTrianglesReused() const;
 
   ///@{
   /**
@@ -504,7 +504,7 @@ public:
    * serial: 0 bytes, and the frame's transform and culling, 0, and its
    * Y-buckets and scan.
    */
-  vtkGetMacro(LastBytesTotal, vtkTypeInt64);
+  vtkTypeInt64 GetLastBytesTotal() const;
   vtkGetVector3Macro(LastMaxPhaseTimes, double);
   ///@}
 
@@ -555,14 +555,6 @@ protected:
   int SceneBuildCount = 0;
   double LastSceneBuildTime = 0;
   vtkTypeBool SurfaceScalarVisibility = 1;
-  vtkTypeInt64 LastBytesSent = 0;
-  vtkTypeInt64 LastBytesReceived = 0;
-  double LastDistributeTime = 0;
-  double LastExchangeTime = 0;
-  double LastGatherTime = 0;
-  int LastRows[2] = { 0, 0 };
-  vtkTypeBool LastTrianglesReused = 0;
-  vtkTypeInt64 LastBytesTotal = 0;
   double LastMaxPhaseTimes[3] = { 0, 0, 0 };
 
 private:

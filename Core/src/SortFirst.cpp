@@ -210,7 +210,7 @@ void SortFirst::renderRows(const std::vector<GridSummary>& summaries,
   }
 
   // One frame of every packet's vertices, and all triangles as explicit
-  // ones (FrameData::clipped), in the keys' order.
+  // ones (FrameData::clipped), packet after packet.
   FrameData frame;
   frame.grids = grids;
   frame.vertexOffset.assign(G + 1, 0);
@@ -254,8 +254,8 @@ void SortFirst::renderRows(const std::vector<GridSummary>& summaries,
     }
     base += n;
   }
-  // Packet after packet, in the caller's (process) order: a fixed order,
-  // though any would give the same image (depth ties go by key).
+  // The caller's (process) order is fixed, though any would give the same
+  // image: depth ties go by key.
   const int first = std::max(0, firstLine), last = std::min(out.height, lastLine);
   if (first >= last)
     return;

@@ -46,6 +46,16 @@ def place_camera(view, d):
     view.CameraViewAngle = d["viewAngle"]
 
 
+def apply_functions(d):
+    """The tool's colour and opacity functions, after ColorBy rescaled them."""
+    lut = GetColorTransferFunction(d["array"])
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.ColorSpace = "RGB"
+    lut.RGBPoints = d["rgbPoints"]
+    pwf = GetOpacityTransferFunction(d["array"])
+    pwf.Points = d["opacityPoints"]
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("dir")
@@ -74,13 +84,7 @@ def main(argv):
         ColorBy(display, (assoc, d["array"]))
         display.ScalarOpacityUnitDistance = d["unitDistance"]
         rows.append({"name": name, "view": view, "filter": filter_s, "seconds": []})
-    # After ColorBy, which rescales them to the data: the tool's functions.
-    lut = GetColorTransferFunction(d["array"])
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.ColorSpace = "RGB"
-    lut.RGBPoints = d["rgbPoints"]
-    pwf = GetOpacityTransferFunction(d["array"])
-    pwf.Points = d["opacityPoints"]
+    apply_functions(d)  # after ColorBy, which rescales them to the data
     for r in rows:
         Render(r["view"])  # paraview.simple resets the camera on the first render
         place_camera(r["view"], d)

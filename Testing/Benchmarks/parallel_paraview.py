@@ -30,9 +30,11 @@ import sys
 import time
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
-                             GetOpacityTransferFunction, LoadPlugin, MergeBlocks, Render,
+from paraview.simple import (ColorBy, CreateView, LoadPlugin, MergeBlocks, Render,
                              SaveScreenshot, Show, XMLMultiBlockDataReader)
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from anchors_paraview import apply_functions, place_camera  # noqa: E402
 
 INFO = ["LastRenderFragmentCount", "LastRenderBytesTotal", "LastRenderBytesSent",
         "LastRenderBytesReceived", "LastRenderMaxDistributeTime", "LastRenderMaxExchangeTime",
@@ -87,18 +89,10 @@ def main(argv):
         display.ScalarOpacityUnitDistance = d["unitDistance"]
         rows.append({"name": name, "view": view, "rep": display, "filter": filter_s,
                      "seconds": []})
-    lut = GetColorTransferFunction(d["array"])
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.ColorSpace = "RGB"
-    lut.RGBPoints = d["rgbPoints"]
-    pwf = GetOpacityTransferFunction(d["array"])
-    pwf.Points = d["opacityPoints"]
+    apply_functions(d)  # after ColorBy, which rescales them to the data
 
     def place(view, turn):
-        view.CameraPosition = d["position"]
-        view.CameraFocalPoint = d["focalPoint"]
-        view.CameraViewUp = d["viewUp"]
-        view.CameraViewAngle = d["viewAngle"]
+        place_camera(view, d)
         if turn:
             view.GetActiveCamera().Azimuth(0.01)
 
