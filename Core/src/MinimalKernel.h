@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Fragment.h"
+#include "PieceBatch.h"
 #include "SegmentIntegrals.h"
 
 #include "slv/Grid.h"
@@ -55,6 +56,9 @@ public:
     double u = 0; // distance of crossing k from the first (eqs. 3.4-3.5)
     TransferTable::Entry back{};
     std::size_t cached = n; // the crossing whose entry `back` holds
+    // Pre-integrated pieces are composited in batches (PieceBatch.h); a
+    // flush that stops the ray hands back the error count of its interval.
+    bool stopped = false;
     for (std::size_t k = 0; k < n; ++k)
     {
       // The generic kernel's nesting count (Compositor::shade), for one grid.
@@ -75,19 +79,42 @@ public:
       if (inside && L > 0)
       {
         if constexpr (Method == IntegrationMethod::Homogeneous)
+        {
           compositeHomogeneous(Tf.lookup(0.5 * (f[k].s + f[k + 1].s)), L, C, A);
+          if (A >= Early)
+            break;
+        }
         else
         {
           // The back entry serves as the next interval's front.
           const TransferTable::Entry front = cached == k ? back : Tf.lookup(f[k].s);
           back = Tf.lookup(f[k + 1].s);
           cached = k + 1;
-          compositePreIntegrated(*Pre, f[k].s, front, f[k + 1].s, back, L, C, A);
+          forEachPiece(*Pre, f[k].s, front, f[k + 1].s, back, L,
+            [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
+            {
+              if (stopped)
+                return;
+              Batch.add(ef, eb, D);
+              if (Batch.full())
+                stopped = Batch.flush(*Pre, Early, C, A, errors);
+            });
+          if (!stopped)
+          {
+            Batch.endInterval(errors);
+            if (Batch.full())
+              stopped = Batch.flush(*Pre, Early, C, A, errors);
+          }
+          if (stopped)
+            break;
         }
-        if (A >= Early)
-          break;
       }
       u = next;
+    }
+    if constexpr (Method == IntegrationMethod::PreIntegrated)
+    {
+      if (!stopped)
+        Batch.flush(*Pre, Early, C, A, errors);
     }
     rgba[0] = float(C[0]);
     rgba[1] = float(C[1]);
@@ -109,6 +136,7 @@ private:
   const TransferTable& Tf;
   const PreIntegrationTable* Pre;
   double Early;
+  PieceBatch Batch; ///< pre-integrated only
 };
 
 } // namespace slv

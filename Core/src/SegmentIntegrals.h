@@ -26,29 +26,66 @@ inline void compositeHomogeneous(
   A += w;
 }
 
+/// 1 - exp(-y) by its series, for thin pieces (y <= kSeriesDepth; error
+/// below y^8 / 8!, 6e-11 at the bound; no libm call and no cancellation).
+inline double thinOpacity(double y)
+{
+  return y *
+         (1 + y * (-1.0 / 2 +
+                    y * (1.0 / 6 + y * (-1.0 / 24 +
+                                         y * (1.0 / 120 + y * (-1.0 / 720 + y * (1.0 / 5040)))))));
+}
+
+/// Is a piece of mean optical depth y thin: taken by the series (opacity
+/// and psi alike)? False for NaN.
+inline bool isThin(double y)
+{
+  return y <= PreIntegrationTable::kSeriesDepth;
+}
+
+/// What one linear piece adds, before the transmittance in front of it:
+/// its opacity 1 - zeta and colour c_f (1 - psi) + c_b (psi - zeta), from
+/// its end entries ef, eb and optical depths tf, tb. Thin: by the series
+/// (no branch, no call: PieceBatch runs it in a vectorised loop), else by
+/// expm1 and the psi table.
+struct PieceTerms
+{
+  double opacity, r, g, b;
+};
+template<bool Thin>
+inline PieceTerms pieceTerms(const TransferTable::Entry& ef, const TransferTable::Entry& eb,
+  double tf, double tb, const PreIntegrationTable& pre)
+{
+  const double y = 0.5 * (tf + tb);
+  double opacity, psi;
+  if constexpr (Thin)
+  {
+    opacity = thinOpacity(y);
+    psi = PreIntegrationTable::psiSeries(tf, tb);
+  }
+  else
+  {
+    opacity = -std::expm1(-y);
+    psi = pre.psiTable(tf, tb);
+  }
+  const double zeta = 1 - opacity;
+  return { opacity, ef.r * (1 - psi) + eb.r * (psi - zeta), ef.g * (1 - psi) + eb.g * (psi - zeta),
+    ef.b * (1 - psi) + eb.b * (psi - zeta) };
+}
+
 /// One linear piece of a pre-integrated interval: end entries ef, eb (after
-/// tinting) over distance D, front to back into (C, A) with
-/// C = c_f (1 - psi) + c_b (psi - zeta), opacity 1 - zeta.
+/// tinting) over distance D, front to back into (C, A).
 inline void compositePiece(const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D,
   const PreIntegrationTable& pre, double C[3], double& A)
 {
   const double tf = double(ef.sigma) * D, tb = double(eb.sigma) * D;
-  const double y = 0.5 * (tf + tb);
-  // 1 - exp(-y) by its series where the piece is thin (error below y^8 / 8!,
-  // 6e-11 at the bound; no libm call and no cancellation), as psi's.
-  const double opacity =
-    y <= PreIntegrationTable::kSeriesDepth
-      ? y * (1 + y * (-1.0 / 2 +
-                       y * (1.0 / 6 + y * (-1.0 / 24 + y * (1.0 / 120 + y * (-1.0 / 720 +
-                                                                              y * (1.0 / 5040)))))))
-      : -std::expm1(-y);
-  const double zeta = 1 - opacity;
-  const double psi = pre.psi(tf, tb);
+  const PieceTerms t = isThin(0.5 * (tf + tb)) ? pieceTerms<true>(ef, eb, tf, tb, pre)
+                                               : pieceTerms<false>(ef, eb, tf, tb, pre);
   const double w = 1 - A;
-  C[0] += w * (ef.r * (1 - psi) + eb.r * (psi - zeta));
-  C[1] += w * (ef.g * (1 - psi) + eb.g * (psi - zeta));
-  C[2] += w * (ef.b * (1 - psi) + eb.b * (psi - zeta));
-  A += w * opacity;
+  C[0] += w * t.r;
+  C[1] += w * t.g;
+  C[2] += w * t.b;
+  A += w * t.opacity;
 }
 
 /// Pre-integrated interval of length L whose scalar runs linearly from s0
@@ -61,13 +98,13 @@ struct NoTint
 {
   const TransferTable::Entry& operator()(const TransferTable::Entry& e) const { return e; }
 };
-/// The same with the table's entries at s0 and s1 already looked up (e0,
-/// e1): a kernel walking one grid's crossings reuses each crossing's entry
-/// for the next interval.
-template<class Tint = NoTint>
-inline void compositePreIntegrated(const PreIntegrationTable& pre, double s0,
-  const TransferTable::Entry& e0, double s1, const TransferTable::Entry& e1, double L, double C[3],
-  double& A, const Tint& tint = Tint{})
+/// The pieces of a pre-integrated interval of length L whose scalar runs
+/// from s0 (table entry e0) to s1 (e1): emit(ef, eb, D) for each piece of
+/// positive length D, in ray order, each ending on a breakpoint's own
+/// table entry.
+template<class Emit>
+inline void forEachPiece(const PreIntegrationTable& pre, double s0, const TransferTable::Entry& e0,
+  double s1, const TransferTable::Entry& e1, double L, Emit&& emit)
 {
   const auto& br = pre.breakpoints();
   const double lo = std::min(s0, s1), hi = std::max(s0, s1);
@@ -79,10 +116,9 @@ inline void compositePreIntegrated(const PreIntegrationTable& pre, double s0,
   if (first >= last)
   {
     if (L > 0)
-      compositePiece(tint(e0), tint(e1), L, pre, C, A);
+      emit(e0, e1, L);
     return;
   }
-  // The pieces in ray order, each ending on a breakpoint's own table entry.
   const double perScalar = L / (s1 - s0);
   double sPrev = s0;
   TransferTable::Entry ePrev = e0;
@@ -90,7 +126,7 @@ inline void compositePreIntegrated(const PreIntegrationTable& pre, double s0,
   {
     const double D = perScalar * (s - sPrev);
     if (D > 0)
-      compositePiece(tint(ePrev), tint(e), D, pre, C, A);
+      emit(ePrev, e, D);
     sPrev = s;
     ePrev = e;
   };
@@ -101,6 +137,19 @@ inline void compositePreIntegrated(const PreIntegrationTable& pre, double s0,
     for (auto it = last; it-- > first;)
       step(it->s, it->e);
   step(s1, e1);
+}
+
+/// The same with the table's entries at s0 and s1 already looked up (e0,
+/// e1), composited piece by piece: a kernel walking one grid's crossings
+/// reuses each crossing's entry for the next interval.
+template<class Tint = NoTint>
+inline void compositePreIntegrated(const PreIntegrationTable& pre, double s0,
+  const TransferTable::Entry& e0, double s1, const TransferTable::Entry& e1, double L, double C[3],
+  double& A, const Tint& tint = Tint{})
+{
+  forEachPiece(pre, s0, e0, s1, e1, L,
+    [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
+    { compositePiece(tint(ef), tint(eb), D, pre, C, A); });
 }
 
 template<class Tint = NoTint>
