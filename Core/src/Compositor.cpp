@@ -307,6 +307,12 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   unsigned errors = 0;
   Covering.clear();
   double C[3] = { 0, 0, 0 }, A = 0;
+  // Untinted pre-integration goes through the batch (PieceBatch.h), as in
+  // the minimal kernel; a flush that stops the ray sets `errors` to its
+  // interval's count.
+  const bool batching =
+    Method == IntegrationMethod::PreIntegrated && !Grads && Settings.blend == BlendMode::Composite;
+  const double early = Settings.earlyTerminationOpacity;
   // Composites [ua, ub] of the grids in Covering (3.1.6); true once the ray
   // is opaque enough to stop.
   const auto composite = [&](double ua, double ub)
@@ -318,7 +324,24 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
       accumulate(f, ua, ub);
       return false;
     }
-    return integrate(f, ua, ub, C, A);
+    if (!batching)
+      return integrate(f, ua, ub, C, A);
+    double s0 = 0, s1 = 0;
+    coveringEnds(f, ua, ub, s0, s1);
+    bool stopped = false;
+    forEachPiece(*Pre, s0, Tf.lookup(s0), s1, Tf.lookup(s1), ub - ua,
+      [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
+      {
+        if (stopped)
+          return;
+        Batch.add(ef, eb, D);
+        if (Batch.full())
+          stopped = Batch.flush(*Pre, early, C, A, errors);
+      });
+    if (stopped)
+      return true;
+    Batch.endInterval(errors);
+    return Batch.full() && Batch.flush(*Pre, early, C, A, errors);
   };
   Blend = BlendState{};
   const auto enter = [&](std::uint32_t g)
@@ -373,7 +396,12 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
       // order; an opaque one ends the ray. Outside the ray interval it is
       // clipped like the volume.
       if (colours && U[k] >= uBegin && U[k] < uLimit)
-        done = compositeSurface(colours[k], C, A);
+      {
+        // The volume in front first: the batch may hold some of it.
+        done = batching && Batch.flush(*Pre, early, C, A, errors);
+        if (!done)
+          done = compositeSurface(colours[k], C, A);
+      }
       if (done)
         break;
     }
@@ -418,6 +446,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
     finishBlend(rgba);
     return errors;
   }
+  if (batching && !done)
+    Batch.flush(*Pre, early, C, A, errors);
   rgba[0] = float(C[0]);
   rgba[1] = float(C[1]);
   rgba[2] = float(C[2]);

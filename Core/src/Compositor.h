@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Fragment.h"
+#include "PieceBatch.h"
 
 #include "slv/Grid.h"
 #include "slv/PreIntegration.h"
@@ -133,6 +134,7 @@ private:
   IntegrationMethod Method;       ///< after its fallbacks (resolvedIntegration)
   bool ShadeOn = false, GradientOpacityOn = false; ///< the settings can change the image
   std::vector<unsigned char> IsSurface;            ///< per grid: Grid::surface set
+  PieceBatch Batch;                                ///< untinted pre-integration (shade())
 };
 
 } // namespace slv
