@@ -131,6 +131,22 @@ StructuredFaceSet::StructuredFaceSet(std::array<int, 3> dims, std::vector<unsign
     first += n;
   }
   Count = PerQuad * first;
+  // Index steps and per-direction quad counts, so that decoding a face (every
+  // triangle of every frame, twice: Y-buckets and active list) is adds and
+  // multiplies only, apart from locate()'s two divisions.
+  const std::array<std::size_t, 3> cellDims = { static_cast<std::size_t>(std::max(dims[0] - 1, 0)),
+    static_cast<std::size_t>(std::max(dims[1] - 1, 0)),
+    static_cast<std::size_t>(std::max(dims[2] - 1, 0)) };
+  PointStride = { 1, static_cast<std::size_t>(dims[0]),
+    static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) };
+  CellStride = { 1, cellDims[0], cellDims[0] * cellDims[1] };
+  for (int d = 0; d < 3; ++d)
+  {
+    StrideU[d] = PointStride[(d + 1) % 3];
+    StrideV[d] = PointStride[(d + 2) % 3];
+    for (int e = 0; e < 2; ++e)
+      QuadDims[d][e] = static_cast<std::uint32_t>(e == d ? dims[e] : std::max(dims[e] - 1, 0));
+  }
 }
 
 void StructuredFaceSet::quadCorners(std::size_t quad, std::uint32_t c[4]) const
@@ -142,29 +158,23 @@ void StructuredFaceSet::quadCorners(std::size_t quad, std::uint32_t c[4]) const
 
 void StructuredFaceSet::corners(int d, const int base[3], std::uint32_t c[4]) const
 {
-  const int u = (d + 1) % 3, v = (d + 2) % 3;
-  const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
-  for (int k = 0; k < 4; ++k)
-  {
-    int p[3] = { base[0], base[1], base[2] };
-    p[u] += du[k];
-    p[v] += dv[k];
-    c[k] = static_cast<std::uint32_t>(
-      p[0] + static_cast<std::size_t>(Dims[0]) * (p[1] + static_cast<std::size_t>(Dims[1]) * p[2]));
-  }
+  // (0,0), (1,0), (1,1), (0,1) in the in-plane axes u, v cyclic after d.
+  const std::size_t o = base[0] * PointStride[0] + base[1] * PointStride[1] +
+                        static_cast<std::size_t>(base[2]) * PointStride[2];
+  c[0] = static_cast<std::uint32_t>(o);
+  c[1] = static_cast<std::uint32_t>(o + StrideU[d]);
+  c[2] = static_cast<std::uint32_t>(o + StrideU[d] + StrideV[d]);
+  c[3] = static_cast<std::uint32_t>(o + StrideV[d]);
 }
 
 void StructuredFaceSet::locate(std::size_t quad, int& d, int base[3]) const
 {
   d = quad >= FirstOfDir[2] ? 2 : (quad >= FirstOfDir[1] ? 1 : 0);
-  int m[3];
-  for (int e = 0; e < 3; ++e)
-    m[e] = e == d ? Dims[e] : Dims[e] - 1;
   // 32-bit division: this runs for every triangle of every frame, and a
   // 64-bit one costs several times more on common CPUs. A direction has no
   // more quads than the grid has points, which the builder keeps below 2^32.
   const std::uint32_t l = static_cast<std::uint32_t>(quad - FirstOfDir[d]);
-  const std::uint32_t m0 = m[0], m1 = m[1];
+  const std::uint32_t m0 = QuadDims[d][0], m1 = QuadDims[d][1];
   const std::uint32_t rest = l / m0;
   base[0] = static_cast<int>(l - rest * m0);
   base[1] = static_cast<int>(rest % m1);
@@ -178,26 +188,19 @@ bool StructuredFaceSet::face(std::size_t id, Face& f) const
   int d, base[3];
   locate(quad, d, base);
 
-  auto cellId = [&](int i, int j, int k)
-  {
-    return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(Dims[0] - 1) * (j + static_cast<std::size_t>(Dims[1] - 1) * k);
-  };
+  // The cell at base, and the one before it along d (base[d] may be the
+  // last point layer: then only the one before exists).
+  const std::size_t cell = base[0] * CellStride[0] + base[1] * CellStride[1] +
+                           static_cast<std::size_t>(base[2]) * CellStride[2];
   std::int32_t below = -1, above = -1; // cells at index-lower / index-upper side along d
   if (base[d] >= 1)
   {
-    int c[3] = { base[0], base[1], base[2] };
-    --c[d];
-    const std::size_t id0 = cellId(c[0], c[1], c[2]);
+    const std::size_t id0 = cell - CellStride[d];
     if (CellValid[id0])
       below = static_cast<std::int32_t>(id0);
   }
-  if (base[d] <= Dims[d] - 2)
-  {
-    const std::size_t id1 = cellId(base[0], base[1], base[2]);
-    if (CellValid[id1])
-      above = static_cast<std::int32_t>(id1);
-  }
+  if (base[d] <= Dims[d] - 2 && CellValid[cell])
+    above = static_cast<std::int32_t>(cell);
   if (below < 0 && above < 0)
     return false;
 

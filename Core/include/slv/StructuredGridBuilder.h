@@ -56,7 +56,11 @@ private:
   int PerQuad = 2;
   std::size_t CentreBase = 0;
   std::vector<unsigned char> CellValid;
-  std::vector<signed char> Handed; ///< +1 if (di x dj).dk > 0 in that cell
+  std::vector<signed char> Handed;                 ///< +1 if (di x dj).dk > 0 in that cell
+  std::array<std::size_t, 3> PointStride{};        ///< point index steps along i, j, k
+  std::array<std::size_t, 3> CellStride{};         ///< cell index steps along i, j, k
+  std::array<std::size_t, 3> StrideU{}, StrideV{}; ///< point steps along the in-plane axes of d
+  std::array<std::array<std::uint32_t, 2>, 3> QuadDims{}; ///< quads along i and j, per direction
 };
 
 } // namespace slv
