@@ -210,8 +210,11 @@ void Compositor::coveringEnds(const Fragment* f, double ua, double ub, double& s
     s0 += va;
     s1 += vb;
   }
-  s0 /= Covering.size();
-  s1 /= Covering.size();
+  if (Covering.size() > 1) // x / 1 is x: no division for the common case
+  {
+    s0 /= Covering.size();
+    s1 /= Covering.size();
+  }
 }
 
 bool Compositor::outranks(std::uint32_t g, std::uint32_t h) const
@@ -313,6 +316,17 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   const bool batching =
     Method == IntegrationMethod::PreIntegrated && !Grads && Settings.blend == BlendMode::Composite;
   const double early = Settings.earlyTerminationOpacity;
+  // Where one grid covers consecutive intervals, an interval's back value is
+  // the next one's front: the last lookup is kept (same scalar, same entry).
+  const auto lookup = [&](double v)
+  {
+    if (!(v == Memo.s))
+    {
+      Memo.s = v;
+      Memo.e = Tf.lookup(v);
+    }
+    return Memo.e;
+  };
   // Composites [ua, ub] of the grids in Covering (3.1.6); true once the ray
   // is opaque enough to stop.
   const auto composite = [&](double ua, double ub)
@@ -329,7 +343,9 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
     double s0 = 0, s1 = 0;
     coveringEnds(f, ua, ub, s0, s1);
     bool stopped = false;
-    forEachPiece(*Pre, s0, Tf.lookup(s0), s1, Tf.lookup(s1), ub - ua,
+    const TransferTable::Entry e0 = lookup(s0);
+    const TransferTable::Entry e1 = lookup(s1);
+    forEachPiece(*Pre, s0, e0, s1, e1, ub - ua,
       [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
       {
         if (stopped)

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace slv
@@ -135,6 +136,11 @@ private:
   bool ShadeOn = false, GradientOpacityOn = false; ///< the settings can change the image
   std::vector<unsigned char> IsSurface;            ///< per grid: Grid::surface set
   PieceBatch Batch;                                ///< untinted pre-integration (shade())
+  struct
+  {
+    double s = std::numeric_limits<double>::quiet_NaN();
+    TransferTable::Entry e{};
+  } Memo; ///< the last table lookup of shade()'s batching path
 };
 
 } // namespace slv
