@@ -100,9 +100,19 @@ else
     paraview_errors shuttle 1 128
     x "$tool" --time --runs "$runs" --sizes 500 --scenes shuttle --zooms 1.73,2.99,5.16 \
       --renderers scanline1,scanline2,bunyk,pt >> "$tmp/times.csv"
-    # About 10x the points: VTK's mappers would need some 50 million tetrahedra.
+    # 1024x1024 at scale 1, as the other scenes (no errors at this size).
+    x "$tool" --time --runs "$runs" --sizes 1024 --scenes shuttle --zooms 1 \
+      --renderers scanline1,scanline2,bunyk,pt >> "$tmp/times.csv"
+    # About 10x the points.
     x "$tool" --time --runs 3 --sizes 500,1024 --scenes shuttle10 \
       --renderers scanline1,scanline2 >> "$tmp/times.csv"
+    # Projected tetrahedra on it, at 500x500: tried by hand, 54 s to
+    # tetrahedralise, 141 s for the first frame (over the 60 s --budget, so
+    # that frame is its only one) and a 4.5 GiB peak. Bunyk's ray caster
+    # peaked at 1.8 GiB on the 1x shuttle: ten times that is most of this
+    # machine's 23 GiB, so it is not run there.
+    x "$tool" --time --runs 1 --sizes 500 --scenes shuttle10 --renderers pt \
+      --max-tets 1e9 >> "$tmp/times.csv"
     memscenes=$memscenes,shuttle
     # Growth (the thesis's Figures 4.8 and 4.9): this mapper's frame time
     # against the triangle count, the shuttle refined to about 1, 2, 4, 6 and
