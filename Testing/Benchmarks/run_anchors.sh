@@ -44,8 +44,16 @@ export OMP_WAIT_POLICY=passive
 x() { # an X server for the offscreen windows, unless there is one already
   if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"; fi
 }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+if [ $smoke = 1 ]; then
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+else
+  # A full run's rows stay in build/anchors-run, so that a run stopped
+  # before its end (it takes about an hour) keeps what it measured.
+  tmp=build/anchors-run
+  rm -rf "$tmp"
+  mkdir -p "$tmp"
+fi
 start=$SECONDS
 started=$(date -u "+%Y-%m-%d %H:%M UTC")
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
