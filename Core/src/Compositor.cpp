@@ -342,22 +342,9 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
       return integrate(f, ua, ub, C, A);
     double s0 = 0, s1 = 0;
     coveringEnds(f, ua, ub, s0, s1);
-    bool stopped = false;
     const TransferTable::Entry e0 = lookup(s0);
     const TransferTable::Entry e1 = lookup(s1);
-    forEachPiece(*Pre, s0, e0, s1, e1, ub - ua,
-      [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
-      {
-        if (stopped)
-          return;
-        Batch.add(ef, eb, D);
-        if (Batch.full())
-          stopped = Batch.flush(*Pre, early, C, A, errors);
-      });
-    if (stopped)
-      return true;
-    Batch.endInterval(errors);
-    return Batch.full() && Batch.flush(*Pre, early, C, A, errors);
+    return Batch.addInterval(*Pre, s0, e0, s1, e1, ub - ua, early, C, A, errors);
   };
   Blend = BlendState{};
   const auto enter = [&](std::uint32_t g)

@@ -90,21 +90,8 @@ public:
           const TransferTable::Entry front = cached == k ? back : Tf.lookup(f[k].s);
           back = Tf.lookup(f[k + 1].s);
           cached = k + 1;
-          forEachPiece(*Pre, f[k].s, front, f[k + 1].s, back, L,
-            [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
-            {
-              if (stopped)
-                return;
-              Batch.add(ef, eb, D);
-              if (Batch.full())
-                stopped = Batch.flush(*Pre, Early, C, A, errors);
-            });
-          if (!stopped)
-          {
-            Batch.endInterval(errors);
-            if (Batch.full())
-              stopped = Batch.flush(*Pre, Early, C, A, errors);
-          }
+          stopped =
+            Batch.addInterval(*Pre, f[k].s, front, f[k + 1].s, back, L, Early, C, A, errors);
           if (stopped)
             break;
         }

@@ -61,6 +61,30 @@ public:
     ++Ends;
   }
 
+  /// One interval (forEachPiece's pieces of [s0, s1] over length L), then
+  /// its end, flushing whenever the batch fills: how the kernels drive it.
+  /// True when a flush stopped the ray; then `errors` is the count handed
+  /// in with the interval it stopped at.
+  bool addInterval(const PreIntegrationTable& pre, double s0, const TransferTable::Entry& e0,
+    double s1, const TransferTable::Entry& e1, double L, double early, double C[3], double& A,
+    unsigned& errors)
+  {
+    bool stopped = false;
+    forEachPiece(pre, s0, e0, s1, e1, L,
+      [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
+      {
+        if (stopped)
+          return;
+        add(ef, eb, D);
+        if (full())
+          stopped = flush(pre, early, C, A, errors);
+      });
+    if (stopped)
+      return true;
+    endInterval(errors);
+    return full() && flush(pre, early, C, A, errors);
+  }
+
   /// Composites the batch into (C, A) and empties it. True when the ray
   /// stopped (A >= early at an interval's end); then `tag` is that
   /// interval's.
