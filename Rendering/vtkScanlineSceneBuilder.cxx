@@ -11,6 +11,7 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -81,30 +82,70 @@ slv::CellShape shapeOf(int vtkType)
   }
 }
 
-std::vector<slv::Vec3> pointsOf(vtkDataSet* ds)
+/// Adds the finite points' bounds to b: vtkDataSet::GetBounds skips NaN but
+/// not Inf, and one Inf point would push the depth centre to infinity.
+void addFinite(const slv::Vec3& p, double b[6])
+{
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    return;
+  const double c[3] = { p.x, p.y, p.z };
+  for (int k = 0; k < 3; ++k)
+  {
+    b[2 * k] = std::min(b[2 * k], c[k]);
+    b[2 * k + 1] = std::max(b[2 * k + 1], c[k]);
+  }
+}
+
+void emptyBounds(double b[6])
+{
+  b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
+  b[1] = b[3] = b[5] = VTK_DOUBLE_MIN;
+}
+
+} // namespace
+
+std::vector<slv::Vec3> vtkScanlineSceneBuilder::WorldPoints(vtkDataSet* ds)
 {
   std::vector<slv::Vec3> pts(ds->GetNumberOfPoints());
+  emptyBounds(this->BlockModelBounds);
+  const double* m = this->Matrix;
   double p[3];
   for (vtkIdType i = 0; i < ds->GetNumberOfPoints(); ++i)
   {
     ds->GetPoint(i, p);
     pts[i] = { p[0], p[1], p[2] };
+    addFinite(pts[i], this->BlockModelBounds);
+    // An affine map (the caller checked): a finite point that overflows
+    // here is reported and left out by the core builders, like any Inf.
+    if (this->Transformed)
+      pts[i] = { m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3],
+        m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7],
+        m[8] * p[0] + m[9] * p[1] + m[10] * p[2] + m[11] };
   }
   return pts;
 }
 
-} // namespace
-
-std::size_t vtkScanlineSceneBuilder::Build(
-  vtkDataObject* input, const Selection& sel, vtkObject* owner, vtkDataObject* surfaces)
+std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection& sel,
+  vtkObject* owner, vtkDataObject* surfaces, const double* modelToWorld)
 {
   this->Grids.clear();
   this->Sources.clear();
   this->Keys.clear();
   this->ArrayName.clear();
   this->CellScalars = false;
-  this->Bounds[0] = this->Bounds[2] = this->Bounds[4] = VTK_DOUBLE_MAX;
-  this->Bounds[1] = this->Bounds[3] = this->Bounds[5] = VTK_DOUBLE_MIN;
+  emptyBounds(this->Bounds);
+  emptyBounds(this->ModelBounds);
+  static const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  const double* m = modelToWorld ? modelToWorld : identity;
+  std::copy(m, m + 16, this->Matrix);
+  this->Transformed = !std::equal(m, m + 16, identity);
+  // Normals go through the inverse transpose, which keeps them pointing
+  // out through a reflection.
+  double inv[16];
+  vtkMatrix4x4::Invert(m, inv);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      this->NormalMatrix[3 * i + j] = inv[4 * j + i];
   this->AddTree(input, 0, "block", sel, owner);
   this->InputGrids = this->Grids.size();
   if (surfaces)
@@ -164,7 +205,7 @@ bool vtkScanlineSceneBuilder::AddSurface(vtkPolyData* pd, const std::string& nam
 {
   const vtkIdType np = pd->GetNumberOfPoints();
   slv::SurfaceInput in;
-  in.points = pointsOf(pd);
+  in.points = this->WorldPoints(pd);
   // Polygons as fans, strips as alternating triangles (VTK's orderings).
   vtkIdType n = 0;
   const vtkIdType* ids = nullptr;
@@ -212,7 +253,16 @@ bool vtkScanlineSceneBuilder::AddSurface(vtkPolyData* pd, const std::string& nam
     for (vtkIdType p = 0; p < np; ++p)
     {
       normals->GetTuple(p, v);
-      in.normals[p] = { v[0], v[1], v[2] };
+      const double* n = this->NormalMatrix;
+      slv::Vec3 w{ v[0], v[1], v[2] };
+      if (this->Transformed)
+      {
+        w = { n[0] * v[0] + n[1] * v[1] + n[2] * v[2], n[3] * v[0] + n[4] * v[1] + n[5] * v[2],
+          n[6] * v[0] + n[7] * v[1] + n[8] * v[2] };
+        const double len = std::sqrt(slv::dot(w, w));
+        w = len > 0 ? (1.0 / len) * w : w;
+      }
+      in.normals[p] = w;
     }
   }
   slv::BuildReport report;
@@ -241,18 +291,13 @@ bool vtkScanlineSceneBuilder::AddSurface(vtkPolyData* pd, const std::string& nam
 
 void vtkScanlineSceneBuilder::Keep(slv::Grid grid, vtkDataObject* source)
 {
-  // Bounds of the finite points only: vtkDataSet::GetBounds skips NaN but
-  // not Inf, and one Inf point would push the depth centre to infinity.
   for (const slv::Vec3& p : grid.points)
+    addFinite(p, this->Bounds);
+  for (int k = 0; k < 3; ++k)
   {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      continue;
-    const double c[3] = { p.x, p.y, p.z };
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Bounds[2 * k] = std::min(this->Bounds[2 * k], c[k]);
-      this->Bounds[2 * k + 1] = std::max(this->Bounds[2 * k + 1], c[k]);
-    }
+    this->ModelBounds[2 * k] = std::min(this->ModelBounds[2 * k], this->BlockModelBounds[2 * k]);
+    this->ModelBounds[2 * k + 1] =
+      std::max(this->ModelBounds[2 * k + 1], this->BlockModelBounds[2 * k + 1]);
   }
   this->Grids.push_back(std::move(grid));
   this->Sources.push_back(source);
@@ -350,7 +395,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
       return false;
     }
     in.dims = { dims[0], dims[1], dims[2] };
-    in.points = pointsOf(ds);
+    in.points = this->WorldPoints(ds);
     in.scalars = std::move(values);
     in.cellScalars = cellScalars;
     in.pointVisible = std::move(pointVis);
@@ -361,7 +406,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
   else
   {
     slv::UnstructuredInput in;
-    in.points = pointsOf(ds);
+    in.points = this->WorldPoints(ds);
     const vtkIdType nc = ug->GetNumberOfCells();
     in.shapes.resize(nc);
     in.offsets.resize(nc + 1);

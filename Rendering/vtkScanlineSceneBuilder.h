@@ -56,8 +56,13 @@ public:
   /// Rebuild the grids from `input`, then the surfaces of `surfaces` (the
   /// mapper's second input: vtkPolyData or a tree of them; may be null).
   /// Messages go to `owner` (the mapper). Returns the number of grids built.
+  /// `modelToWorld`: the volume's matrix (16 values, row-major as
+  /// vtkMatrix4x4::Element), an invertible affine transform the caller has
+  /// checked; null = identity. Points, and surface normals, are built in
+  /// world coordinates, so that lengths along rays, gradients and cell sizes
+  /// are world quantities, as for VTK's other mappers.
   std::size_t Build(vtkDataObject* input, const Selection& sel, vtkObject* owner,
-    vtkDataObject* surfaces = nullptr);
+    vtkDataObject* surfaces = nullptr, const double* modelToWorld = nullptr);
   /// How many of the grids came from `input` (the first ones; a k-d tree on
   /// the input indexes exactly these).
   std::size_t GetNumberOfInputGrids() const { return this->InputGrids; }
@@ -71,7 +76,11 @@ public:
   const std::vector<slv::Grid>& GetGrids() const { return this->Grids; }
   /// For what the mapper adds to the built grids later (shading gradients).
   std::vector<slv::Grid>& GetGrids() { return this->Grids; }
+  /// Bounds of the built grids' finite points, in world coordinates.
   const double* GetBounds() const { return this->Bounds; }
+  /// The same points' bounds in the data's own coordinates (before the
+  /// volume's matrix): what vtkVolumeMapper::GetBounds reports.
+  const double* GetModelBounds() const { return this->ModelBounds; }
   /// The scalar array the first grid was built from (empty: none), and
   /// whether it is cell data.
   const std::string& GetArrayName() const { return this->ArrayName; }
@@ -90,6 +99,9 @@ private:
   void AddTree(vtkDataObject* input, int port, const std::string& prefix, const Selection& sel,
     vtkObject* owner);
   void Keep(slv::Grid grid, vtkDataObject* source);
+  /// A block's points in world coordinates; their own bounds go to
+  /// BlockModelBounds, which Keep adds to ModelBounds.
+  std::vector<slv::Vec3> WorldPoints(vtkDataSet* ds);
 
   std::vector<slv::Grid> Grids;
   std::vector<vtkDataObject*> Sources;
@@ -97,6 +109,11 @@ private:
   std::uint64_t CurrentKey = 0;
   std::size_t InputGrids = 0;
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double ModelBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double BlockModelBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  bool Transformed = false;
+  double Matrix[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  double NormalMatrix[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; ///< inverse transpose, for normals
   std::string ArrayName;
   bool CellScalars = false;
 };

@@ -16,6 +16,7 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -44,6 +45,7 @@
 #include "slv/SceneIndex.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -64,6 +66,15 @@ struct vtkScanlineVolumeMapper::Internals
   vtkScanlineSceneBuilder::Selection BuiltSelection;
   int BuiltUseTree = -1;
   bool Built = false;
+  // The volume's matrix (vtkProp3D::GetMatrix, row-major) of the frame, and
+  // the one the scene was built for: the points are built in world
+  // coordinates, so a new matrix rebuilds the scene.
+  std::array<double, 16> Matrix = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  std::array<double, 16> BuiltMatrix = Matrix;
+  bool Transformed() const
+  {
+    return BuiltMatrix != std::array<double, 16>{ 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  }
   std::vector<const slv::Grid*> GridPointers;
   bool GradientsDone = false; ///< Grid::gradients filled for this build (shading)
 
@@ -157,6 +168,36 @@ bool HasOpaqueProps(vtkRenderer* ren)
         p->HasOpaqueGeometry())
       return true;
   return false;
+}
+
+/// Is the volume's matrix an affine map with an inverse, in finite numbers?
+/// A projective last row would send points through infinity, and a singular
+/// matrix flattens the cells to nothing.
+bool invertibleAffine(const std::array<double, 16>& m)
+{
+  if (!std::all_of(m.begin(), m.end(), [](double v) { return std::isfinite(v); }))
+    return false;
+  if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
+    return false;
+  const double det = vtkMatrix4x4::Determinant(m.data());
+  double scale = 0; // the determinant against the columns' lengths: scale-free
+  for (int c = 0; c < 3; ++c)
+    scale = std::max(scale, std::abs(m[c]) + std::abs(m[4 + c]) + std::abs(m[8 + c]));
+  return std::isfinite(det) && std::abs(det) > 1e-12 * scale * scale * scale;
+}
+
+/// A model-space plane (origin o, normal n) in world coordinates under m:
+/// the origin maps by m, the normal by m's inverse transpose.
+slv::Plane worldPlane(const std::array<double, 16>& m, const slv::Vec3& o, const slv::Vec3& n)
+{
+  double inv[16];
+  vtkMatrix4x4::Invert(m.data(), inv);
+  const double po[4] = { o.x, o.y, o.z, 1 };
+  double wo[4];
+  vtkMatrix4x4::MultiplyPoint(m.data(), po, wo);
+  const slv::Vec3 wn{ inv[0] * n.x + inv[4] * n.y + inv[8] * n.z,
+    inv[1] * n.x + inv[5] * n.y + inv[9] * n.z, inv[2] * n.x + inv[6] * n.y + inv[10] * n.z };
+  return { { wo[0], wo[1], wo[2] }, wn };
 }
 
 slv::Camera coreCamera(vtkCamera* cam)
@@ -361,11 +402,12 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.quadSplit = this->QuadSplit;
   const vtkMTimeType t = std::max(input ? deepMTime(input) : 0, surfaces ? deepMTime(surfaces) : 0);
   if (d.Built && d.BuiltFrom == input && d.BuiltSurfacesFrom == surfaces && d.BuiltTime == t &&
-      d.BuiltSelection == sel && d.BuiltUseTree == this->UseKdTree)
+      d.BuiltSelection == sel && d.BuiltUseTree == this->UseKdTree && d.BuiltMatrix == d.Matrix)
     return !d.GridPointers.empty();
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  d.Scene->Build(input, sel, this, surfaces);
+  d.Scene->Build(input, sel, this, surfaces, d.Matrix.data());
+  d.BuiltMatrix = d.Matrix;
   d.BuiltFrom = input;
   d.BuiltSurfacesFrom = surfaces;
   d.BuiltTime = t;
@@ -400,6 +442,14 @@ void vtkScanlineVolumeMapper::UpdateTree(vtkDataObject* input)
   vtkFieldData* fd = input ? input->GetFieldData() : nullptr;
   if (!this->UseKdTree || !vtkScanlineKdTreeArrays::Present(fd) || d.GridPointers.empty())
     return;
+  if (d.Transformed())
+  {
+    // Its boxes are in the data's own coordinates, the grids in world ones.
+    vtkWarningMacro("The volume has a transform (its matrix is not the identity): the k-d tree "
+                    "attached to the input is not used (no restrict-box culling, no previews); "
+                    "rendering exactly without it.");
+    return;
+  }
   std::string why;
   if (!vtkScanlineKdTreeArrays::Read(fd, d.Tree, why))
   {
@@ -467,6 +517,31 @@ double* vtkScanlineVolumeMapper::GetBounds()
     std::copy(this->Impl->GlobalBounds, this->Impl->GlobalBounds + 6, this->Bounds);
     if (this->Bounds[0] > this->Bounds[1])
       vtkMath::UninitializeBounds(this->Bounds);
+    else if (this->Impl->Transformed())
+    {
+      // The shared bounds are in world coordinates: the box around their
+      // corners brought back by the inverse matrix.
+      double inv[16], lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+      double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+      vtkMatrix4x4::Invert(this->Impl->BuiltMatrix.data(), inv);
+      for (int k = 0; k < 8; ++k)
+      {
+        const double w[4] = { this->Impl->GlobalBounds[(k & 1)],
+          this->Impl->GlobalBounds[2 + ((k >> 1) & 1)], this->Impl->GlobalBounds[4 + (k >> 2)], 1 };
+        double p[4];
+        vtkMatrix4x4::MultiplyPoint(inv, w, p);
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], p[a]);
+          hi[a] = std::max(hi[a], p[a]);
+        }
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Bounds[2 * a] = lo[a];
+        this->Bounds[2 * a + 1] = hi[a];
+      }
+    }
     return this->Bounds;
   }
   if (!this->UpdateScene())
@@ -474,7 +549,8 @@ double* vtkScanlineVolumeMapper::GetBounds()
     vtkMath::UninitializeBounds(this->Bounds);
     return this->Bounds;
   }
-  std::copy(this->Impl->Scene->GetBounds(), this->Impl->Scene->GetBounds() + 6, this->Bounds);
+  std::copy(
+    this->Impl->Scene->GetModelBounds(), this->Impl->Scene->GetModelBounds() + 6, this->Bounds);
   return this->Bounds;
 }
 
@@ -483,7 +559,15 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
 {
   Internals& d = *this->Impl;
   const bool parallel = this->IsParallel();
-  const bool haveScene = this->UpdateScene();
+  std::array<double, 16> matrix;
+  std::copy(&vol->GetMatrix()->Element[0][0], &vol->GetMatrix()->Element[0][0] + 16, matrix.data());
+  const bool matrixOk = invertibleAffine(matrix);
+  if (matrixOk)
+    d.Matrix = matrix;
+  else
+    vtkErrorMacro("The volume's matrix is not an invertible affine transform (a singular, "
+                  "projective or non-finite vtkVolume matrix); nothing rendered.");
+  const bool haveScene = matrixOk && this->UpdateScene();
   // In parallel every process takes part in each frame, with or without
   // blocks of its own, and one that cannot render says so in the first
   // collective step (ShareGrids): then all stop there, and none waits.
@@ -496,6 +580,8 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     }
     return false;
   };
+  if (!matrixOk)
+    return fail();
   if (!haveScene && !parallel)
     return false;
   vtkVolumeProperty* prop = vol->GetProperty();
@@ -564,6 +650,20 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
                     << ", ...) are not "
                     << "a box (min > max or not finite); nothing rendered.");
       return fail();
+    }
+    if (d.Transformed())
+    {
+      // The cropping planes are in the data's coordinates, the grids in the
+      // world's: the box becomes six world planes, exact for any affine map.
+      for (int a = 0; a < 3; ++a)
+      {
+        slv::Vec3 n{ 0, 0, 0 };
+        (a == 0 ? n.x : a == 1 ? n.y : n.z) = 1;
+        const slv::Box& c = rs.cropBox;
+        rs.clipPlanes.push_back(worldPlane(d.BuiltMatrix, { c.lo[0], c.lo[1], c.lo[2] }, n));
+        rs.clipPlanes.push_back(worldPlane(d.BuiltMatrix, { c.hi[0], c.hi[1], c.hi[2] }, -1.0 * n));
+      }
+      rs.crop = false;
     }
   }
   if (d.TreeUsable)

@@ -33,6 +33,17 @@
  * scene of grids that cannot overlap checks nothing else per fragment, and
  * the depth buffer is read only when opaque props are in the renderer.
  *
+ * The vtkVolume's matrix (position, orientation, scale, user matrix or
+ * transform; ParaView's Translation, Scale and Orientation) places the data
+ * in the world. Any invertible affine matrix works: the points are built in
+ * world coordinates, so lengths along the rays, and with them opacities
+ * per ScalarOpacityUnitDistance, gradients and cell sizes, are world
+ * quantities, as for VTK's other volume mappers. A singular, projective or
+ * non-finite matrix is an error and nothing is drawn. A new matrix rebuilds
+ * the triangles (a camera change does not). Under a matrix that is not the
+ * identity the cropping box stays in data coordinates (it becomes six world
+ * planes) and an attached k-d tree is not used, with a warning.
+ *
  * Scalars are chosen with the usual vtkAbstractVolumeMapper API
  * (SelectScalarArray, SetScalarMode); point and cell scalars both work.
  * Colours and opacities come from the vtkVolumeProperty of the vtkVolume

@@ -8,6 +8,7 @@
 #include <vtkAutoInit.h>
 #include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkDummyController.h>
+#include <vtkMatrix4x4.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkPartitionedDataSet.h>
 #include <vtkPartitionedDataSetCollection.h>
@@ -17,10 +18,13 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkSphereSource.h>
+#include <vtkTransform.h>
+#include <vtkTransformFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <sstream>
 
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
@@ -799,4 +803,197 @@ TEST(vtkScanlineVolumeMapper, SurfacesAreLitWithThePhongModel)
     EXPECT_NEAR(byScalars[4 * (16 * 33 + 16) + k], 0.8 * cs[k] + 0.2 * c[k], 2e-3) << k;
   r.mapper->SurfaceScalarVisibilityOff();
   EXPECT_LT(maxDiff(r.run(mb, prop, 33, 33), img), 1e-7);
+}
+
+// The vtkVolume's matrix places the data: a rotated, unevenly scaled and
+// moved volume renders as the same data moved by vtkTransformFilter under
+// the identity, unshaded and shaded (world lengths and world gradients);
+// GetBounds stays in the data's coordinates; a new matrix rebuilds.
+TEST(vtkScanlineVolumeMapper, VolumeMatrixActsAsTransformingTheData)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + 0.5 * x - 0.3 * y + z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  vtkNew<vtkTransform> t;
+  t->Translate(0.3, -0.2, 0.1);
+  t->RotateWXYZ(35, 1, 1, 0.2);
+  t->Scale(1.5, 0.7, 1.2);
+  vtkNew<vtkTransformFilter> moved;
+  moved->SetInputData(im);
+  moved->SetTransform(t);
+  moved->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  moved->Update();
+  const double dir[3] = { -0.3, -0.5, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0.3, -0.2, 0.1 };
+  for (int shade = 0; shade < 2; ++shade)
+  {
+    prop->SetShade(shade);
+    Render byMatrix, byData, plain;
+    for (Render* r : { &byMatrix, &byData, &plain })
+      orthoCamera(r->renderer->GetActiveCamera(), dir, up, 1.3, focal);
+    byMatrix.volume->SetUserTransform(t);
+    const std::vector<float> a = byMatrix.run(im, prop, 40, 40);
+    const std::vector<float> b = byData.run(moved->GetOutput(), prop, 40, 40);
+    const std::vector<float> c = plain.run(im, prop, 40, 40);
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_LT(maxDiff(a, b), 1e-5) << "shade " << shade;
+    EXPECT_GT(maxDiff(a, c), 0.05) << "the matrix must matter";
+    double alpha = 0;
+    for (std::size_t k = 3; k < a.size(); k += 4)
+      alpha += a[k];
+    EXPECT_GT(alpha, 20.0);
+    const double* bounds = byMatrix.mapper->GetBounds();
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_DOUBLE_EQ(bounds[2 * k], lo[k]);
+      EXPECT_DOUBLE_EQ(bounds[2 * k + 1], hi[k]);
+    }
+    EXPECT_EQ(byMatrix.mapper->GetSceneBuildCount(), 1);
+    byMatrix.run(im, prop, 40, 40);
+    EXPECT_EQ(byMatrix.mapper->GetSceneBuildCount(), 1) << "the same matrix keeps the scene";
+    byMatrix.volume->SetUserTransform(nullptr);
+    EXPECT_EQ(byMatrix.run(im, prop, 40, 40), c) << "back to the identity";
+    EXPECT_EQ(byMatrix.mapper->GetSceneBuildCount(), 2);
+  }
+}
+
+// The cropping box is in the data's coordinates. Under a quarter turn, an
+// uneven scale and a move it maps to a world box: cropping the transformed
+// volume equals cropping the moved data by that box, through the six world
+// planes the mapper makes of it.
+TEST(vtkScanlineVolumeMapper, CroppingStaysInDataCoordinatesUnderTheMatrix)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  auto im = box(lo, hi, 5, [](double x, double y, double z) { return 1 + 0.5 * x - 0.3 * y + z; });
+  auto prop = rampProperty(0, 2, 0.8, 0.5);
+  vtkNew<vtkTransform> t;
+  t->Translate(0.2, 0.1, -0.3);
+  t->RotateZ(90);
+  t->Scale(1.5, 0.7, -1.2); // a reflection too
+  vtkNew<vtkTransformFilter> moved;
+  moved->SetInputData(im);
+  moved->SetTransform(t);
+  moved->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  moved->Update();
+  const double crop[6] = { -0.2, 0.5, -0.45, 0.1, -0.1, 0.3 };
+  double world[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN,
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+  for (int k = 0; k < 8; ++k)
+  {
+    const double p[3] = { crop[k & 1], crop[2 + ((k >> 1) & 1)], crop[4 + (k >> 2)] };
+    double w[3];
+    t->TransformPoint(p, w);
+    for (int a = 0; a < 3; ++a)
+    {
+      world[2 * a] = std::min(world[2 * a], w[a]);
+      world[2 * a + 1] = std::max(world[2 * a + 1], w[a]);
+    }
+  }
+  const double dir[3] = { -0.4, -0.3, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0.2, 0.1, -0.3 };
+  Render byMatrix, byData;
+  for (Render* r : { &byMatrix, &byData })
+  {
+    orthoCamera(r->renderer->GetActiveCamera(), dir, up, 1.2, focal);
+    r->mapper->SetCropping(1);
+  }
+  byMatrix.volume->SetUserTransform(t);
+  byMatrix.mapper->SetCroppingRegionPlanes(crop);
+  byData.mapper->SetCroppingRegionPlanes(world);
+  const std::vector<float> a = byMatrix.run(im, prop, 40, 40);
+  const std::vector<float> b = byData.run(moved->GetOutput(), prop, 40, 40);
+  ASSERT_FALSE(a.empty());
+  EXPECT_LT(maxDiff(a, b), 1e-5);
+  byData.mapper->SetCropping(0);
+  EXPECT_GT(maxDiff(a, byData.run(moved->GetOutput(), prop, 40, 40)), 0.05) << "the crop must cut";
+}
+
+// A matrix that is not an invertible affine map is refused with an error,
+// and an attached k-d tree is left unused under a transform, with a
+// warning, without changing the image.
+TEST(vtkScanlineVolumeMapper, BadVolumeMatricesAreRefusedAndTheTreeIsSetAside)
+{
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  auto im = box(lo, hi, 4);
+  auto prop = constantProperty(0.5);
+  for (int which = 0; which < 3; ++which)
+  {
+    Render r;
+    vtkNew<MessageCounter> messages;
+    r.mapper->AddObserver(vtkCommand::ErrorEvent, messages);
+    vtkNew<vtkMatrix4x4> m;
+    if (which == 0)
+      m->SetElement(1, 1, 0); // singular
+    else if (which == 1)
+      m->SetElement(3, 0, 0.5); // projective
+    else
+      m->SetElement(0, 3, std::numeric_limits<double>::quiet_NaN());
+    r.volume->SetUserMatrix(m);
+    r.renderer->GetActiveCamera()->SetPosition(1, 2, 3);
+    EXPECT_TRUE(r.run(im, prop, 8, 8).empty()) << which;
+    EXPECT_NE(messages->text.find("matrix"), std::string::npos) << messages->text;
+  }
+  vtkNew<vtkScanlineKdTreeFilter> tree;
+  tree->SetInputData(im);
+  tree->Update();
+  vtkNew<vtkTransform> t;
+  t->RotateX(20);
+  t->Scale(2, 1, 1);
+  Render withTree, without;
+  vtkNew<MessageCounter> warnings;
+  withTree.mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  for (Render* r : { &withTree, &without })
+  {
+    r->volume->SetUserTransform(t);
+    r->renderer->GetActiveCamera()->SetPosition(1, 2, 3);
+  }
+  without.mapper->UseKdTreeOff();
+  const std::vector<float> a = withTree.run(tree->GetOutput(), prop, 16, 16);
+  EXPECT_FALSE(withTree.mapper->GetKdTreeInUse());
+  EXPECT_NE(warnings->text.find("k-d tree"), std::string::npos) << warnings->text;
+  EXPECT_EQ(a, without.run(tree->GetOutput(), prop, 16, 16));
+}
+
+// An embedded, lit surface under the matrix: its points move with the
+// volume and its normals by the inverse transpose, as vtkTransformFilter
+// moves them; an uneven scale tells the two normal rules apart.
+TEST(vtkScanlineVolumeMapper, EmbeddedSurfacesMoveAndAreLitUnderTheMatrix)
+{
+  const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(0.3);
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  sphere->Update();
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, box(lo, hi, 5, [](double x, double, double z) { return 1 + 0.5 * x + z; }));
+  mb->SetBlock(1, sphere->GetOutput());
+  vtkNew<vtkTransform> t;
+  t->Translate(0.1, 0.2, -0.1);
+  t->RotateWXYZ(40, 0.3, 1, 0.5);
+  t->Scale(2.0, 0.6, 1.1);
+  vtkNew<vtkTransformFilter> moved;
+  moved->SetInputData(mb);
+  moved->SetTransform(t);
+  moved->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  moved->Update();
+  auto prop = rampProperty(0, 2, 0.6, 0.5);
+  const double dir[3] = { -0.2, -0.3, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0.1, 0.2, -0.1 };
+  Render byMatrix, byData;
+  for (Render* r : { &byMatrix, &byData })
+  {
+    orthoCamera(r->renderer->GetActiveCamera(), dir, up, 1.4, focal);
+    vtkProperty* sp = r->mapper->GetSurfaceProperty();
+    sp->SetColor(0.8, 0.6, 0.4);
+    sp->SetAmbient(0.1);
+    sp->SetDiffuse(0.7);
+    sp->SetSpecular(0.3);
+    sp->SetSpecularPower(10);
+  }
+  byMatrix.volume->SetUserTransform(t);
+  const std::vector<float> a = byMatrix.run(mb, prop, 40, 40);
+  const std::vector<float> b = byData.run(moved->GetOutputDataObject(0), prop, 40, 40);
+  ASSERT_FALSE(a.empty());
+  EXPECT_LT(maxDiff(a, b), 1e-5);
+  const float* centre = &a[4 * (20 * 40 + 20)];
+  EXPECT_FLOAT_EQ(centre[3], 1.0f) << "the opaque sphere is at the centre";
 }
