@@ -949,7 +949,7 @@ TEST(vtkScanlineVolumeMapper, BadVolumeMatricesAreRefusedAndTheTreeIsSetAside)
   without.mapper->UseKdTreeOff();
   const std::vector<float> a = withTree.run(tree->GetOutput(), prop, 16, 16);
   EXPECT_FALSE(withTree.mapper->GetKdTreeInUse());
-  EXPECT_NE(warnings->text.find("k-d tree"), std::string::npos) << warnings->text;
+  EXPECT_NE(warnings->text.find("has a transform"), std::string::npos) << warnings->text;
   EXPECT_EQ(a, without.run(tree->GetOutput(), prop, 16, 16));
 }
 
