@@ -20,7 +20,8 @@
         (tetrahedra, hexahedra, wedges, pyramids, voxels), vtkImageData or
         vtkRectilinearGrid. Colour with a point or cell array and ParaView's
         colour map and opacity editors (component 0 of multi-component
-        arrays). Position, Orientation and Scale of the actor are not applied.
+        arrays). Translation, Scale, Orientation, Origin and User Transform
+        place the volume as for ParaView's other representations.
         UseRestrictBox renders only an axis-aligned box of the data;
         PreviewDepth and InteractivePreviewDepth draw the fast k-d tree
         preview. The preview, and the culling of cells outside the restrict
@@ -395,6 +396,42 @@
           Default 1 1 1; components are clamped to -1e30..1e30, NaN is
           refused with an error.
         </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetPosition"
+                            default_values="0 0 0"
+                            label="Translation"
+                            name="Position"
+                            number_of_elements="3">
+        <DoubleRangeDomain name="range" />
+        <Documentation>The volume's translation (vtkProp3D position).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetScale"
+                            default_values="1 1 1"
+                            name="Scale"
+                            number_of_elements="3">
+        <DoubleRangeDomain name="range" />
+        <Documentation>The volume's scale along x, y and z; opacities stay per world unit distance.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetOrientation"
+                            default_values="0 0 0"
+                            name="Orientation"
+                            number_of_elements="3">
+        <DoubleRangeDomain name="range" />
+        <Documentation>The volume's orientation: rotations in degrees about x, y and z.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetOrigin"
+                            default_values="0 0 0"
+                            name="Origin"
+                            number_of_elements="3">
+        <DoubleRangeDomain name="range" />
+        <Documentation>The point the volume is scaled and rotated about.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty argument_is_array="1"
+                            command="SetUserTransform"
+                            default_values="1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"
+                            name="UserTransform"
+                            number_of_elements="16">
+        <Documentation>A 4x4 matrix (row-major) applied after the others; it must be an invertible affine map, else nothing is drawn, with an error.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty command="SetUseKdTree"
                          default_values="1"

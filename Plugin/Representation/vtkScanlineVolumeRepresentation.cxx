@@ -14,6 +14,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
@@ -23,6 +24,7 @@
 #include "vtkRenderer.h"
 #include "vtkScanlineVolumeMapper.h"
 #include "vtkSmartPointer.h"
+#include "vtkTransform.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -245,7 +247,8 @@ int vtkScanlineVolumeRepresentation::ProcessViewRequest(
     // collective, so every rank must render every frame, with data or not:
     // IceT's "render empty images".
     outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
-    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
+    // In data coordinates; the view applies the volume's matrix to them.
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds, this->Volume->GetMatrix());
   }
   else if (request_type == vtkPVView::REQUEST_UPDATE_LOD())
   {
@@ -714,6 +717,39 @@ void vtkScanlineVolumeRepresentation::SetClamped3(
   {
     this->SetClamped(member[i], val[i], lo, hi, name);
   }
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetPosition(double x, double y, double z)
+{
+  this->Volume->SetPosition(x, y, z);
+  this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::SetScale(double x, double y, double z)
+{
+  this->Volume->SetScale(x, y, z);
+  this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::SetOrientation(double x, double y, double z)
+{
+  this->Volume->SetOrientation(x, y, z);
+  this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::SetOrigin(double x, double y, double z)
+{
+  this->Volume->SetOrigin(x, y, z);
+  this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::SetUserTransform(const double matrix[16])
+{
+  vtkNew<vtkTransform> t;
+  t->SetMatrix(matrix);
+  this->Volume->SetUserTransform(t);
+  this->Modified();
 }
 
 //----------------------------------------------------------------------------

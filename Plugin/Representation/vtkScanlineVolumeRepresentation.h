@@ -117,6 +117,23 @@ public:
 
   ///@{
   /**
+   * The volume's placement, shared with ParaView's Surface or Volume
+   * representation under the same names (the Display panel's Translation,
+   * Scale, Orientation, Origin and User Transform): forwarded to the
+   * vtkVolume as vtkProp3D's position, scale, orientation (degrees), origin
+   * and user matrix (16 values, row-major). Defaults: the identity. The
+   * mapper builds its points through the resulting matrix (any invertible
+   * affine map; others are an error), and the view's bounds follow it.
+   */
+  void SetPosition(double x, double y, double z);
+  void SetScale(double x, double y, double z);
+  void SetOrientation(double x, double y, double z);
+  void SetOrigin(double x, double y, double z);
+  void SetUserTransform(const double matrix[16]);
+  ///@}
+
+  ///@{
+  /**
    * Transfer functions, forwarded to the volume's vtkVolumeProperty.
    * SetLookupTable accepts any vtkColorTransferFunction (ParaView's
    * PVLookupTable); nullptr (solid colouring) leaves VTK's default.

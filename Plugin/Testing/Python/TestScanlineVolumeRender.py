@@ -50,7 +50,49 @@ check(max(abs(fp[i] - centre[i]) for i in range(3)) < 1e-3,
 Render(view)
 u.check_volume_image(u.screenshot(view, "render_moved.png"), "moved box after Reset Camera")
 Hide(moved, view)
-Show(src, view)
+
+# The Display panel's Translation and Scale place the volume through the
+# vtkVolume's matrix, as they place a Surface: the source shown with them
+# renders as the Transform filter's copy, and Reset Camera follows them.
+stretched = Transform(Input=src)
+stretched.Transform.Translate = [3.0, -2.0, 1.0]
+stretched.Transform.Scale = [1.0, 1.0, 2.0]
+srep = Show(stretched, view)
+srep.SetRepresentationType("Scan-line Volume")
+u.colour_volume(srep)
+# ParaView picks each display's unit distance from its own data's size.
+srep.ScalarOpacityUnitDistance = 0.3
+Render(view)
+view.ResetCamera()
+Render(view)
+by_filter = u.Image(u.screenshot(view, "render_stretched_filter.png"))
+fp_filter = list(view.CameraFocalPoint)
+Hide(stretched, view)
+prep = Show(src, view)
+prep.SetRepresentationType("Scan-line Volume")
+u.colour_volume(prep)
+unit = prep.ScalarOpacityUnitDistance
+prep.ScalarOpacityUnitDistance = 0.3
+prep.Position = [3.0, -2.0, 1.0]
+prep.Scale = [1.0, 1.0, 2.0]
+Render(view)
+view.ResetCamera()
+fp = list(view.CameraFocalPoint)
+check(max(abs(fp[i] - fp_filter[i]) for i in range(3)) < 1e-3,
+      "Reset Camera follows Translation and Scale (focal point %s, with the filter %s)"
+      % (fp, fp_filter))
+Render(view)
+by_matrix = u.check_volume_image(u.screenshot(view, "render_stretched_display.png"),
+                                 "Translation and Scale on the display")
+diff = by_matrix.max_difference(by_filter)
+mean = by_matrix.mean_difference(by_filter)
+check(diff <= 8 and mean < 0.5,
+      "Translation and Scale render as the Transform filter's copy (max difference %d, mean %.3f)"
+      % (diff, mean))
+prep.Position = [0.0, 0.0, 0.0]
+prep.Scale = [1.0, 1.0, 1.0]
+prep.ScalarOpacityUnitDistance = unit
+Delete(stretched)
 view.ResetCamera()
 cam = view.GetActiveCamera()
 cam.Azimuth(30)
