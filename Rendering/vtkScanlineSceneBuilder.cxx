@@ -108,7 +108,6 @@ std::vector<slv::Vec3> vtkScanlineSceneBuilder::WorldPoints(vtkDataSet* ds)
 {
   std::vector<slv::Vec3> pts(ds->GetNumberOfPoints());
   emptyBounds(this->BlockModelBounds);
-  const double* m = this->Matrix;
   double p[3];
   for (vtkIdType i = 0; i < ds->GetNumberOfPoints(); ++i)
   {
@@ -118,11 +117,25 @@ std::vector<slv::Vec3> vtkScanlineSceneBuilder::WorldPoints(vtkDataSet* ds)
     // An affine map (the caller checked): a finite point that overflows
     // here is reported and left out by the core builders, like any Inf.
     if (this->Transformed)
-      pts[i] = { m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3],
-        m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7],
-        m[8] * p[0] + m[9] * p[1] + m[10] * p[2] + m[11] };
+      pts[i] = this->ToWorld(pts[i]);
   }
   return pts;
+}
+
+slv::Vec3 vtkScanlineSceneBuilder::ToWorld(const slv::Vec3& p) const
+{
+  const double* m = this->Matrix;
+  return { m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
+    m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11] };
+}
+
+slv::Vec3 vtkScanlineSceneBuilder::NormalToWorld(const slv::Vec3& v) const
+{
+  const double* n = this->NormalMatrix;
+  const slv::Vec3 w{ n[0] * v.x + n[1] * v.y + n[2] * v.z, n[3] * v.x + n[4] * v.y + n[5] * v.z,
+    n[6] * v.x + n[7] * v.y + n[8] * v.z };
+  const double len = std::sqrt(slv::dot(w, w));
+  return len > 0 ? (1.0 / len) * w : w;
 }
 
 std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection& sel,
@@ -253,16 +266,8 @@ bool vtkScanlineSceneBuilder::AddSurface(vtkPolyData* pd, const std::string& nam
     for (vtkIdType p = 0; p < np; ++p)
     {
       normals->GetTuple(p, v);
-      const double* n = this->NormalMatrix;
-      slv::Vec3 w{ v[0], v[1], v[2] };
-      if (this->Transformed)
-      {
-        w = { n[0] * v[0] + n[1] * v[1] + n[2] * v[2], n[3] * v[0] + n[4] * v[1] + n[5] * v[2],
-          n[6] * v[0] + n[7] * v[1] + n[8] * v[2] };
-        const double len = std::sqrt(slv::dot(w, w));
-        w = len > 0 ? (1.0 / len) * w : w;
-      }
-      in.normals[p] = w;
+      const slv::Vec3 w{ v[0], v[1], v[2] };
+      in.normals[p] = this->Transformed ? this->NormalToWorld(w) : w;
     }
   }
   slv::BuildReport report;

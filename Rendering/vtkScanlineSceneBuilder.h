@@ -81,6 +81,13 @@ public:
   /// The same points' bounds in the data's own coordinates (before the
   /// volume's matrix): what vtkVolumeMapper::GetBounds reports.
   const double* GetModelBounds() const { return this->ModelBounds; }
+  /// The last Build's matrix (16 values, row-major), whether it is other
+  /// than the identity, and its maps: a point, and a normal (by the inverse
+  /// transpose, then to unit length).
+  const double* GetMatrix() const { return this->Matrix; }
+  bool GetTransformed() const { return this->Transformed; }
+  slv::Vec3 ToWorld(const slv::Vec3& p) const;
+  slv::Vec3 NormalToWorld(const slv::Vec3& n) const;
   /// The scalar array the first grid was built from (empty: none), and
   /// whether it is cell data.
   const std::string& GetArrayName() const { return this->ArrayName; }

@@ -66,15 +66,10 @@ struct vtkScanlineVolumeMapper::Internals
   vtkScanlineSceneBuilder::Selection BuiltSelection;
   int BuiltUseTree = -1;
   bool Built = false;
-  // The volume's matrix (vtkProp3D::GetMatrix, row-major) of the frame, and
-  // the one the scene was built for: the points are built in world
-  // coordinates, so a new matrix rebuilds the scene.
+  // The volume's matrix (vtkProp3D::GetMatrix, row-major) of the frame.
+  // The points are built in world coordinates, so a matrix other than the
+  // one the scene was built for (Scene->GetMatrix()) rebuilds the scene.
   std::array<double, 16> Matrix = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-  std::array<double, 16> BuiltMatrix = Matrix;
-  bool Transformed() const
-  {
-    return BuiltMatrix != std::array<double, 16>{ 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-  }
   std::vector<const slv::Grid*> GridPointers;
   bool GradientsDone = false; ///< Grid::gradients filled for this build (shading)
 
@@ -184,20 +179,6 @@ bool invertibleAffine(const std::array<double, 16>& m)
   for (int c = 0; c < 3; ++c)
     scale = std::max(scale, std::abs(m[c]) + std::abs(m[4 + c]) + std::abs(m[8 + c]));
   return std::isfinite(det) && std::abs(det) > 1e-12 * scale * scale * scale;
-}
-
-/// A model-space plane (origin o, normal n) in world coordinates under m:
-/// the origin maps by m, the normal by m's inverse transpose.
-slv::Plane worldPlane(const std::array<double, 16>& m, const slv::Vec3& o, const slv::Vec3& n)
-{
-  double inv[16];
-  vtkMatrix4x4::Invert(m.data(), inv);
-  const double po[4] = { o.x, o.y, o.z, 1 };
-  double wo[4];
-  vtkMatrix4x4::MultiplyPoint(m.data(), po, wo);
-  const slv::Vec3 wn{ inv[0] * n.x + inv[4] * n.y + inv[8] * n.z,
-    inv[1] * n.x + inv[5] * n.y + inv[9] * n.z, inv[2] * n.x + inv[6] * n.y + inv[10] * n.z };
-  return { { wo[0], wo[1], wo[2] }, wn };
 }
 
 slv::Camera coreCamera(vtkCamera* cam)
@@ -402,12 +383,12 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.quadSplit = this->QuadSplit;
   const vtkMTimeType t = std::max(input ? deepMTime(input) : 0, surfaces ? deepMTime(surfaces) : 0);
   if (d.Built && d.BuiltFrom == input && d.BuiltSurfacesFrom == surfaces && d.BuiltTime == t &&
-      d.BuiltSelection == sel && d.BuiltUseTree == this->UseKdTree && d.BuiltMatrix == d.Matrix)
+      d.BuiltSelection == sel && d.BuiltUseTree == this->UseKdTree &&
+      std::equal(d.Matrix.begin(), d.Matrix.end(), d.Scene->GetMatrix()))
     return !d.GridPointers.empty();
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   d.Scene->Build(input, sel, this, surfaces, d.Matrix.data());
-  d.BuiltMatrix = d.Matrix;
   d.BuiltFrom = input;
   d.BuiltSurfacesFrom = surfaces;
   d.BuiltTime = t;
@@ -442,7 +423,7 @@ void vtkScanlineVolumeMapper::UpdateTree(vtkDataObject* input)
   vtkFieldData* fd = input ? input->GetFieldData() : nullptr;
   if (!this->UseKdTree || !vtkScanlineKdTreeArrays::Present(fd) || d.GridPointers.empty())
     return;
-  if (d.Transformed())
+  if (d.Scene->GetTransformed())
   {
     // Its boxes are in the data's own coordinates, the grids in world ones.
     vtkWarningMacro("The volume has a transform (its matrix is not the identity): the k-d tree "
@@ -517,13 +498,13 @@ double* vtkScanlineVolumeMapper::GetBounds()
     std::copy(this->Impl->GlobalBounds, this->Impl->GlobalBounds + 6, this->Bounds);
     if (this->Bounds[0] > this->Bounds[1])
       vtkMath::UninitializeBounds(this->Bounds);
-    else if (this->Impl->Transformed())
+    else if (this->Impl->Scene->GetTransformed())
     {
       // The shared bounds are in world coordinates: the box around their
       // corners brought back by the inverse matrix.
       double inv[16], lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
       double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
-      vtkMatrix4x4::Invert(this->Impl->BuiltMatrix.data(), inv);
+      vtkMatrix4x4::Invert(this->Impl->Scene->GetMatrix(), inv);
       for (int k = 0; k < 8; ++k)
       {
         const double w[4] = { this->Impl->GlobalBounds[(k & 1)],
@@ -651,7 +632,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
                     << "a box (min > max or not finite); nothing rendered.");
       return fail();
     }
-    if (d.Transformed())
+    if (d.Scene->GetTransformed())
     {
       // The cropping planes are in the data's coordinates, the grids in the
       // world's: the box becomes six world planes, exact for any affine map.
@@ -660,8 +641,10 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
         slv::Vec3 n{ 0, 0, 0 };
         (a == 0 ? n.x : a == 1 ? n.y : n.z) = 1;
         const slv::Box& c = rs.cropBox;
-        rs.clipPlanes.push_back(worldPlane(d.BuiltMatrix, { c.lo[0], c.lo[1], c.lo[2] }, n));
-        rs.clipPlanes.push_back(worldPlane(d.BuiltMatrix, { c.hi[0], c.hi[1], c.hi[2] }, -1.0 * n));
+        rs.clipPlanes.push_back(
+          { d.Scene->ToWorld({ c.lo[0], c.lo[1], c.lo[2] }), d.Scene->NormalToWorld(n) });
+        rs.clipPlanes.push_back(
+          { d.Scene->ToWorld({ c.hi[0], c.hi[1], c.hi[2] }), d.Scene->NormalToWorld(-1.0 * n) });
       }
       rs.crop = false;
     }
