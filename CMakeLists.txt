@@ -37,8 +37,15 @@ if(SCANLINE_WITH_PARAVIEW)
   find_package(ParaView REQUIRED COMPONENTS RemotingViews RemotingServerManager VTKExtensionsCore)
   message(STATUS "ScanlineVolume: building against ParaView ${ParaView_VERSION}")
 endif()
-find_package(VTK REQUIRED COMPONENTS ${scanline_vtk_components})
-message(STATUS "ScanlineVolume: VTK ${VTK_VERSION}")
+# Without ParaView: the system VTK where there is one (libvtk9-dev), else the
+# VTK that Debian's ParaView bundles (PATHS are searched last).
+file(GLOB scanline_paraview_vtk_dirs
+  "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-*/vtk")
+find_package(VTK REQUIRED COMPONENTS ${scanline_vtk_components}
+  PATHS ${scanline_paraview_vtk_dirs})
+message(STATUS "ScanlineVolume: VTK ${VTK_VERSION} (${VTK_DIR})")
+# Every difference between the supported VTK and ParaView versions.
+include(cmake/ScanlineVolumeCompat.cmake)
 
 vtk_module_find_modules(scanline_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering" "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
@@ -64,7 +71,10 @@ if(SCANLINE_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Applications/scanline-render)
-add_subdirectory(Testing/Benchmarks)
+option(SCANLINE_BUILD_BENCHMARKS "Build the benchmark tools of Testing/Benchmarks" ON)
+if(SCANLINE_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Benchmarks)
+endif()
 
 if(SCANLINE_WITH_PARAVIEW)
   paraview_plugin_scan(
@@ -78,7 +88,19 @@ if(SCANLINE_WITH_PARAVIEW)
     TARGET ScanlineVolumePlugins
     RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins")
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    # Lists the plugin for ParaView's plugin configuration (paraview.conf).
+    PLUGINS_FILE_NAME "ScanlineVolume.plugins.xml")
+endif()
+
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+option(SCANLINE_DEBIAN_PACKAGE
+  "Make the Debian package (cpack): the install registers the plugin with Debian's ParaView, outside the prefix; for CMAKE_INSTALL_PREFIX=/usr only" OFF)
+if(SCANLINE_DEBIAN_PACKAGE)
+  if(NOT SCANLINE_WITH_PARAVIEW OR NOT CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    message(FATAL_ERROR "SCANLINE_DEBIAN_PACKAGE needs SCANLINE_WITH_PARAVIEW and CMAKE_INSTALL_PREFIX=/usr")
+  endif()
+  include(cmake/ScanlineVolumePackaging.cmake)
 endif()
 
 if(BUILD_TESTING)

@@ -1,7 +1,7 @@
 """Blunt fin (PLOT3D) as a 'Scan-line Volume' in pvpython, saved as a screenshot.
 
     xvfb-run -a pvpython Examples/pvpython_bluntfin.py \\
-        --plugin build/release/lib/paraview-5.11/plugins/ScanlineVolume/ScanlineVolume.so \\
+        --plugin build/release/lib/paraview-*/plugins/ScanlineVolume/ScanlineVolume.so \\
         --data ../shared/data -o bluntfin.png
 
 The colour map is ParaView's 'Cool to Warm' preset over the density range

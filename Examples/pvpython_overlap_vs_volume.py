@@ -1,7 +1,7 @@
 """Overlapping grids: 'Scan-line Volume' beside ParaView's stock 'Volume'.
 
     xvfb-run -a pvpython Examples/pvpython_overlap_vs_volume.py \\
-        --plugin build/release/lib/paraview-5.11/plugins/ScanlineVolume/ScanlineVolume.so \\
+        --plugin build/release/lib/paraview-*/plugins/ScanlineVolume/ScanlineVolume.so \\
         -o overlap_vs_volume.png
 
 Left: the three intersecting demo grids rendered by the scan-line mapper,

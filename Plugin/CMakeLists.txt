@@ -2,6 +2,49 @@
 # representation (module ScanlineVolume::Representation, built here) and the
 # server-manager XML (the representation, its extensions of ParaView's
 # composite representations, the demo source and the k-d tree filter).
+# scanline_extension(<representation> <data> <shared subproxy> <note>): the
+# extension offering Scan-line Volume in <representation>, made from the one
+# template. Its XML lands in scanline_extension_xmls.
+set(scanline_extension_xmls "")
+function(scanline_extension extended data shared note)
+  set(SCANLINE_EXTENDED "${extended}")
+  set(SCANLINE_EXTENDED_DATA "${data}")
+  set(SCANLINE_SHARED_SUBPROXY "${shared}")
+  set(SCANLINE_SHARING_NOTE "${note}")
+  if(shared STREQUAL "SurfaceRepresentation")
+    # Surface has no opacity function: the representation's own are exposed.
+    set(SCANLINE_OPACITY_PROPERTIES
+      "            <Property name=\"ScalarOpacityFunction\" />\n"
+      "            <Property name=\"ScalarOpacityUnitDistance\" panel_visibility=\"advanced\" />")
+  else()
+    set(SCANLINE_OPACITY_PROPERTIES
+      "            <Property name=\"ScalarOpacityUnitDistance\" exposed_name=\"ScanlineScalarOpacityUnitDistance\" panel_visibility=\"advanced\" />")
+  endif()
+  string(JOIN "" SCANLINE_OPACITY_PROPERTIES ${SCANLINE_OPACITY_PROPERTIES})
+  set(xml "${CMAKE_CURRENT_BINARY_DIR}/ScanlineVolume${extended}.xml")
+  configure_file(ScanlineVolumeExtension.xml.in "${xml}" @ONLY)
+  set(scanline_extension_xmls ${scanline_extension_xmls} "${xml}" PARENT_SCOPE)
+endfunction()
+
+set(scanline_volume_note "LookupTable, ColorArrayName, ScalarOpacityFunction and ScalarOpacityUnitDistance follow ParaView's Volume representation (shared one way from it); ScanlineScalarOpacityUnitDistance edits this representation's own unit distance in the panel.")
+scanline_extension(GeometryRepresentation
+  "multiblock, partitioned and other trees of mixed block types" SurfaceRepresentation
+  "LookupTable and ColorArrayName are shared with the Surface representation; ScalarOpacityFunction and ScalarOpacityUnitDistance are exposed here.")
+scanline_extension(UnstructuredGridRepresentation
+  "unstructured grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
+scanline_extension(StructuredGridRepresentation
+  "structured grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
+if(SCANLINE_PARAVIEW_HAS_RECTILINEAR_REPRESENTATION)
+  scanline_extension(UniformGridRepresentation
+    "image data (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
+  scanline_extension(RectilinearGridRepresentation
+    "rectilinear grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
+else()
+  scanline_extension(UniformGridRepresentation
+    "image data and rectilinear grids (single or in multiblocks)" VolumeRepresentation
+    "${scanline_volume_note}")
+endif()
+
 paraview_add_plugin(ScanlineVolume
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
@@ -19,6 +62,7 @@ paraview_add_plugin(ScanlineVolume
     ScanlineVolumeRepresentation.xml
     ScanlineVolumeSources.xml
     ScanlineVolumeFilters.xml
+    ${scanline_extension_xmls}
   XML_DOCUMENTATION OFF)
 
 if(BUILD_TESTING)

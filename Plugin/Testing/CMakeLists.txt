@@ -37,7 +37,7 @@ scanline_find_tool(scanline_pvbatch pvbatch)
 
 set(scanline_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 set(scanline_out "${CMAKE_CURRENT_BINARY_DIR}/output")
-set(scanline_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ScanlineVolume")
+set(scanline_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/ScanlineVolume")
 
 # scanline_plugin_test(<name> <script> [PLUGIN_PATH <dir>] [EXPECT_DIR <dir>] [ENV k=v...])
 function(scanline_plugin_test name script)
@@ -102,7 +102,7 @@ endif()
 # then the installed plugin loaded through PV_PLUGIN_PATH.
 set(scanline_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-tree")
 set(scanline_installed_plugin_dir
-  "${scanline_prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ScanlineVolume")
+  "${scanline_prefix}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/ScanlineVolume")
 add_test(NAME ScanlineVolumePlugin.Install
   COMMAND "${CMAKE_COMMAND}"
           "-DBUILD_DIR=${CMAKE_BINARY_DIR}"

@@ -1,7 +1,8 @@
 # Installs the build tree BUILD_DIR into the scratch prefix PREFIX and checks
-# that the plugin lands in PLUGIN_DIR (<prefix>/<libdir>/paraview-5.11/plugins/
-# ScanlineVolume) with its representation library, and the VTK modules it
-# links in LIB_DIR; prints the installed layout.
+# that the plugin lands in PLUGIN_DIR (<prefix>/<libdir>/PARAVIEW_PLUGIN_SUBDIR/
+# ScanlineVolume) with its representation library and, beside that folder,
+# the XML that lists it for ParaView's plugin configuration, the VTK modules
+# it links in LIB_DIR, and the licence; prints the installed layout.
 foreach(var BUILD_DIR PREFIX PLUGIN_DIR LIB_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "CheckInstallTree.cmake needs -D${var}=...")
@@ -35,7 +36,9 @@ foreach(f
     "${PLUGIN_DIR}/ScanlineVolume.so"
     "${PLUGIN_DIR}/libScanlineVolumeRepresentation.so"
     "${LIB_DIR}/libScanlineVolumeRendering.so"
-    "${LIB_DIR}/libScanlineVolumeFilters.so")
+    "${LIB_DIR}/libScanlineVolumeFilters.so"
+    "${PLUGIN_DIR}/../ScanlineVolume.plugins.xml"
+    "${PREFIX}/share/doc/ScanlineVolume/LICENSE")
   if(NOT EXISTS "${f}")
     string(APPEND missing "  ${f}\n")
   endif()

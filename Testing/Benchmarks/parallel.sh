@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 tool=${ANCHORS_TOOL:-build/vtk-only/bin/anchors}
-plugin=${PLUGIN:-build/release/lib/paraview-5.11/plugins/ScanlineVolume/ScanlineVolume.so}
+plugin=${PLUGIN:-$(ls build/release/lib/paraview-*/plugins/ScanlineVolume/ScanlineVolume.so 2>/dev/null | head -n 1)}
 [ -x "$tool" ] || { echo "build $tool first (cmake --preset vtk-only)" >&2; exit 2; }
 [ -f "$plugin" ] || { echo "build the plugin first (cmake --preset release), or set PLUGIN" >&2; exit 2; }
 export SCANLINE_DATA_DIR=${SCANLINE_DATA_DIR:-$(cd ../shared/data 2>/dev/null && pwd || true)}

@@ -38,10 +38,14 @@ script = os.path.join(here, "scanline_parallel_scene.py")
 env = {k: v for k, v in os.environ.items()
        if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_", "ORTE_"))}
 # Open MPI: allowed as root (CI containers), more ranks than cores, and no
-# cross-memory attach (refused where ptrace is restricted).
+# cross-memory attach (refused where ptrace is restricted). Open MPI 4.1
+# (Debian 12) reads the OMPI_MCA_ names; Open MPI 5 (Debian 13, forky) maps
+# with PRRTE (PRTE_MCA_) and renamed the shared-memory transport vader to sm.
 env.update({"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
             "OMPI_MCA_rmaps_base_oversubscribe": "1",
-            "OMPI_MCA_btl_vader_single_copy_mechanism": "none"})
+            "PRTE_MCA_rmaps_default_mapping_policy": ":oversubscribe",
+            "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
+            "OMPI_MCA_btl_sm_single_copy_mechanism": "none"})
 TIMEOUT = 240  # seconds per run: a hang fails the test instead of stalling it
 
 

@@ -73,7 +73,7 @@ prep.SetRepresentationType("Scan-line Volume")
 u.colour_volume(prep)
 unit = prep.ScalarOpacityUnitDistance
 prep.ScalarOpacityUnitDistance = 0.3
-prep.Position = [3.0, -2.0, 1.0]
+setattr(prep, u.TRANSLATION, [3.0, -2.0, 1.0])
 prep.Scale = [1.0, 1.0, 2.0]
 Render(view)
 view.ResetCamera()
@@ -89,7 +89,7 @@ mean = by_matrix.mean_difference(by_filter)
 check(diff <= 8 and mean < 0.5,
       "Translation and Scale render as the Transform filter's copy (max difference %d, mean %.3f)"
       % (diff, mean))
-prep.Position = [0.0, 0.0, 0.0]
+setattr(prep, u.TRANSLATION, [0.0, 0.0, 0.0])
 prep.Scale = [1.0, 1.0, 1.0]
 prep.ScalarOpacityUnitDistance = unit
 Delete(stretched)
@@ -114,7 +114,7 @@ lut.ApplyPreset("Cool to Warm", True)
 Render(view)
 cool = u.check_volume_image(u.screenshot(view, "render_cool_to_warm.png"), "Field, Cool to Warm")
 check(cool.mean_difference(still) > 1.0, "another preset changes the image")
-lut.ApplyPreset("Viridis (matplotlib)", True)
+lut.ApplyPreset(u.VIRIDIS, True)
 
 # Overlap policy: Sum counts the overlaps twice, so it differs from Average.
 rep.OverlapPolicy = "Sum"
@@ -137,7 +137,7 @@ check(coarse.mean_difference(still) > 0.1, "ImageSampleDistance 8 changes the im
 rep.ImageSampleDistance = 1
 
 # Cell data.
-u.colour_volume(rep, ("CELLS", "CellField"), "Inferno (matplotlib)")
+u.colour_volume(rep, ("CELLS", "CellField"), u.INFERNO)
 Render(view)
 u.check_volume_image(u.screenshot(view, "render_cellfield.png"), "CellField (cell data)")
 Hide(src, view)
@@ -164,6 +164,33 @@ def show_as_scanline(proxy, array, name, expect_xml=None):
 wavelet = Wavelet()
 wavelet.WholeExtent = [-10, 10, -10, 10, -10, 10]
 show_as_scanline(wavelet, ("POINTS", "RTData"), "image data", "UniformGridRepresentation")
+# A rectilinear grid with uneven spacing: ParaView 6.0 gave vtkRectilinearGrid
+# a representation of its own, which the plugin must extend as well.
+rect = ProgrammableSource()
+rect.OutputDataSetType = "vtkRectilinearGrid"
+rect.ScriptRequestInformation = (
+    "from paraview import util\n"
+    "util.SetOutputWholeExtent(self, [0, 11, 0, 11, 0, 11])\n")
+rect.Script = (
+    "from vtkmodules.vtkCommonCore import vtkDoubleArray\n"
+    "out = self.GetRectilinearGridOutput()\n"
+    "out.SetExtent(0, 11, 0, 11, 0, 11)\n"
+    "c = [-1.0 + 2.0 * (i / 11.0) ** 1.5 for i in range(12)]\n"
+    "for axis, setter in enumerate((out.SetXCoordinates, out.SetYCoordinates, out.SetZCoordinates)):\n"
+    "    a = vtkDoubleArray()\n"
+    "    for v in c:\n"
+    "        a.InsertNextValue(v + 0.1 * axis)\n"
+    "    setter(a)\n"
+    "f = vtkDoubleArray()\n"
+    "f.SetName('Field')\n"
+    "for k in range(12):\n"
+    "    for j in range(12):\n"
+    "        for i in range(12):\n"
+    "            f.InsertNextValue(c[i] ** 2 + c[j] ** 2 + c[k] ** 2)\n"
+    "out.GetPointData().AddArray(f)\n")
+show_as_scanline(rect, ("POINTS", "Field"), "rectilinear grid",
+                 "RectilinearGridRepresentation" if u.paraview_version() >= (6, 0)
+                 else "UniformGridRepresentation")
 tets = Tetrahedralize(Input=src)
 show_as_scanline(tets, ("POINTS", "Field"), "unstructured multiblock", "UnstructuredGridRepresentation")
 single = ScanlineOverlapDemo()

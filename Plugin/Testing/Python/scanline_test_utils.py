@@ -131,6 +131,28 @@ def info(rep, name):
     return prop.GetElement(0)
 
 
+def paraview_version():
+    """(major, minor) of the ParaView running this script."""
+    from paraview import servermanager
+    return (servermanager.vtkSMProxyManager.GetVersionMajor(),
+            servermanager.vtkSMProxyManager.GetVersionMinor())
+
+
+# The names that differ between the supported ParaView versions, in one place.
+def matplotlib_preset(name):
+    """ParaView 6.0 dropped " (matplotlib)" from the names of those colour
+    presets ("Viridis (matplotlib)" is "Viridis"), and ApplyPreset raises on
+    an unknown name there."""
+    return name if paraview_version() >= (6, 0) else name + " (matplotlib)"
+
+
+VIRIDIS = matplotlib_preset("Viridis")
+INFERNO = matplotlib_preset("Inferno")
+# ParaView 5.13 exposes a representation's Position as Translation, and
+# refuses "Position" on representations.
+TRANSLATION = "Translation" if paraview_version() >= (5, 13) else "Position"
+
+
 def make_view(size=(400, 400)):
     from paraview.simple import CreateView
     view = CreateView("RenderView")
@@ -142,7 +164,7 @@ def make_view(size=(400, 400)):
     return view
 
 
-def colour_volume(rep, array=("POINTS", "Field"), preset="Viridis (matplotlib)"):
+def colour_volume(rep, array=("POINTS", "Field"), preset=VIRIDIS):
     """Colours rep by array with a preset and a linear opacity ramp over the data range."""
     from paraview.simple import ColorBy, GetColorTransferFunction, GetOpacityTransferFunction
     ColorBy(rep, array)
