@@ -42,8 +42,10 @@ if(SCANLINE_DEB_PLUGIN_FOLDER)
   # The link travels in the package as a file of its own.
   set(_scanline_link "${CMAKE_BINARY_DIR}/debian/ScanlineVolume")
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/debian")
-  file(CREATE_LINK "${CMAKE_INSTALL_PREFIX}/${_scanline_plugin_install_dir}/ScanlineVolume"
-    "${_scanline_link}" SYMBOLIC)
+  # Relative, as Debian's policy asks for links within /usr.
+  file(RELATIVE_PATH _scanline_target "${SCANLINE_DEB_PLUGIN_FOLDER}"
+    "${CMAKE_INSTALL_PREFIX}/${_scanline_plugin_install_dir}/ScanlineVolume")
+  file(CREATE_LINK "${_scanline_target}" "${_scanline_link}" SYMBOLIC)
   install(FILES "${_scanline_link}" DESTINATION "${SCANLINE_DEB_PLUGIN_FOLDER}")
   set(_scanline_registration "a link in ${SCANLINE_DEB_PLUGIN_FOLDER}")
 else()

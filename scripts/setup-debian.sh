@@ -27,9 +27,10 @@ list_for() { # suite flavour(paraview|vtk) build_only(0|1)
   local suite=$1 flavour=$2 build_only=$3
   # Everything that builds and tests: the compiler, CMake, GoogleTest, an X
   # server for the rendering tests, Open MPI for the parallel plugin tests,
-  # valgrind's headers for the benchmarks' callgrind markers.
+  # valgrind's headers for the benchmarks' callgrind markers, file for
+  # cpack's Debian package (dpkg-shlibdeps).
   local build=(cmake ninja-build build-essential libgtest-dev xvfb xauth openmpi-bin
-    libgl1-mesa-dri valgrind)
+    libgl1-mesa-dri valgrind file)
   local find=(mpi-default-dev libdouble-conversion-dev liblz4-dev libtiff-dev
     libutfcpp-dev libeigen3-dev python3-dev libhdf5-dev libnetcdf-dev libx11-dev
     libfreetype-dev)
