@@ -47,7 +47,12 @@ make_root() { # name
     }
     packages=$(bash "$here/setup-debian.sh" --list "$name" | paste -sd, -)
     mkdir -p "$roots"
-    rm -rf "$root.partial"
+    if [ -e "$root.partial" ]; then
+      # An interrupted mmdebstrap may leave /proc, /sys and /dev mounted in it.
+      awk -v p="$root.partial/" 'index($2, p) == 1 {print $2}' /proc/mounts | sort -r |
+        xargs -r -n1 umount -l
+      rm -rf --one-file-system "$root.partial"
+    fi
     echo "debian-root.sh: making $root (mmdebstrap $(suite_of "$name"))" >&2
     mmdebstrap --quiet --variant=apt --aptopt="$apt_opt" --include="$packages" \
       "$(suite_of "$name")" "$root.partial" >&2
@@ -70,7 +75,12 @@ run_in_root() { # name cmd
     done
   }
   trap cleanup EXIT
-  for m in /proc /sys /dev /dev/pts "$parent"; do
+  # ../shared may be a link (to a folder outside the parent): its target too.
+  local extra=()
+  if [ -L "$parent/shared" ]; then
+    extra=("$(realpath "$parent/shared")")
+  fi
+  for m in /proc /sys /dev /dev/pts "$parent" "${extra[@]}"; do
     mkdir -p "$root$m"
     mount --bind "$m" "$root$m"
     mounts+=("$root$m")
