@@ -2,6 +2,7 @@
 # representation (module ScanlineVolume::Representation, built here) and the
 # server-manager XML (the representation, its extensions of ParaView's
 # composite representations, the demo source and the k-d tree filter).
+
 # scanline_extension(<representation> <data> <shared subproxy> <note>): the
 # extension offering Scan-line Volume in <representation>, made from the one
 # template. Its XML lands in scanline_extension_xmls.

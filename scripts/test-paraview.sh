@@ -11,19 +11,13 @@
 # Set-up is the caller's (scripts/setup-debian.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-run_ctest() { # preset
-  # Rendering tests open (offscreen) windows: Debian's VTK needs an X server.
-  # -noreset: Xvfb otherwise resets when its last client leaves, and a
-  # client connecting during the reset fails ("bad X server connection").
-  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --preset "$1"
-}
 . /etc/os-release
-where="Debian ${VERSION_ID:-$VERSION_CODENAME} ($VERSION_CODENAME)"
+where="Debian ${VERSION_ID:+$VERSION_ID }($VERSION_CODENAME)"
 
 echo "== $where: ParaView build (release preset)"
 cmake --preset release
 cmake --build --preset release
-run_ctest release
+bash scripts/run-ctest.sh release
 
 if ls /usr/lib/*/cmake/vtk-9.*/vtk-config.cmake >/dev/null 2>&1; then
   bash scripts/test-vtk.sh

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . /etc/os-release
-echo "== Debian ${VERSION_ID:-$VERSION_CODENAME} ($VERSION_CODENAME): VTK-only build against the system VTK"
+echo "== Debian ${VERSION_ID:+$VERSION_ID }($VERSION_CODENAME): VTK-only build against the system VTK"
 cmake --preset vtk-only
 cmake --build --preset vtk-only
-xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --preset vtk-only
+bash scripts/run-ctest.sh vtk-only

@@ -13,11 +13,11 @@
 #
 #   SCANLINE_ROOTS_TO_TEST  the roots to test (default "trixie forky trixie-vtk";
 #                           empty: the host only)
-#   SCANLINE_FUZZ_SECONDS   how long to fuzz (default 180)
+#   SCANLINE_FUZZ_SECONDS   how long to fuzz (default 300)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 roots_to_test=${SCANLINE_ROOTS_TO_TEST-trixie forky trixie-vtk}
-fuzz_seconds=${SCANLINE_FUZZ_SECONDS:-180}
+fuzz_seconds=${SCANLINE_FUZZ_SECONDS:-300}
 started=$(date +%s)
 stamp() { echo "== [$(($(date +%s) - started)) s] $*"; }
 
@@ -34,13 +34,10 @@ bash scripts/format.sh --check
 stamp "Debian 12 host"
 bash scripts/test-paraview.sh
 
-run_ctest() { # preset
-  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --preset "$1"
-}
 stamp "VTK-only build against the VTK of Debian 12's ParaView (no ParaView CMake API, no plugin)"
 cmake --preset vtk-only
 cmake --build --preset vtk-only
-run_ctest vtk-only
+bash scripts/run-ctest.sh vtk-only
 
 stamp "Core without OpenMP (single-threaded)"
 cmake --preset no-openmp
@@ -52,7 +49,7 @@ cmake --preset asan
 cmake --build --preset asan
 # Mesa and the X libraries leak by design; leaks are not what this run checks.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  run_ctest asan
+  bash scripts/run-ctest.sh asan
 
 stamp "Fuzzing the core (libFuzzer, ASan + UBSan, $fuzz_seconds s)"
 bash scripts/fuzz.sh "$fuzz_seconds"
