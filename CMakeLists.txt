@@ -71,7 +71,16 @@ if(SCANLINE_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Applications/scanline-render)
-option(SCANLINE_BUILD_BENCHMARKS "Build the benchmark tools of Testing/Benchmarks" ON)
+option(SCANLINE_BUILD_BENCHMARKS
+  "Build the benchmark tools of Testing/Benchmarks (its README.md is the index)" ON)
+# The test-only libraries that the benchmark tools and the tests share: added
+# here, so that the tools build with the tests off (the benchmark preset).
+if(SCANLINE_BUILD_BENCHMARKS OR BUILD_TESTING)
+  add_subdirectory(Testing/OracleCommon)
+  add_subdirectory(Testing/Reference)
+  add_subdirectory(Testing/GroundTruth)
+  add_subdirectory(Testing/Scenes)
+endif()
 if(SCANLINE_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Benchmarks)
 endif()

@@ -1,4 +1,4 @@
-# The VTK-free core: std and (later) OpenMP only.
+# The VTK-free core: std and OpenMP only (OpenMP optional: without it, one thread).
 set(core_sources
   src/ScreenTransform.cpp
   src/TransferTable.cpp

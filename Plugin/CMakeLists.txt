@@ -3,6 +3,14 @@
 # server-manager XML (the representation, its extensions of ParaView's
 # composite representations, the demo source and the k-d tree filter).
 
+# The representation's proxy, its defaults and range domains read from the
+# settings table (cmake/ScanlineVolumeSettings.cmake).
+include("${PROJECT_SOURCE_DIR}/cmake/ScanlineVolumeSettings.cmake")
+scanline_read_settings("${PROJECT_SOURCE_DIR}/Core/include/slv/Settings.h")
+set(scanline_representation_xml "${CMAKE_CURRENT_BINARY_DIR}/ScanlineVolumeRepresentation.xml")
+scanline_configure_with_settings(ScanlineVolumeRepresentation.xml.in
+  "${scanline_representation_xml}")
+
 # scanline_extension(<representation> <data> <shared subproxy> <note>): the
 # extension offering Scan-line Volume in <representation>, made from the one
 # template. Its XML lands in scanline_extension_xmls.
@@ -60,7 +68,7 @@ paraview_add_plugin(ScanlineVolume
   # so the default package here; the later PACKAGE wins.
   MODULE_ARGS PACKAGE ScanlineVolumePluginModules
   SERVER_MANAGER_XML
-    ScanlineVolumeRepresentation.xml
+    "${scanline_representation_xml}"
     ScanlineVolumeSources.xml
     ScanlineVolumeFilters.xml
     ${scanline_extension_xmls}

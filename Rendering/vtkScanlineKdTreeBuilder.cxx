@@ -3,7 +3,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
-#include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
@@ -12,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkScanlineLeaves.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 
@@ -39,12 +39,8 @@ std::vector<vtkDataSet*> leaves(vtkDataObject* input)
   }
   else if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
   {
-    vtkSmartPointer<vtkDataObjectTreeIterator> it;
-    it.TakeReference(tree->NewTreeIterator());
-    it->SkipEmptyNodesOn();
-    it->VisitOnlyLeavesOn();
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+    for (vtkDataObject* block : vtkScanlineLeaves(tree))
+      if (auto* leaf = vtkDataSet::SafeDownCast(block))
         if (!vtkPolyData::SafeDownCast(leaf))
           out.push_back(leaf);
   }

@@ -339,3 +339,42 @@ void vtkScanlineSortFirst::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastBytesReceived: " << this->LastBytesReceived << "\n";
   os << indent << "LastRows: [" << this->LastFirstRow << ", " << this->LastEndRow << ")\n";
 }
+
+std::vector<double> vtkScanlineSortFirst::GeometryKey(const slv::Camera& cam, double viewportW,
+  double viewportH, int imageW, int imageH, const slv::Vec3& centre, int sceneBuilds,
+  int gradientBuilds, const slv::RenderSettings& rs, const std::vector<const slv::Grid*>& grids,
+  bool surfaces)
+{
+  const auto& factors = rs.gradientOpacity.factors;
+  const bool gradientOpacity =
+    std::any_of(factors.begin(), factors.end(), [](float f) { return f != 1.0f; });
+  std::vector<double> key = { cam.position.x, cam.position.y, cam.position.z, cam.focalPoint.x,
+    cam.focalPoint.y, cam.focalPoint.z, cam.viewUp.x, cam.viewUp.y, cam.viewUp.z, cam.viewAngle,
+    double(cam.parallel), cam.parallelScale, cam.nearClip, viewportW, viewportH, double(imageW),
+    double(imageH), centre.x, centre.y, centre.z, double(sceneBuilds), double(gradientBuilds),
+    double(rs.shading.enabled), rs.shading.ambient, rs.shading.diffuse, rs.shading.specular,
+    double(gradientOpacity), double(rs.blend),
+    double(rs.overlap == slv::OverlapPolicy::Priority &&
+           rs.priorityRule == slv::PriorityRule::FinestCell),
+    double(rs.crop), double(rs.tree != nullptr), double(surfaces) };
+  for (double v : rs.cropBox.lo)
+    key.push_back(rs.crop ? v : 0);
+  for (double v : rs.cropBox.hi)
+    key.push_back(rs.crop ? v : 0);
+  if (surfaces)
+  {
+    for (const slv::Light& l : rs.lights)
+      key.insert(key.end(),
+        { l.direction.x, l.direction.y, l.direction.z, l.colour.x, l.colour.y, l.colour.z });
+    for (const slv::Grid* g : grids)
+      if (g->surface)
+      {
+        const slv::SurfaceMaterial& m = g->surface->material;
+        key.insert(
+          key.end(), { m.colour.r, m.colour.g, m.colour.b, m.colour.a, double(m.pointColours),
+                       m.opacity, m.ambient, m.diffuse, m.specular, m.specularPower,
+                       m.specularColour.x, m.specularColour.y, m.specularColour.z });
+      }
+  }
+  return key;
+}

@@ -24,6 +24,7 @@
 #ifndef vtkScanlineSortFirst_h
 #define vtkScanlineSortFirst_h
 
+#include "vtkMultiProcessController.h" // For GetController (inline)
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
@@ -68,6 +69,16 @@ public:
   bool Render(const slv::ScreenTransform& xf, const slv::TransferTable& tf,
     const slv::RenderSettings& settings, const std::vector<double>& geometryKey, slv::Image& out,
     slv::RenderStats& stats, vtkObject* owner);
+  /// The geometry key of a frame (see Render): the camera, the viewport and
+  /// image sizes, the depth centre, the scene's and the gradients' build
+  /// counts, the culling (crop box, k-d tree), shading, gradient opacity,
+  /// the priority rule's cell sizes and, with `surfaces`, the lights and
+  /// every surface's material (surfaces are lit per vertex before they are
+  /// sent). Not the transfer function, the blend arithmetic or the threads.
+  static std::vector<double> GeometryKey(const slv::Camera& camera, double viewportW,
+    double viewportH, int imageW, int imageH, const slv::Vec3& centre, int sceneBuilds,
+    int gradientBuilds, const slv::RenderSettings& settings,
+    const std::vector<const slv::Grid*>& grids, bool surfaces);
   /// Whether the last Render reused the kept triangles (no exchange).
   bool GetLastReused() const { return this->LastReused; }
 

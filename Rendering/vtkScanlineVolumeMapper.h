@@ -3,110 +3,40 @@
  * @brief   CPU scan-line volume mapper for intersecting curvilinear and
  *          unstructured grids (Tarantino 1996, ch. 3).
  *
- * vtkScanlineVolumeMapper renders a vtkDataSet, a vtkMultiBlockDataSet or a
+ * Renders a vtkDataSet, vtkMultiBlockDataSet or
  * vtkPartitionedDataSetCollection whose blocks (vtkStructuredGrid,
- * vtkUnstructuredGrid, vtkImageData, vtkRectilinearGrid) may overlap, without
- * merging or subdividing cells. Cell faces become triangles that are scan
- * converted with Y-buckets, a per-scan-line active list and a per-pixel
- * active list kept in depth order by insertion sort; each ray tracks whether
- * it is inside or outside every grid and composites front to back with
- * exponential homogeneous integration.
+ * vtkUnstructuredGrid, vtkImageData, vtkRectilinearGrid) may overlap,
+ * without merging or subdividing cells; vtkPolyData blocks and the optional
+ * second input are surfaces embedded in the volume (thesis 3.1.7). Cell
+ * faces become triangles in Y-buckets, with an active list per scan-line
+ * and per pixel; each ray tracks every grid's inside/outside state and
+ * composites front to back, integrating each interval by IntegrationMethod
+ * (pre-integrated by default). Where grids overlap, OverlapPolicy combines
+ * their values.
  *
- * Where several grids cover a depth interval the value is combined by
- * OverlapPolicy. Opaque geometry rendered before the volume ends each ray at
- * its depth exactly. The camera's near clipping plane cuts the volume, as in
- * VTK's other volume mappers, and the camera may be inside one or several
- * grids: the cut cells are capped on the plane with their interpolated field.
- * The triangle data are rebuilt only when the input or the selected array
- * changes, never for a camera change.
+ * It honours vtkVolumeMapper's blend modes (composite, maximum, minimum,
+ * average intensity, additive), cropping (VTK_CROP_SUBVOLUME: the restrict
+ * box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume
+ * property's colour, scalar opacity (component 0, unit distance), shading
+ * and gradient opacity, opaque geometry drawn before it, and the camera's
+ * near plane. Blanked points and cells (vtkGhostType, PLOT3D IBlank) are
+ * outside their grid. An attached k-d tree (vtkScanlineKdTreeFilter) culls
+ * and gives previews (thesis 3.4); SetController renders one image
+ * sort-first over several processes. Bad blocks are skipped with a warning
+ * naming the block; settings that cannot be rendered are an error and
+ * nothing is drawn.
  *
- * Blend modes (vtkVolumeMapper::SetBlendMode): COMPOSITE_BLEND (default),
- * MAXIMUM_INTENSITY_BLEND and MINIMUM_INTENSITY_BLEND (the extremum of every
- * covering grid's field, through the transfer function), and the grey
- * AVERAGE_INTENSITY_BLEND (honouring AverageIPScalarRange) and ADDITIVE_BLEND
- * (the integral of s * opacity(s) per scalar opacity unit distance); the
- * other modes are refused with an error. Clipping planes
- * (vtkAbstractMapper::AddClippingPlane, in world coordinates) keep the side
- * their normal points to; like the cropping box they cut each ray exactly,
- * partial intervals included. Each frame runs the kernel built for exactly
- * the effects its scene uses (GetLastKernel): a plain emission-absorption
- * scene of grids that cannot overlap checks nothing else per fragment, and
- * the depth buffer is read only when opaque props are in the renderer.
- *
- * The vtkVolume's matrix (position, orientation, scale, user matrix or
- * transform; ParaView's Translation, Scale and Orientation) places the data
- * in the world. Any invertible affine matrix works: the points are built in
- * world coordinates, so lengths along the rays, and with them opacities
- * per ScalarOpacityUnitDistance, gradients and cell sizes, are world
- * quantities, as for VTK's other volume mappers. A singular, projective or
- * non-finite matrix is an error and nothing is drawn. A new matrix rebuilds
- * the triangles (a camera change does not). Under a matrix that is not the
- * identity the cropping box stays in data coordinates (it becomes six world
- * planes) and an attached k-d tree is not used, with a warning.
- *
- * Scalars are chosen with the usual vtkAbstractVolumeMapper API
- * (SelectScalarArray, SetScalarMode); point and cell scalars both work.
- * Colours and opacities come from the vtkVolumeProperty of the vtkVolume
- * (component 0, scalar opacity unit distance honoured).
- *
- * Blanked points and cells are outside their grid: vtkGhostType HIDDEN
- * points and cells, and points of a PLOT3D "IBlank" array with values <= 0
- * (0 is a hole, negative a fringe point owned by another grid;
- * vtkMultiBlockPLOT3DReader itself hides only 0).
- *
- * Blocks with bad content are skipped or repaired with a warning naming the
- * block: empty blocks, missing or non-numeric arrays, NaN/Inf points or
- * scalars (the cells touching them are left out), degenerate cells and
- * unsupported cell types (polyhedra, quadratic cells).
- *
- * Restrict box (thesis 3.1.5): vtkVolumeMapper's cropping. With Cropping on
- * and CroppingRegionFlags VTK_CROP_SUBVOLUME (the only flags supported; others
- * are an error and nothing is drawn), only the parts of rays inside the box
- * CroppingRegionPlanes (xmin, xmax, ymin, ymax, zmin, zmax, data
- * coordinates) are composited, partial segments at its faces included.
- *
- * Embedded surfaces (thesis 3.1.7): vtkPolyData blocks of the input, and
- * the optional second input (SetSurfaceInputConnection: vtkPolyData or a
- * multiblock of them), are drawn inside the volume. Their points are lit
- * with the Phong model (SurfaceProperty's Ambient, Diffuse, Specular,
- * SpecularColor and SpecularPower) against the renderer's lights, once per
- * point and frame, and the colours are interpolated over the triangles like
- * the scalars (Gouraud). A point's colour is its unsigned char RGB(A)
- * scalars when the block has them and SurfaceScalarVisibility is on, else
- * SurfaceProperty's Color; SurfaceProperty's Opacity multiplies it.
- * CompositeDataDisplayAttributes, when set, override a block's colour,
- * opacity and visibility, as for vtkCompositePolyDataMapper2. Translucent
- * surfaces are composited in depth order among the volume segments, and an
- * opaque one ends the ray. A fully transparent or hidden surface changes
- * nothing. Surfaces are drawn under COMPOSITE_BLEND only (other blend modes
- * leave them out, with a warning).
- * k-d tree (thesis 3.4): when the input carries the tree that
- * vtkScanlineKdTreeFilter attaches, and UseKdTree is on, subtrees outside
- * the restrict box or the view are skipped before scan conversion (the
- * image does not change), and PreviewDepth >= 0 draws the tree's
- * approximation instead of the cells: the fast preview of 3.4.3. A tree
- * whose block signatures do not match the blocks rendered (other geometry,
- * or NaN/Inf in the chosen array blanking other cells) is ignored with a
- * warning.
- *
- * Parallel rendering (SetController): with a vtkMultiProcessController of
- * several processes (pvbatch's or pvserver's MPI controller), each process
- * holds some blocks and the image is rendered sort-first: the processes
- * split it into row bands, every process sends each band's owner the
- * screen-space triangles of its blocks that cover the band, and each owner
- * renders its rows from all of them. Overlapping blocks on different
- * processes are therefore rendered exactly, and the image is bitwise
- * identical to one process rendering all blocks. Process 0 gathers the rows
- * and draws the image; the others draw nothing. Every process must render
- * every frame (the steps are collective). Not applied in parallel: opaque
- * geometry ending the rays (they run to the end of the volume) and the k-d
- * tree previews (the exact image is drawn; a warning says so once).
+ * Each setting's default and range are in slv/Settings.h, the one table
+ * every layer reads. The design, section by section of the thesis, is
+ * docs/Mapper.md.
  */
 #ifndef vtkScanlineVolumeMapper_h
 #define vtkScanlineVolumeMapper_h
 
 #include "ScanlineVolumeRenderingModule.h" // For export macro
 #include "vtkVolumeMapper.h"
+
+#include "slv/Settings.h" // For each setting's range and default
 
 #include <memory> // For std::unique_ptr
 #include <vector> // For std::vector
@@ -125,8 +55,7 @@ class vtkWindow;
 
 namespace slv
 {
-struct Light;
-struct Shading;
+class KdApproximation;
 }
 
 class SCANLINEVOLUMERENDERING_EXPORT vtkScanlineVolumeMapper : public vtkVolumeMapper
@@ -161,7 +90,8 @@ public:
    * the highest priority (see PriorityRule) wins. SUM: separate media whose
    * extinction and emission add. Range 0..2.
    */
-  vtkSetClampMacro(OverlapPolicy, int, AVERAGE, SUM);
+  vtkSetClampMacro(
+    OverlapPolicy, int, slv::settings::overlapPolicy.lo, slv::settings::overlapPolicy.hi);
   vtkGetMacro(OverlapPolicy, int);
   void SetOverlapPolicyToAverage() { this->SetOverlapPolicy(AVERAGE); }
   void SetOverlapPolicyToPriority() { this->SetOverlapPolicy(PRIORITY); }
@@ -174,7 +104,8 @@ public:
    * whose local cell is smallest wins. BLOCK_ORDER: the first block wins.
    * Range 0..1.
    */
-  vtkSetClampMacro(PriorityRule, int, FINEST_CELL, BLOCK_ORDER);
+  vtkSetClampMacro(
+    PriorityRule, int, slv::settings::priorityRule.lo, slv::settings::priorityRule.hi);
   vtkGetMacro(PriorityRule, int);
   ///@}
 
@@ -183,7 +114,8 @@ public:
    * A ray stops compositing once its opacity reaches this value (early ray
    * termination). Default 0.99, range 0..1; 1 composites every segment.
    */
-  vtkSetClampMacro(EarlyTerminationOpacity, double, 0.0, 1.0);
+  vtkSetClampMacro(EarlyTerminationOpacity, double, slv::settings::earlyTerminationOpacity.lo,
+    slv::settings::earlyTerminationOpacity.hi);
   vtkGetMacro(EarlyTerminationOpacity, double);
   ///@}
 
@@ -192,7 +124,8 @@ public:
    * Render at 1/ImageSampleDistance of the viewport resolution in each
    * direction and upsample. Default 1, range 1..32.
    */
-  vtkSetClampMacro(ImageSampleDistance, double, 1.0, 32.0);
+  vtkSetClampMacro(ImageSampleDistance, double, slv::settings::imageSampleDistance.lo,
+    slv::settings::imageSampleDistance.hi);
   vtkGetMacro(ImageSampleDistance, double);
   ///@}
 
@@ -202,7 +135,8 @@ public:
    * uses all OpenMP offers; range 0..1024. Without OpenMP, 1. The image is
    * bitwise identical for any value.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkSetClampMacro(
+    NumberOfThreads, int, slv::settings::numberOfThreads.lo, slv::settings::numberOfThreads.hi);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -210,7 +144,8 @@ public:
   /**
    * Size of the sampled transfer-function table. Default 4096, range 2..65536.
    */
-  vtkSetClampMacro(TransferFunctionSamples, int, 2, 65536);
+  vtkSetClampMacro(TransferFunctionSamples, int, slv::settings::transferFunctionSamples.lo,
+    slv::settings::transferFunctionSamples.hi);
   vtkGetMacro(TransferFunctionSamples, int);
   ///@}
 
@@ -223,13 +158,13 @@ public:
    * the interval and the sampled transfer function (piecewise linear), up
    * to the error of a PreIntegrationTableSize^2 table; under OverlapPolicy
    * SUM it falls back to SUBDIVIDED. SUBDIVIDED (2): Subdivisions
-   * homogeneous sub-steps, for convergence studies. Range 0..2.
-   * The default follows Testing/Benchmarks/AccuracyVsTime.md: over its 24
-   * cases pre-integration cut the RMSE against the ground truth to 0.30 of
-   * the homogeneous method's (0.16 with sharp transfer functions) for 1.85
-   * times its frame time (geometric means).
+   * homogeneous sub-steps, for convergence studies. Range 0..2. The
+   * accuracy-vs-time report in Testing/Benchmarks measures what each costs
+   * and gains against the ground truth, which is why the default is
+   * pre-integration.
    */
-  vtkSetClampMacro(IntegrationMethod, int, HOMOGENEOUS, SUBDIVIDED);
+  vtkSetClampMacro(IntegrationMethod, int, slv::settings::integrationMethod.lo,
+    slv::settings::integrationMethod.hi);
   vtkGetMacro(IntegrationMethod, int);
   ///@}
 
@@ -250,19 +185,21 @@ public:
   /**
    * Sub-steps per interval under SUBDIVIDED. Default 8, range 1..1024.
    */
-  vtkSetClampMacro(Subdivisions, int, 1, 1024);
+  vtkSetClampMacro(
+    Subdivisions, int, slv::settings::subdivisions.lo, slv::settings::subdivisions.hi);
   vtkGetMacro(Subdivisions, int);
   ///@}
 
   ///@{
   /**
    * Side of the pre-integration table (entries per axis). Default 256
-   * (256 KiB, shared by all mappers using that size; largest lookup error
-   * 4.7e-4 of the segment's emission), range 16..1024 (1024: 4 MiB, 5.9 s to build, measured here).
-   * The table itself does not depend on the transfer function; the transfer function's breakpoints
-   * are found again when it or the scalar range changes.
+   * (256 KiB; largest lookup error 4.7e-4 of the segment's emission),
+   * range 16..1024 (1024: 4 MiB, and a build of seconds:
+   * GetLastPreIntegrationBuildTime). It is built again when the sampled
+   * transfer function or the size changes.
    */
-  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
+  vtkSetClampMacro(PreIntegrationTableSize, int, slv::settings::preIntegrationTableSize.lo,
+    slv::settings::preIntegrationTableSize.hi);
   vtkGetMacro(PreIntegrationTableSize, int);
   ///@}
 
@@ -271,8 +208,8 @@ public:
    * How many times the pre-integration table was (re)built, the seconds the
    * last build took, and its stated error (for tests and reports).
    */
-  vtkGetMacro(PreIntegrationBuildCount, int);
-  vtkGetMacro(LastPreIntegrationBuildTime, double);
+  int GetPreIntegrationBuildCount() const;
+  double GetLastPreIntegrationBuildTime() const;
   double GetPreIntegrationTableError() const;
   ///@}
 
@@ -281,7 +218,7 @@ public:
    * Use the k-d tree attached to the input (vtkScanlineKdTreeFilter), if
    * any, for culling and previews. Default on.
    */
-  vtkSetClampMacro(UseKdTree, int, 0, 1);
+  vtkSetClampMacro(UseKdTree, int, slv::settings::useKdTree.lo, slv::settings::useKdTree.hi);
   vtkGetMacro(UseKdTree, int);
   vtkBooleanMacro(UseKdTree, int);
   ///@}
@@ -294,7 +231,8 @@ public:
    * corner values. Needs an attached tree that approximated the chosen
    * array; otherwise the exact image is drawn, with a warning.
    */
-  vtkSetClampMacro(PreviewDepth, int, -1, 64);
+  vtkSetClampMacro(
+    PreviewDepth, int, slv::settings::previewDepth.lo, slv::settings::previewDepth.hi);
   vtkGetMacro(PreviewDepth, int);
   ///@}
 
@@ -304,7 +242,8 @@ public:
    * the data from its approximation) is at most this is drawn whole rather
    * than refined. Default 0 (depth alone decides), range 0..1e30.
    */
-  vtkSetClampMacro(PreviewTolerance, double, 0.0, 1e30);
+  vtkSetClampMacro(PreviewTolerance, double, slv::settings::previewTolerance.lo,
+    slv::settings::previewTolerance.hi);
   vtkGetMacro(PreviewTolerance, double);
   ///@}
 
@@ -345,7 +284,8 @@ public:
    * Colour surface points by their unsigned char RGB or RGBA point scalars
    * when a block has them. Default on; off uses SurfaceProperty's Color.
    */
-  vtkSetClampMacro(SurfaceScalarVisibility, vtkTypeBool, 0, 1);
+  vtkSetClampMacro(SurfaceScalarVisibility, vtkTypeBool, slv::settings::surfaceScalarVisibility.lo,
+    slv::settings::surfaceScalarVisibility.hi);
   vtkGetMacro(SurfaceScalarVisibility, vtkTypeBool);
   vtkBooleanMacro(SurfaceScalarVisibility, vtkTypeBool);
   ///@}
@@ -378,14 +318,22 @@ public:
   /**
    * Statistics of the last render: triangle IDs, triangles that entered a
    * Y-bucket, fragments (pixel-face crossings), faces cut at the camera's
-   * near clipping plane, inside/outside contradictions (0 on valid meshes), and the seconds
-   * spent transforming vertices, building Y-buckets and scanning.
+   * near clipping plane, inside/outside contradictions (0 on valid meshes),
+   * the per-pixel kernel that ran ("minimal, perspective, pre-integrated",
+   * "generic", ...: only the effects the scene uses), and the seconds spent
+   * transforming vertices, building Y-buckets and scanning.
    */
-  vtkGetMacro(LastTriangleCount, vtkTypeUInt64);
-  vtkGetMacro(LastActiveTriangleCount, vtkTypeUInt64);
-  vtkGetMacro(LastFragmentCount, vtkTypeUInt64);
-  vtkGetMacro(LastNearClippedCount, vtkTypeUInt64);
-  vtkGetMacro(LastStateErrors, vtkTypeUInt64);
+  vtkTypeUInt64 GetLastTriangleCount() const;
+  vtkTypeUInt64 GetLastActiveTriangleCount() const;
+  vtkTypeUInt64 GetLastFragmentCount() const;
+  vtkTypeUInt64 GetLastNearClippedCount() const;
+  vtkTypeUInt64 GetLastStateErrors() const;
+  const char* GetLastKernel() const;
+  double GetLastTransformTime() const;
+  double GetLastBucketTime() const;
+  double GetLastScanTime() const;
+  ///@}
+
   ///@{
   /**
    * Run the generic kernel, which checks every effect at run time, even
@@ -402,20 +350,12 @@ public:
    * Volume shading (vtkVolumeProperty::SetShade, with its Ambient, Diffuse,
    * Specular and SpecularPower, against the renderer's lights) and gradient
    * opacity (its gradient opacity function, unless disabled; VTK's default,
-   * 1 everywhere, costs nothing): per-point gradients are computed once per
-   * dataset and array, the first time a frame needs them. How many times that happened, and the
-   * seconds it took the last time.
+   * 1 everywhere, costs nothing) need per-point gradients, computed once per
+   * dataset and array, the first time a frame needs them. How many times
+   * that happened, and the seconds it took the last time.
    */
-  vtkGetMacro(GradientBuildCount, int);
-  vtkGetMacro(LastGradientTime, double);
-  ///@}
-
-  /// The per-pixel kernel of the last render ("minimal, perspective,
-  /// pre-integrated", "generic", ...): only the effects the scene uses.
-  const char* GetLastKernel() const { return this->LastKernel; }
-  vtkGetMacro(LastTransformTime, double);
-  vtkGetMacro(LastBucketTime, double);
-  vtkGetMacro(LastScanTime, double);
+  int GetGradientBuildCount() const;
+  double GetLastGradientTime() const;
   ///@}
 
   ///@{
@@ -424,7 +364,7 @@ public:
    * last Y-bucket build that no thread shares, and each scan-line band's
    * seconds (one value per band of 8 lines, filled into `out`).
    */
-  vtkGetMacro(LastBucketSerialTime, double);
+  double GetLastBucketSerialTime() const;
   void GetLastBandTimes(vtkDoubleArray* out) const;
   ///@}
 
@@ -436,10 +376,10 @@ public:
    * far the data deviate from what is drawn; it never grows with depth),
    * and whether a tree was used at all.
    */
-  vtkGetMacro(LastCulledTriangleCount, vtkTypeUInt64);
-  vtkGetMacro(LastCullTime, double);
-  vtkGetMacro(LastPreviewBoxCount, vtkTypeUInt64);
-  vtkGetMacro(LastPreviewError, double);
+  vtkTypeUInt64 GetLastCulledTriangleCount() const;
+  double GetLastCullTime() const;
+  vtkTypeUInt64 GetLastPreviewBoxCount() const;
+  double GetLastPreviewError() const;
   bool GetKdTreeInUse() const;
   ///@}
 
@@ -450,8 +390,8 @@ public:
    * adapted to the core and the attached k-d tree read; what a benchmark
    * counts as preprocessing, with LastPreIntegrationBuildTime).
    */
-  vtkGetMacro(SceneBuildCount, int);
-  vtkGetMacro(LastSceneBuildTime, double);
+  int GetSceneBuildCount() const;
+  double GetLastSceneBuildTime() const;
   ///@}
 
   /**
@@ -516,7 +456,7 @@ public:
    * Y-buckets and scan.
    */
   vtkTypeInt64 GetLastBytesTotal() const;
-  vtkGetVector3Macro(LastMaxPhaseTimes, double);
+  const double* GetLastMaxPhaseTimes() const VTK_SIZEHINT(3);
   ///@}
 
   double* GetBounds() override;
@@ -530,43 +470,21 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
-  int OverlapPolicy = AVERAGE;
-  int PriorityRule = FINEST_CELL;
-  double EarlyTerminationOpacity = 0.99;
-  double ImageSampleDistance = 1.0;
-  int TransferFunctionSamples = 4096;
-  int NumberOfThreads = 0;
-  int UseKdTree = 1;
-  int IntegrationMethod = PRE_INTEGRATED;
-  int Subdivisions = 8;
-  int QuadSplit = 2;
-  int PreIntegrationTableSize = 256;
-  int PreIntegrationBuildCount = 0;
-  double LastPreIntegrationBuildTime = 0;
-  int PreviewDepth = -1;
-  double PreviewTolerance = 0.0;
-
-  vtkTypeUInt64 LastTriangleCount = 0;
-  vtkTypeUInt64 LastActiveTriangleCount = 0;
-  vtkTypeUInt64 LastFragmentCount = 0;
-  vtkTypeUInt64 LastNearClippedCount = 0;
-  vtkTypeUInt64 LastStateErrors = 0;
-  const char* LastKernel = "";
+  int OverlapPolicy = slv::settings::overlapPolicy.byDefault;
+  int PriorityRule = slv::settings::priorityRule.byDefault;
+  double EarlyTerminationOpacity = slv::settings::earlyTerminationOpacity.byDefault;
+  double ImageSampleDistance = slv::settings::imageSampleDistance.byDefault;
+  int TransferFunctionSamples = slv::settings::transferFunctionSamples.byDefault;
+  int NumberOfThreads = slv::settings::numberOfThreads.byDefault;
+  int UseKdTree = slv::settings::useKdTree.byDefault;
+  int IntegrationMethod = slv::settings::integrationMethod.byDefault;
+  int Subdivisions = slv::settings::subdivisions.byDefault;
+  int QuadSplit = slv::settings::quadSplit.byDefault;
+  int PreIntegrationTableSize = slv::settings::preIntegrationTableSize.byDefault;
+  int PreviewDepth = slv::settings::previewDepth.byDefault;
+  double PreviewTolerance = slv::settings::previewTolerance.byDefault;
+  vtkTypeBool SurfaceScalarVisibility = slv::settings::surfaceScalarVisibility.byDefault;
   vtkTypeBool ForceGenericKernel = 0;
-  int GradientBuildCount = 0;
-  double LastGradientTime = 0;
-  double LastTransformTime = 0;
-  double LastBucketTime = 0;
-  double LastScanTime = 0;
-  double LastBucketSerialTime = 0;
-  vtkTypeUInt64 LastCulledTriangleCount = 0;
-  double LastCullTime = 0;
-  vtkTypeUInt64 LastPreviewBoxCount = 0;
-  double LastPreviewError = 0;
-  int SceneBuildCount = 0;
-  double LastSceneBuildTime = 0;
-  vtkTypeBool SurfaceScalarVisibility = 1;
-  double LastMaxPhaseTimes[3] = { 0, 0, 0 };
 
 private:
   vtkScanlineVolumeMapper(const vtkScanlineVolumeMapper&) = delete;
@@ -575,20 +493,17 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Impl;
 
+  /// One frame: validate, update the scene, build the settings, dispatch
+  /// (serial, preview or parallel) and keep the statistics.
   bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
     int imageH, const double* depthLimit);
   bool UpdateScene();
+  /// The k-d tree preview's approximation for this frame, or null (exact).
+  const slv::KdApproximation* PreviewApproximation(bool parallel);
   /// A controller of more than one process is set.
   bool IsParallel();
   /// GetBounds' answer in parallel, from the last ShareGrids.
   void KeepGlobalBounds();
-  void UpdateTree(vtkDataObject* input);
-  /// Grid gradients, once per scene build (shading, gradient opacity).
-  void UpdateGradients();
-  /// The renderer's lights, as the core takes them.
-  void SetUpLights(vtkRenderer* ren, std::vector<slv::Light>& lights);
-  /// Each surface grid's material for this frame; true when one can show.
-  bool SetUpSurfaces();
 };
 
 #endif

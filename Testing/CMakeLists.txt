@@ -2,46 +2,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Independent brute-force reference integrator (tests and reports only).
-add_subdirectory(Reference)
-# Ground-truth integrator of the datasets' own interpolants (tests and reports only).
-add_subdirectory(GroundTruth)
-# The report scenes, shared by the report tools and the accuracy tests.
-add_subdirectory(Scenes)
-# The accuracy-vs-time report's measuring tool (a benchmark, not a test; it
-# needs the ground truth, hence here rather than in Benchmarks/).
-add_executable(accuracy-vs-time Benchmarks/accuracy-vs-time.cxx)
-target_link_libraries(accuracy-vs-time PRIVATE ScanlineGroundTruth ScanlineReportScenes
-  ScanlineVolume::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
-  VTK::IOImage VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2)
-vtk_module_autoinit(TARGETS accuracy-vs-time MODULES VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2)
-# The effect-costs report's tool (issue 7; Benchmarks/effect_costs.sh). It
-# includes valgrind's client-request header for callgrind counts of one frame.
-add_executable(effect-costs Benchmarks/effect-costs.cxx)
-target_link_libraries(effect-costs PRIVATE ScanlineReportScenes ScanlineVolume::Rendering
-  ScanlineVolumeCore VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersSources
-  VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-vtk_module_autoinit(TARGETS effect-costs MODULES VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2)
-# The anchors report's tool (issue 8; Benchmarks/run_anchors.sh): this
-# mapper against VTK's ZSweep, Bunyk and projected-tetrahedra mappers.
-add_executable(anchors Benchmarks/anchors.cxx)
-target_link_libraries(anchors PRIVATE ScanlineGroundTruth ScanlineReportScenes ScanlineVolume::Rendering
-  ScanlineVolumeCore
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore
-  VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::IOXML VTK::IOImage)
-vtk_module_autoinit(TARGETS anchors MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-# Its smoke mode: the tiny scene, one frame per renderer, no timing asserted;
-# it fails only when a renderer errs or draws nothing.
-add_test(NAME anchors.Smoke COMMAND anchors --smoke)
-# The whole report path on the tiny scene: tool, memory runs and the report.
-add_test(NAME anchors.ReportSmoke
-  COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/Benchmarks/run_anchors.sh --smoke)
-set_tests_properties(anchors.ReportSmoke PROPERTIES ENVIRONMENT
-  "ANCHORS_TOOL=$<TARGET_FILE:anchors>;ANCHORS_OUT=${CMAKE_CURRENT_BINARY_DIR}/AnchorsSmoke.md"
-  PASS_REGULAR_EXPRESSION "wrote .*AnchorsSmoke.md")
+# The test-only libraries (OracleCommon/, Reference/, GroundTruth/, Scenes/) are added by
+# the root CMakeLists.txt, because the benchmark tools need them too; the
+# tools and their smoke tests are in Benchmarks/CMakeLists.txt.
 
 # Tests that open a render window need an X server: .ci/run wraps ctest in xvfb-run.
 function(scanline_add_gtest name)
@@ -63,6 +26,10 @@ set(scanline_test_libs
 
 scanline_add_gtest(TestvtkScanlineVolumeMapper
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineVolumeMapper.cxx
+  LIBS ${scanline_test_libs})
+# The mapper's private classes that turn VTK's frame into the core's.
+scanline_add_gtest(TestvtkScanlineFrameSettings
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineFrameSettings.cxx
   LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineOverlapSource
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineOverlapSource.cxx

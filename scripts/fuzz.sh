@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Fuzzes the VTK-free core (issue 6, case 9) for a bounded time with
-# libFuzzer under ASan and UBSan: first it replays every input in
+# Fuzzes the VTK-free core (case 9 of Testing/Stability.md) for a bounded time
+# with libFuzzer under ASan and UBSan: first it replays every input in
 # Core/fuzz/regressions (each one a crash found earlier, now fixed), then it
 # fuzzes for SECONDS (default 300). Any crash, sanitizer report, hang
-# (-timeout) or pixel outside [0, 1] fails the run; libFuzzer writes the
-# input to build/fuzz/crash-* (copy it into Core/fuzz/regressions once fixed).
+# (-timeout) or pixel outside [0, 1] fails the run; libFuzzer writes the input
+# to build/fuzz/crash-* (copy it into Core/fuzz/regressions once fixed).
 # Usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -30,6 +30,8 @@ for name in $roots_to_test; do
 done
 
 bash scripts/format.sh --check
+# The layers and the classes above the core include each other one way only.
+python3 scripts/check-layers.py
 
 stamp "Debian 12 host"
 bash scripts/test-paraview.sh

@@ -9,6 +9,14 @@ add_executable(scanline-render
   main.cxx
   Options.cxx
   Options.h
+  OptionTable.cxx
+  OptionTable.h
+  Usage.cxx
+  ValueParsing.cxx
+  ValueParsing.h
+  EnumNames.cxx
+  EnumNames.h
+  ToolSettings.h
   DataLoading.cxx
   DataLoading.h
   TransferFunction.cxx
@@ -36,6 +44,10 @@ target_link_libraries(scanline-render
     VTK::IOImage
     VTK::jsoncpp
     VTK::vtksys)
+
+# slv/Settings.h: the settings' ranges and defaults (header only).
+target_include_directories(scanline-render PRIVATE
+  $<TARGET_PROPERTY:ScanlineVolumeCore,INTERFACE_INCLUDE_DIRECTORIES>)
 
 if(X11_FOUND)
   # Lets the tool report a missing X server instead of VTK aborting.

@@ -6,10 +6,10 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
+#include <vtkDataObjectTree.h>
+#include <vtkDataObjectTreeRange.h>
 #include <vtkDataSet.h>
 #include <vtkExodusIIReader.h>
 #include <vtkGenericDataObjectReader.h>
@@ -124,30 +124,28 @@ void RunReader(vtkAlgorithm* reader, const std::string& what)
 // Calls f on every non-empty vtkDataSet of data (itself or its leaves).
 void ForEachDataSet(vtkDataObject* data, const std::function<void(vtkDataSet*)>& f)
 {
-  if (auto* ds = vtkDataSet::SafeDownCast(data))
+  auto visit = [&](vtkDataObject* object)
   {
-    if (ds->GetNumberOfPoints() > 0)
-    {
-      f(ds);
-    }
-    return;
-  }
-  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
-  if (!composite)
-  {
-    return;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  it->SkipEmptyNodesOn();
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    auto* ds = vtkDataSet::SafeDownCast(object);
     if (ds && ds->GetNumberOfPoints() > 0)
     {
       f(ds);
     }
+  };
+  if (auto* tree = vtkDataObjectTree::SafeDownCast(data))
+  {
+    // The leaves in order, empty nodes skipped: the trees the mapper renders.
+    // The options are spelled out: VTK 9.2's range visits only the top-level
+    // children, empty ones included, by default.
+    using Opts = vtk::DataObjectTreeOptions;
+    for (vtkDataObject* leaf :
+      vtk::Range(tree, Opts::SkipEmptyNodes | Opts::VisitOnlyLeaves | Opts::TraverseSubTree))
+    {
+      visit(leaf);
+    }
+    return;
   }
+  visit(data);
 }
 
 vtkSmartPointer<vtkDataObject> ReadDemo(const Options& options)

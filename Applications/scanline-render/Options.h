@@ -2,6 +2,10 @@
 #ifndef scanline_render_Options_h
 #define scanline_render_Options_h
 
+#include "ToolSettings.h"
+
+#include <slv/Settings.h>
+
 #include <array>
 #include <optional>
 #include <ostream>
@@ -42,10 +46,10 @@ struct Options
 
   // Input: a file, PLOT3D (plot3d.xyzFile not empty) or a demo scene.
   std::string inputFile;
-  std::string demo;         ///< "overlap", "single" or "shuttle"; empty when reading data
-  int demoResolution = 17;  ///< overlap and single only
+  std::string demo; ///< "overlap", "single" or "shuttle"; empty when reading data
+  int demoResolution = tool::demoResolution.byDefault; ///< overlap and single only
   bool demoSurface = false; ///< --demo-surface: the overlap demo's embedded sphere
-  double demoScale = 1.0;   ///< shuttle only: factor on the grid dimensions
+  double demoScale = tool::demoScale.byDefault; ///< shuttle only: factor on the grid dimensions
   Plot3DOptions plot3d;
 
   // Scalars.
@@ -56,22 +60,23 @@ struct Options
   std::string output;      ///< PNG file
   std::string outputFloat; ///< float RGBA .vti file
   bool stats = false;
-  int width = 500;
-  int height = 500;
+  int width = tool::imageSize.byDefault;
+  int height = tool::imageSize.byDefault;
   Vec3 background = { 0.0, 0.0, 0.0 };
 
-  // Mapper settings (values of vtkScanlineVolumeMapper's enums).
-  int overlapPolicy = 0;
-  int priorityRule = 0;
+  // Mapper settings (values of vtkScanlineVolumeMapper's enums); unset
+  // optionals keep the mapper's defaults.
+  int overlapPolicy = slv::settings::overlapPolicy.byDefault;
+  int priorityRule = slv::settings::priorityRule.byDefault;
   std::optional<double> earlyTermination;
   std::optional<double> imageSampleDistance;
   std::optional<int> threads;
-  int integration = 1;  ///< vtkScanlineVolumeMapper::IntegrationMethods (its default)
-  int subdivisions = 8; ///< with --integration subdivided:N
+  int integration = slv::settings::integrationMethod.byDefault; ///< IntegrationMethods
+  int subdivisions = slv::settings::subdivisions.byDefault;     ///< with --integration subdivided:N
   std::optional<int> preIntegrationTableSize;
-  int quadSplit = 2;                             ///< triangles per quadrilateral face
-  int blend = 0;                                 ///< vtkVolumeMapper::BlendModes, 0..4
-  std::vector<std::array<double, 6>> clipPlanes; ///< origin, normal
+  int quadSplit = slv::settings::quadSplit.byDefault; ///< triangles per quadrilateral face
+  int blend = slv::settings::blendMode.byDefault;     ///< vtkVolumeMapper::BlendModes
+  std::vector<std::array<double, 6>> clipPlanes;      ///< origin, normal
 
   // k-d tree (vtkScanlineKdTreeFilter) and what the mapper does with it.
   bool kdTree = false;                       ///< --kdtree, or implied by --preview-depth
@@ -104,7 +109,7 @@ struct Options
 /// the result renders the default demo scene to scanline.png.
 Options ParseOptions(int argc, char* argv[]);
 
-/// Writes the usage text.
+/// Writes the usage text, from the option table (OptionTable.h).
 void PrintUsage(std::ostream& os, const char* program);
 }
 

@@ -4,11 +4,13 @@
 //   scanline-render data.vtm --array T -o t.png --stats
 //   scanline-render --xyz g.bin --q q.bin --function 110 -o p.png
 //
-// Options: Options.cxx (PrintUsage), input: DataLoading.cxx, transfer
+// Options: OptionTable.cxx (parsed by Options.cxx, --help by Usage.cxx),
+// input: DataLoading.cxx, transfer
 // functions: TransferFunction.cxx; this file sets up the scene, the camera
 // and the outputs.
 #include "DataLoading.h"
 #include "Diagnostics.h"
+#include "EnumNames.h"
 #include "Options.h"
 #include "TransferFunction.h"
 
@@ -430,10 +432,8 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"sceneBuilds\":" << mapper->GetSceneBuildCount() << ",\"width\":" << size[0]
      << ",\"height\":" << size[1]
      << ",\"imageSampleDistance\":" << Number(mapper->GetImageSampleDistance())
-     << ",\"threads\":" << mapper->GetNumberOfThreads() << ",\"integration\":"
-     << String(options.integration == 0
-                 ? "homogeneous"
-                 : (options.integration == 1 ? "preintegrated" : "subdivided"))
+     << ",\"threads\":" << mapper->GetNumberOfThreads()
+     << ",\"integration\":" << String(NameOf(IntegrationNames(), options.integration))
      << ",\"subdivisions\":" << mapper->GetSubdivisions()
      << ",\"quadSplit\":" << mapper->GetQuadSplit() << ",\"blendMode\":" << mapper->GetBlendMode()
      << ",\"clipPlanes\":" << options.clipPlanes.size()
@@ -452,10 +452,8 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << Number(scene.tf.range[0]) << "," << Number(scene.tf.range[1]) << "]"
      << ",\"unitDistance\":" << Number(scene.unitDistance)
      << ",\"colorSource\":" << String(scene.tf.colorSource)
-     << ",\"opacitySource\":" << String(scene.tf.opacitySource) << ",\"overlap\":"
-     << String(options.overlapPolicy == 0 ? "average"
-                                          : (options.overlapPolicy == 1 ? "priority" : "sum"))
-     << ",\"camera\":{"
+     << ",\"opacitySource\":" << String(scene.tf.opacitySource)
+     << ",\"overlap\":" << String(NameOf(OverlapNames(), options.overlapPolicy)) << ",\"camera\":{"
      << "\"position\":" << Array3(position) << ",\"focalPoint\":" << Array3(focal)
      << ",\"viewUp\":" << Array3(up) << ",\"viewAngle\":" << Number(camera->GetViewAngle())
      << ",\"parallel\":" << (camera->GetParallelProjection() ? "true" : "false")

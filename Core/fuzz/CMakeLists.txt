@@ -1,5 +1,6 @@
-# libFuzzer target for the VTK-free core (issue 6, case 9). A project of its
-# own, built with clang (Debian's clang package carries libFuzzer):
+# libFuzzer target for the VTK-free core (case 9 of Testing/Stability.md).
+# A project of its own, built with clang (Debian's clang package carries
+# libFuzzer):
 #   CXX=clang++ cmake -S Core/fuzz -B build/fuzz -G Ninja && cmake --build build/fuzz
 # scripts/fuzz.sh builds it and runs it for a bounded time.
 cmake_minimum_required(VERSION 3.21)

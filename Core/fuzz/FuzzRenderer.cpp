@@ -1,15 +1,15 @@
-// libFuzzer target for the VTK-free core (issue 6, case 9): arbitrary
-// structured and unstructured grids (any vertex coordinates and scalars,
-// NaN and Inf included; any cell shapes and point IDs, valid or not),
-// embedded surfaces (any coordinates, indices, colours and normals),
-// cameras, transfer tables and settings (volume shading, lights and
-// gradient opacity of issue 7 included) go through the builders and one
-// render. The run must not crash, hang, or trip ASan/UBSan, and every
-// pixel it writes must be finite and in [0, 1]; anything else aborts, which
-// libFuzzer reports with the input that caused it (Testing/Stability.md
-// says how such an input becomes a regression test). The same frame is
-// then rendered sort-first over simulated processes (issue 9), which must
-// give the same bits, and a packet with bytes changed is fed back in.
+// libFuzzer target for the VTK-free core (case 9 of Testing/Stability.md):
+// arbitrary structured and unstructured grids (any vertex coordinates and
+// scalars, NaN and Inf included; any cell shapes and point IDs, valid or
+// not), embedded surfaces (any coordinates, indices, colours and normals),
+// cameras, transfer tables and settings (volume shading, lights and gradient
+// opacity included) go through the builders and one render. The run must not
+// crash, hang, or trip ASan/UBSan, and every pixel it writes must be finite
+// and in [0, 1]; anything else aborts, which libFuzzer reports with the input
+// that caused it (Testing/Stability.md says how such an input becomes a
+// regression test). The same frame is then rendered sort-first over simulated
+// processes (slv/SortFirst.h), which must give the same bits, and a packet
+// with bytes changed is fed back in.
 #include "slv/Gradients.h"
 #include "slv/PreIntegration.h"
 #include "slv/Renderer.h"
@@ -349,7 +349,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int k = 0; k < iw * ih; ++k)
       depth.push_back(anyDouble(in));
 
-  // Issue 7's settings and grids, read after all of the above.
+  // Shading, lights, gradient opacity and embedded surfaces, read after all
+  // of the above: the bytes read so far keep their meaning, and an input
+  // used up by now renders without them.
   rs.shading = anyShading(in);
   for (int k = in.ConsumeIntegralInRange<int>(0, 3); k > 0; --k)
     rs.lights.push_back({ anyDirection(in), anyColour(in) });
@@ -389,10 +391,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::abort();
     }
 
-  // Issue 9: the same frame sort-first over 1 to 4 simulated processes,
-  // each grid on one of them, must give the same bits (without a depth
-  // buffer, which sort-first does not take); and a packet with bytes
-  // changed must be refused or render without harm.
+  // The same frame sort-first over 1 to 4 simulated processes, each grid on
+  // one of them, must give the same bits (without a depth buffer, which
+  // sort-first does not take); and a packet with bytes changed must be
+  // refused or render without harm.
   const int processes = in.ConsumeIntegralInRange<int>(1, 4);
   const std::vector<slv::GridSummary> summaries = slv::summarize(ptrs);
   std::vector<std::unique_ptr<slv::Grid>> placeholders;

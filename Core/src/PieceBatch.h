@@ -1,4 +1,5 @@
-// One pixel's pre-integrated pieces, composited in batches (issue 8).
+// One pixel's pre-integrated pieces, composited in batches: each piece's
+// terms for a whole batch in one vectorised loop, then the accumulation.
 #pragma once
 
 #include "SegmentIntegrals.h"

@@ -112,9 +112,10 @@ PreIntegrationTable::PreIntegrationTable(const TransferTable& tf, int size)
   // 8-bit step in colour, and in extinction an optical-depth error of 1e-4
   // of the densest material's over the same distance. Any curved function
   // (extinction from a linear opacity ramp is a logarithm) would otherwise
-  // make every table entry a breakpoint and every fragment many pieces:
-  // against 1e-6, this made the combustor's frames 1.7x faster with its
-  // RMSE unchanged to two digits (Testing/Benchmarks/Anchors.md).
+  // make every table entry a breakpoint and every fragment many pieces.
+  // Against 1e-6 this tolerance made frames faster while the RMSE against
+  // the ground truth kept its printed digits (both measured in the anchors
+  // report in Testing/Benchmarks).
   const double tolColour = 1e-4 * std::max(colourScale, 1e-30);
   const double tolSigma = 1e-4 * std::max(sigmaScale, 1e-30);
   const auto at = [&](int k) { return n > 1 ? tf.lo + (tf.hi - tf.lo) * k / (n - 1) : tf.lo; };

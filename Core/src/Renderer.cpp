@@ -355,7 +355,7 @@ std::uint64_t cull(const KdTree& tree, const ScreenTransform& xf, const RenderSe
   // Marking costs about as much per kept triangle as the Y-buckets' own
   // screen test saves per culled one, so a view-only traversal that keeps
   // most of the scene is not worth marking: then every triangle goes on,
-  // as without a tree (measured with callgrind, Testing/Benchmarks). With
+  // as without a tree (see the callgrind report in Testing/Benchmarks). With
   // a restrict box the triangles of partial nodes are still to be tested
   // one by one, which is where most of the culling happens.
   std::uint64_t candidates = 0;
@@ -399,7 +399,8 @@ void planFrame(const std::vector<GridSummary>& summaries, const ScreenTransform&
   if (plan.settings.integration == IntegrationMethod::PreIntegrated &&
       !plan.settings.preIntegration && !tf.entries.empty())
   {
-    plan.ownTable = std::make_unique<PreIntegrationTable>(tf, 256);
+    plan.ownTable =
+      std::make_unique<PreIntegrationTable>(tf, settings::preIntegrationTableSize.byDefault);
     plan.settings.preIntegration = plan.ownTable.get();
   }
 #ifdef _OPENMP
@@ -457,16 +458,15 @@ void scanFrame(const FrameData& frame, const ScreenTransform& xf, const Transfer
 
   // The shared queue of scan-lines (3.2) is OpenMP's dynamic schedule over
   // bands. The thesis' critical section (update the active list, copy it)
-  // capped its speedup at 3.25 on 4 processors; here nothing is shared
+  // capped its speedup at 3.25 on 4 processors (4.1.2); here nothing is shared
   // while scanning: each band starts from its own precomputed initial
   // active list (YBuckets::carryIds), and each thread owns its ScanState.
   // The only synchronised steps are taking the next band and adding the
   // counters at the end. The price is re-deriving each band's first active
   // list (a triangle taller than a band is listed once per band it enters).
-  // Measured on 2 cores: 1.95x scan speed-up on the blunt fin (Threads.md),
-  // 1.99x on the 941,159-point shuttle at zoom 3.58 (Phases.md, where a
-  // model of 16 cores from the measured band times gives 15.6x for this
-  // phase: the longest band is 3 % of the total).
+  // The measured speed-ups are in the threads report (the blunt fin) and
+  // the phases report (the shuttle at zoom 3.58, with a model of 16 cores
+  // from the measured band times), both in Testing/Benchmarks.
   const int bands = buckets.bands();
   stats.bucketSerialSeconds = buckets.serialSeconds;
   stats.bandSeconds.assign(bands, 0.0);

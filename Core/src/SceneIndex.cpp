@@ -67,7 +67,7 @@ Box SceneReach::operator()(std::uint32_t t) const
 
 namespace
 {
-/// FNV-1a over 64-bit words (not bytes: ~8x faster on large grids), with
+/// FNV-1a over 64-bit words (not bytes: one multiply per eight bytes), with
 /// a final avalanche; a digest, not a cryptographic hash.
 struct Fnv1a
 {

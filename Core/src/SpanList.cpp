@@ -77,7 +77,8 @@ void SpanList::merge(std::size_t sorted, const std::vector<Span>& spans)
   // binary search, and the old ones behind it move up in one block. With
   // small triangles (the shuttle's) a span starts at nearly every pixel of a
   // long list; walking it one comparison at a time made this list's upkeep
-  // the largest cost of a frame (issue 8's profile).
+  // the largest cost of a frame (the profile in the anchors report in
+  // Testing/Benchmarks).
   const auto cmp = [&](const Fragment& a, const Fragment& b) { return before(a, b, spans); };
   if (sorted + 1 == Frags.size()) // one new span: the common case
   {

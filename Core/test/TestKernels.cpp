@@ -1,7 +1,7 @@
-// Issue 7: only the effects a scene calls for. The specialised kernels give
-// the generic kernel's pixels bit for bit; an effect that is present but
-// cannot act changes nothing; each effect against a closed form or a
-// brute-force oracle.
+// Only the effects a scene calls for (Core/src/Kernels.h): the specialised
+// kernels give the generic kernel's pixels bit for bit; an effect that is
+// present but cannot act changes nothing; each effect against a closed form
+// or a brute-force oracle.
 #include "CoreTestUtil.h"
 
 #include <gtest/gtest.h>
@@ -151,6 +151,7 @@ TEST(Kernels, ChoosesOnlyWhatTheSceneUses)
                         const Camera& cam, const double* depth = nullptr)
   { return std::string(render(g, cam, rs, tf, depth).stats.kernel); };
   RenderSettings plain;
+  plain.integration = IntegrationMethod::Homogeneous; // the cheapest kernel names below
   EXPECT_EQ(kernel({ &warped }, plain, c), "minimal, perspective, homogeneous");
   EXPECT_EQ(kernel({ &warped }, plain, ortho), "minimal, parallel, homogeneous");
   EXPECT_EQ(kernel({ &warped, &apart }, plain, c), "minimal, perspective, homogeneous");

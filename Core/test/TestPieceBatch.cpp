@@ -1,7 +1,7 @@
-// PieceBatch (issue 8) against its oracle: the same pieces composited one at
-// a time by compositePiece, with the kernels' per-interval early
-// termination. The batch must give bit-identical colour and opacity and stop
-// after the same interval, whatever the batch boundaries.
+// PieceBatch (Core/src/PieceBatch.h) against its oracle: the same pieces
+// composited one at a time by compositePiece, with the kernels' per-interval
+// early termination. The batch must give bit-identical colour and opacity and
+// stop after the same interval, whatever the batch boundaries.
 #include "PieceBatch.h"
 #include "SegmentIntegrals.h"
 

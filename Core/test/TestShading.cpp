@@ -1,6 +1,5 @@
-// Issue 7: volume shading. Per-point gradients against linear fields, the
-// shaded colour against the Phong formula, and neutral shading changing
-// nothing.
+// Volume shading. Per-point gradients against linear fields, the shaded
+// colour against the Phong formula, and neutral shading changing nothing.
 #include "CoreTestUtil.h"
 #include "slv/Gradients.h"
 
@@ -119,12 +118,14 @@ TEST(Shading, NeutralShadingChangesNothing)
   ShadedScene sc;
   const Camera c = slvtest::orthoCamera();
   RenderSettings plain;
+  plain.integration = IntegrationMethod::Homogeneous;
   plain.earlyTerminationOpacity = 1.0;
   const Image base = slvtest::renderGrids({ &sc.grid }, c, 32, 32, sc.tf, plain);
   for (bool generic : { false, true })
   {
     RenderSettings rs = shaded(1, 0, 0, 10);
     rs.genericKernel = generic;
+    rs.integration = IntegrationMethod::Homogeneous;
     RenderStats stats;
     EXPECT_EQ(slvtest::renderGrids({ &sc.grid }, c, 32, 32, sc.tf, rs, &stats).rgba, base.rgba);
     EXPECT_STREQ(stats.kernel, generic ? "generic" : "minimal, parallel, homogeneous");

@@ -1,5 +1,5 @@
-// Issue 9: sort-first rendering over several processes. The exchange is
-// simulated in one process: every "process" distributes its own grids'
+// Sort-first rendering over several processes (slv/SortFirst.h). The exchange
+// is simulated in one process: every "process" distributes its own grids'
 // triangles, the packets go through the wire format, and each band owner
 // renders its rows. The image must be bitwise identical to one process's.
 #include "CoreTestUtil.h"
@@ -108,8 +108,9 @@ double field(const Vec3& p)
 }
 
 /// Three overlapping grids: two structured boxes and a jittered tetrahedral
-/// one (the overset case the issue is about). The coarsest comes first, so
-/// the finest-cell priority differs from the block order.
+/// one (the overset case that sort-first must render exactly: overlapping
+/// grids held by different processes). The coarsest comes first, so the
+/// finest-cell priority differs from the block order.
 struct Scene
 {
   Grid a = boxGrid({ -0.6, -0.5, -0.5 }, { 0.3, 0.5, 0.5 }, 9, field);

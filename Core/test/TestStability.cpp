@@ -1,8 +1,8 @@
-// Issue 6: hard cases stay numerically stable. Each test pushes one danger
-// the thesis names to its limit and asserts a quantitative bound against an
-// analytic answer; where a naive formula exists, the same bound is shown to
-// fail with it (the naive variants live here, not in the product). The
-// bounds and the naive failures measured are listed in Testing/Stability.md.
+// Hard cases stay numerically stable. Each test pushes one danger the thesis
+// names to its limit and asserts a quantitative bound against an analytic
+// answer; where a naive formula exists, the same bound is shown to fail with
+// it (the naive variants live here, not in the product). The bounds and the
+// naive failures measured are listed in Testing/Stability.md.
 #include "CoreTestUtil.h"
 #include "slv/PreIntegration.h"
 
@@ -132,9 +132,9 @@ TEST(Stability, PerspectiveDepthOfAThinSlabFarFromTheEye)
 TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
 {
   // With 10,000 layers a pixel holds 20,000 crossings and every interval is
-  // covered by up to 10,000 grids: the cost per pixel grows as the square
-  // of the layer count (8 x 8 pixels took 85 to 120 s here), so that case
-  // renders 2 x 2 pixels.
+  // covered by up to 10,000 grids: the cost per pixel grows as the square of
+  // the layer count (the timings are in Testing/Stability.md's performance
+  // note), so that case renders 2 x 2 pixels.
   for (int count : { 1000, 10000 })
   {
     const double e = 1e-6;

@@ -1,4 +1,4 @@
-// Issue 7: embedded surfaces (thesis 3.1.7). A translucent sheet inside a
+// Embedded surfaces (thesis 3.1.7). A translucent sheet inside a
 // homogeneous slab against the closed form, an opaque one ending the ray, a
 // lit sphere against the Phong formula, perspective-correct colours cut at
 // the near plane, and a fully transparent surface changing nothing.

@@ -5,8 +5,8 @@
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkCompositeDataSetRange.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -47,12 +47,9 @@ void forEachDataSet(vtkDataObject* obj, F&& f)
   }
   else if (auto* cd = vtkCompositeDataSet::SafeDownCast(obj))
   {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cd->NewIterator());
-    it->SkipEmptyNodesOn();
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    for (vtkDataObject* block : vtk::Range(cd, vtk::CompositeDataSetOptions::SkipEmptyNodes))
     {
-      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      if (auto* leaf = vtkDataSet::SafeDownCast(block))
       {
         f(leaf);
       }
@@ -688,14 +685,15 @@ double vtkScanlineVolumeRepresentation::GetScalarOpacityUnitDistance()
 
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetClamped(
-  double& member, double val, double lo, double hi, const char* name)
+  double& member, double val, const slv::Setting<double>& setting)
 {
+  const char* name = setting.name;
   if (std::isnan(val))
   {
     vtkErrorMacro("Scan-line Volume: " << name << " cannot be NaN; kept " << member << ".");
     return;
   }
-  val = std::min(hi, std::max(lo, val));
+  val = setting.clamp(val);
   if (val != member)
   {
     member = val;
@@ -705,8 +703,9 @@ void vtkScanlineVolumeRepresentation::SetClamped(
 
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetClamped3(
-  double member[3], const double val[3], double lo, double hi, const char* name)
+  double member[3], const double val[3], const slv::Setting<double>& setting)
 {
+  const char* name = setting.name;
   if (std::isnan(val[0]) || std::isnan(val[1]) || std::isnan(val[2]))
   {
     vtkErrorMacro("Scan-line Volume: " << name << " cannot be NaN; kept (" << member[0] << ", "
@@ -715,7 +714,7 @@ void vtkScanlineVolumeRepresentation::SetClamped3(
   }
   for (int i = 0; i < 3; ++i)
   {
-    this->SetClamped(member[i], val[i], lo, hi, name);
+    this->SetClamped(member[i], val[i], setting);
   }
 }
 
@@ -756,7 +755,7 @@ void vtkScanlineVolumeRepresentation::SetUserTransform(const double matrix[16])
 void vtkScanlineVolumeRepresentation::SetRestrictBoxPosition(double x, double y, double z)
 {
   const double val[3] = { x, y, z };
-  this->SetClamped3(this->RestrictBoxPosition, val, -1e30, 1e30, "RestrictBoxPosition");
+  this->SetClamped3(this->RestrictBoxPosition, val, slv::settings::restrictBoxPosition);
 }
 
 //----------------------------------------------------------------------------
@@ -769,7 +768,7 @@ void vtkScanlineVolumeRepresentation::SetRestrictBoxPosition(const double val[3]
 void vtkScanlineVolumeRepresentation::SetRestrictBoxScale(double x, double y, double z)
 {
   const double val[3] = { x, y, z };
-  this->SetClamped3(this->RestrictBoxScale, val, -1e30, 1e30, "RestrictBoxScale");
+  this->SetClamped3(this->RestrictBoxScale, val, slv::settings::restrictBoxScale);
 }
 
 //----------------------------------------------------------------------------
@@ -781,7 +780,7 @@ void vtkScanlineVolumeRepresentation::SetRestrictBoxScale(const double val[3])
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetPreviewTolerance(double val)
 {
-  this->SetClamped(this->PreviewTolerance, val, 0.0, 1e30, "PreviewTolerance");
+  this->SetClamped(this->PreviewTolerance, val, slv::settings::previewTolerance);
 }
 
 //----------------------------------------------------------------------------
@@ -883,20 +882,20 @@ double vtkScanlineVolumeRepresentation::GetLastRenderMaxScanTime()
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetEarlyTerminationOpacity(double val)
 {
-  this->SetClamped(this->EarlyTerminationOpacity, val, 0.0, 1.0, "EarlyTerminationOpacity");
+  this->SetClamped(this->EarlyTerminationOpacity, val, slv::settings::earlyTerminationOpacity);
 }
 
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetImageSampleDistance(double val)
 {
-  this->SetClamped(this->ImageSampleDistance, val, 1.0, 32.0, "ImageSampleDistance");
+  this->SetClamped(this->ImageSampleDistance, val, slv::settings::imageSampleDistance);
 }
 
 //----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetInteractiveImageSampleDistance(double val)
 {
   this->SetClamped(
-    this->InteractiveImageSampleDistance, val, 1.0, 32.0, "InteractiveImageSampleDistance");
+    this->InteractiveImageSampleDistance, val, slv::settings::interactiveImageSampleDistance);
 }
 
 //----------------------------------------------------------------------------

@@ -4,62 +4,19 @@
  *          on a plain vtkVolume, for multiblock, partitioned and single
  *          datasets whose blocks may intersect.
  *
- * vtkScanlineVolumeRepresentation is a vtkPVDataRepresentation (not a
- * vtkVolumeRepresentation): ParaView's vtkPVLODVolume skips any volume mapper
- * whose input is not a single dataset with scalars, unless it is a
- * vtkMultiBlockVolumeMapper, so this class renders through its own vtkVolume.
+ * A vtkPVDataRepresentation rather than a vtkVolumeRepresentation, because
+ * ParaView's vtkPVLODVolume skips a volume mapper whose input is not a single
+ * dataset with scalars. The volume renders where the data is (in
+ * client-server mode on the server). Colour and opacity come from ParaView's
+ * transfer functions; ColorArrayName selects the scalars. Interactive renders
+ * use a coarser image sample distance, or the k-d tree's preview; the
+ * restrict box is the mapper's cropping. While the representation is
+ * visible, the view's depth peeling for volumes is suspended around each of
+ * its renders, as the mapper composites its whole image in one pass.
  *
- * Data movement: the input is shallow-copied in RequestData, handed to the
- * view with vtkPVRenderView::SetPiece() and taken back from
- * vtkPVRenderView::GetPieceProducer() in REQUEST_RENDER. The volume is always
- * rendered where the data is (SetRequiresDistributedRendering): in
- * client-server mode the server renders and the client's mapper gets the
- * empty placeholder, which it ignores. The data bounds go to
- * vtkPVRenderView::SetGeometryBounds() so Reset Camera and the clipping range
- * see the volume.
- *
- * Colour and opacity come from ParaView's transfer functions: LookupTable
- * (a vtkColorTransferFunction, e.g. PVLookupTable), ScalarOpacityFunction and
- * ScalarOpacityUnitDistance fill the volume's vtkVolumeProperty; ColorArrayName
- * (SetInputArrayToProcess) selects the mapper's scalars (point or cell data).
- * A colour array that no block has gives one error naming the array and the
- * arrays there are; no colour array (solid colour) draws nothing, with one
- * warning.
- *
- * Sampling: ImageSampleDistance (1..32, default 1) applies to still renders;
- * InteractiveImageSampleDistance (1..32, default 4) to interactive ones, i.e.
- * renders where the view requests LOD (vtkPVRenderView::USE_LOD() in
- * REQUEST_RENDER, the LOD threshold being met) or whose render window asks for
- * an interactive update rate (vtkPVRenderView::InteractiveRender() sets 5 Hz,
- * StillRender() 0.002 Hz). The larger of the two distances is used while
- * interacting, so 1 disables the coarser interactive images. With
- * InteractivePreviewDepth >= 0 and a k-d tree in use, interactive renders
- * draw the tree's preview at ImageSampleDistance instead.
- *
- * k-d tree and restrict box (thesis 3.4, 3.1.5): with UseRestrictBox on,
- * only the parts of rays inside the axis-aligned box [RestrictBoxPosition,
- * RestrictBoxPosition + RestrictBoxScale] (per axis the smaller to the
- * larger end, so negative scales work) are composited (the mapper's
- * cropping, VTK_CROP_SUBVOLUME). PreviewDepth >= 0 draws the k-d tree's
- * approximation (the fast preview of 3.4.3) instead of the cells, and
- * InteractivePreviewDepth >= 0 draws it at that depth during interactive
- * renders instead of the coarser InteractiveImageSampleDistance. Culling
- * (subtrees outside the restrict box or the view are skipped) and the
- * preview need the tree that vtkScanlineKdTreeFilter ("Scan-line K-d Tree")
- * attaches, directly upstream; without one the exact image is drawn
- * (PreviewDepth with a warning from the mapper) and interactive renders use
- * InteractiveImageSampleDistance. UseKdTree 0 ignores an attached tree.
- *
- * Depth peeling: with DepthPeelingForVolumes on (ParaView's default),
- * VTK renders volumes inside the dual depth peeling passes, calling the
- * mapper once per peel; this mapper composites its full image each call. So,
- * while this representation is visible in a view, the view's renderer has
- * UseDepthPeelingForVolumes switched off for the duration of each of its
- * renders (StartEvent) and switched back right after (EndEvent): the view's
- * own setting is never lost, and other frames are untouched.
- *
- * The vtkVolume's position, orientation and scale are not exposed: the
- * mapper draws in world coordinates and ignores the prop matrix.
+ * Every setting's default and range are in slv/Settings.h, which the
+ * representation's XML is generated from too. The design is
+ * docs/Representation.md.
  */
 #ifndef vtkScanlineVolumeRepresentation_h
 #define vtkScanlineVolumeRepresentation_h
@@ -69,6 +26,8 @@
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 #include "vtkWeakPointer.h"  // For vtkWeakPointer
+
+#include "slv/Settings.h" // For each setting's range and default
 
 #include <string> // For std::string
 
@@ -152,11 +111,14 @@ public:
    * NumberOfThreads 0..1024 (0 = all, default 0).
    * Out-of-range values are clamped, NaN is refused with an error.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkSetClampMacro(
+    NumberOfThreads, int, slv::settings::numberOfThreads.lo, slv::settings::numberOfThreads.hi);
   vtkGetMacro(NumberOfThreads, int);
-  vtkSetClampMacro(OverlapPolicy, int, 0, 2);
+  vtkSetClampMacro(
+    OverlapPolicy, int, slv::settings::overlapPolicy.lo, slv::settings::overlapPolicy.hi);
   vtkGetMacro(OverlapPolicy, int);
-  vtkSetClampMacro(PriorityRule, int, 0, 1);
+  vtkSetClampMacro(
+    PriorityRule, int, slv::settings::priorityRule.lo, slv::settings::priorityRule.hi);
   vtkGetMacro(PriorityRule, int);
   void SetEarlyTerminationOpacity(double val);
   vtkGetMacro(EarlyTerminationOpacity, double);
@@ -169,11 +131,14 @@ public:
    * 1..1024 (default 8), PreIntegrationTableSize 16..1024 (default 256).
    * Out-of-range values are clamped.
    */
-  vtkSetClampMacro(IntegrationMethod, int, 0, 2);
+  vtkSetClampMacro(IntegrationMethod, int, slv::settings::integrationMethod.lo,
+    slv::settings::integrationMethod.hi);
   vtkGetMacro(IntegrationMethod, int);
-  vtkSetClampMacro(Subdivisions, int, 1, 1024);
+  vtkSetClampMacro(
+    Subdivisions, int, slv::settings::subdivisions.lo, slv::settings::subdivisions.hi);
   vtkGetMacro(Subdivisions, int);
-  vtkSetClampMacro(PreIntegrationTableSize, int, 16, 1024);
+  vtkSetClampMacro(PreIntegrationTableSize, int, slv::settings::preIntegrationTableSize.lo,
+    slv::settings::preIntegrationTableSize.hi);
   vtkGetMacro(PreIntegrationTableSize, int);
   ///@}
 
@@ -183,7 +148,7 @@ public:
    * 0 Composite (default), 1 Maximum intensity, 2 Minimum intensity,
    * 3 Average intensity, 4 Additive; clamped to 0..4.
    */
-  vtkSetClampMacro(BlendMode, int, 0, 4);
+  vtkSetClampMacro(BlendMode, int, slv::settings::blendMode.lo, slv::settings::blendMode.hi);
   vtkGetMacro(BlendMode, int);
   ///@}
 
@@ -194,7 +159,7 @@ public:
    */
   void SetQuadSplit(int n)
   {
-    const int v = n < 3 ? 2 : 4;
+    const int v = slv::settings::snapQuadSplit(n);
     if (v != this->QuadSplit)
     {
       this->QuadSplit = v;
@@ -228,7 +193,8 @@ public:
    * Components are clamped to -1e30..1e30; a NaN component is refused with
    * an error (all three kept).
    */
-  vtkSetClampMacro(UseRestrictBox, int, 0, 1);
+  vtkSetClampMacro(
+    UseRestrictBox, int, slv::settings::useRestrictBox.lo, slv::settings::useRestrictBox.hi);
   vtkGetMacro(UseRestrictBox, int);
   vtkBooleanMacro(UseRestrictBox, int);
   void SetRestrictBoxPosition(double x, double y, double z);
@@ -251,14 +217,16 @@ public:
    * draw the preview at this depth at ImageSampleDistance instead of using
    * InteractiveImageSampleDistance. Integers outside their range are clamped.
    */
-  vtkSetClampMacro(UseKdTree, int, 0, 1);
+  vtkSetClampMacro(UseKdTree, int, slv::settings::useKdTree.lo, slv::settings::useKdTree.hi);
   vtkGetMacro(UseKdTree, int);
   vtkBooleanMacro(UseKdTree, int);
-  vtkSetClampMacro(PreviewDepth, int, -1, 64);
+  vtkSetClampMacro(
+    PreviewDepth, int, slv::settings::previewDepth.lo, slv::settings::previewDepth.hi);
   vtkGetMacro(PreviewDepth, int);
   void SetPreviewTolerance(double val);
   vtkGetMacro(PreviewTolerance, double);
-  vtkSetClampMacro(InteractivePreviewDepth, int, -1, 64);
+  vtkSetClampMacro(InteractivePreviewDepth, int, slv::settings::interactivePreviewDepth.lo,
+    slv::settings::interactivePreviewDepth.hi);
   vtkGetMacro(InteractivePreviewDepth, int);
   ///@}
 
@@ -341,24 +309,26 @@ protected:
    */
   bool UpdateMapperParameters(vtkInformation* inInfo, vtkDataObject* delivered);
 
-  int OverlapPolicy = 0;
-  int PriorityRule = 0;
-  double EarlyTerminationOpacity = 0.99;
-  int NumberOfThreads = 0;
-  int IntegrationMethod = 1; // PRE_INTEGRATED, the mapper's default
-  int BlendMode = 0;         // vtkVolumeMapper::COMPOSITE_BLEND
-  int Subdivisions = 8;
-  int PreIntegrationTableSize = 256;
-  int QuadSplit = 2;
-  double ImageSampleDistance = 1.0;
-  double InteractiveImageSampleDistance = 4.0;
-  int UseRestrictBox = 0;
-  double RestrictBoxPosition[3] = { 0.0, 0.0, 0.0 };
-  double RestrictBoxScale[3] = { 1.0, 1.0, 1.0 };
-  int UseKdTree = 1;
-  int PreviewDepth = -1;
-  double PreviewTolerance = 0.0;
-  int InteractivePreviewDepth = -1;
+  int OverlapPolicy = slv::settings::overlapPolicy.byDefault;
+  int PriorityRule = slv::settings::priorityRule.byDefault;
+  double EarlyTerminationOpacity = slv::settings::earlyTerminationOpacity.byDefault;
+  int NumberOfThreads = slv::settings::numberOfThreads.byDefault;
+  int IntegrationMethod = slv::settings::integrationMethod.byDefault;
+  int BlendMode = slv::settings::blendMode.byDefault;
+  int Subdivisions = slv::settings::subdivisions.byDefault;
+  int PreIntegrationTableSize = slv::settings::preIntegrationTableSize.byDefault;
+  int QuadSplit = slv::settings::quadSplit.byDefault;
+  double ImageSampleDistance = slv::settings::imageSampleDistance.byDefault;
+  double InteractiveImageSampleDistance = slv::settings::interactiveImageSampleDistance.byDefault;
+  int UseRestrictBox = slv::settings::useRestrictBox.byDefault;
+  double RestrictBoxPosition[3] = { slv::settings::restrictBoxPosition.byDefault,
+    slv::settings::restrictBoxPosition.byDefault, slv::settings::restrictBoxPosition.byDefault };
+  double RestrictBoxScale[3] = { slv::settings::restrictBoxScale.byDefault,
+    slv::settings::restrictBoxScale.byDefault, slv::settings::restrictBoxScale.byDefault };
+  int UseKdTree = slv::settings::useKdTree.byDefault;
+  int PreviewDepth = slv::settings::previewDepth.byDefault;
+  double PreviewTolerance = slv::settings::previewTolerance.byDefault;
+  int InteractivePreviewDepth = slv::settings::interactivePreviewDepth.byDefault;
   double LastRenderImageSampleDistance = 0.0;
   int LastRenderInteractive = 0;
   int LastRenderPreviewDepth = -1;
@@ -376,10 +346,11 @@ private:
   vtkScanlineVolumeRepresentation(const vtkScanlineVolumeRepresentation&) = delete;
   void operator=(const vtkScanlineVolumeRepresentation&) = delete;
 
-  /// Clamp `val` to [lo, hi] into `member`; NaN is refused with an error.
-  void SetClamped(double& member, double val, double lo, double hi, const char* name);
+  /// `val` clamped to the setting's range into `member`; NaN is refused
+  /// with an error naming the setting.
+  void SetClamped(double& member, double val, const slv::Setting<double>& setting);
   /// SetClamped for three components; a NaN among them refuses all three.
-  void SetClamped3(double member[3], const double val[3], double lo, double hi, const char* name);
+  void SetClamped3(double member[3], const double val[3], const slv::Setting<double>& setting);
 
   // Depth peeling for volumes, switched off around each render of the
   // renderer this representation is visible in.

@@ -125,16 +125,17 @@ TEST(IntegrationAccuracy, PreIntegratedMatchesTheGroundTruthOnTetrahedra)
   EXPECT_LT(worst[1], 5e-3);
 }
 
-// Issue 6, case 7: the camera inside the volume, at the ground truth's
-// level. The eye is inside a warped tetrahedral mesh, and then inside it and
-// a rotated, shifted copy that overlaps it (AVERAGE, PRIORITY and SUM), looking
-// towards the centre and away from it; the camera's near plane (0.02) cuts
-// the cells around the eye. The ground truth starts its rays on the same
-// plane. Pre-integration is exact for the linear model in tetrahedra: what
-// remains is the psi table, the sampled transfer function and float
-// arithmetic and the ground truth's own step (2e-3): bound 5e-4, measured
-// at most 2.2e-4 (16x16; SUM subdivided into 64). Before the near-plane clip, the faces crossing
-// the plane were skipped and these views were wrong by whole cells.
+// The camera inside the volume (case 7 of Testing/Stability.md), at the
+// ground truth's level. The eye is inside a warped tetrahedral mesh, and then
+// inside it and a rotated, shifted copy that overlaps it (AVERAGE, PRIORITY
+// and SUM), looking towards the centre and away from it; the camera's near
+// plane (0.02) cuts the cells around the eye. The ground truth starts its
+// rays on the same plane. Pre-integration is exact for the linear model in
+// tetrahedra: what remains is the psi table, the sampled transfer function
+// and float arithmetic and the ground truth's own step (2e-3): bound 5e-4,
+// measured at most 2.2e-4 (16x16; SUM subdivided into 64). Before the
+// near-plane clip, the faces crossing the plane were skipped and these views
+// were wrong by whole cells.
 TEST(IntegrationAccuracy, CameraInsideOverlappingGridsMatchesTheGroundTruth)
 {
   auto mesh = tetMesh(7);
@@ -200,10 +201,10 @@ TEST(IntegrationAccuracy, CameraInsideOverlappingGridsMatchesTheGroundTruth)
     }
 }
 
-// Issue 7: clipping planes against the clipped ground truth (its rays cut
-// by the same planes), on the warped tetrahedral mesh where pre-integration
-// is exact for the linear model: one plane, then a wedge of two, under
-// perspective. Bound 5e-4 as for CameraInsideOverlappingGridsMatchesTheGroundTruth.
+// Clipping planes against the clipped ground truth (its rays cut by the same
+// planes), on the warped tetrahedral mesh where pre-integration is exact for
+// the linear model: one plane, then a wedge of two, under perspective. Bound
+// 5e-4 as for CameraInsideOverlappingGridsMatchesTheGroundTruth.
 TEST(IntegrationAccuracy, ClippingPlanesMatchTheClippedGroundTruth)
 {
   auto mesh = tetMesh(7);
@@ -266,12 +267,12 @@ class PreIntegrationOnReportScenes : public ::testing::TestWithParam<SceneBound>
 };
 } // namespace
 
-// Issue 5: pre-integration beats the homogeneous approximation against the
-// ground truth on every scene of Testing/Benchmarks/AccuracyVsTime.md, with
-// the sharp transfer function (a thin opaque band, where 3.1.6's mean of
-// the two end values misses the band inside a cell). The remaining error is
-// the linear-along-the-ray model against trilinear hexahedra, which neither
-// method removes.
+// Pre-integration, the default, beats the homogeneous approximation against
+// the ground truth on every scene of the accuracy-vs-time report in
+// Testing/Benchmarks, with the sharp transfer function (a thin opaque band,
+// where 3.1.6's mean of the two end values misses the band inside a cell).
+// The remaining error is the linear-along-the-ray model against trilinear
+// hexahedra, which neither method removes.
 TEST_P(PreIntegrationOnReportScenes, BeatsHomogeneousWithASharpTransferFunction)
 {
   const SceneBound bound = GetParam();

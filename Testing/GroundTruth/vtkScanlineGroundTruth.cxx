@@ -1,19 +1,22 @@
 #include "vtkScanlineGroundTruth.h"
 
+#include "OracleBoxClip.h"
+#include "OracleCellPresence.h"
+#include "OracleLeaves.h"
+#include "OraclePixelRays.h"
+#include "OracleTransfer.h"
+#include "OracleVec3.h"
+
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
-#include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
-#include <vtkDataObjectTree.h>
-#include <vtkDataObjectTreeIterator.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
@@ -21,61 +24,22 @@
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
-#include <vtkStructuredGrid.h>
-#include <vtkUniformGrid.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkVolumeProperty.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
-#include <mutex>
 #include <utility>
 
 namespace slvgt
 {
 namespace
 {
-using Vec3 = std::array<double, 3>;
-
-Vec3 Add(const Vec3& a, const Vec3& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec3 Scale(const Vec3& a, double s)
-{
-  return { a[0] * s, a[1] * s, a[2] * s };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-Vec3 Normalized(const Vec3& a)
-{
-  return Scale(a, 1.0 / Norm(a));
-}
-Vec3 ToVec(const double p[3])
-{
-  return { p[0], p[1], p[2] };
-}
-bool IsFinite(const Vec3& p)
-{
-  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-}
+// Vectors, rays, box clipping, the transfer function, blanking and the
+// leaf order: Testing/OracleCommon.
+using namespace slvoracle;
 
 // A point within this distance (parametric units) of a cell's parametric
 // domain is in the cell, so points on a shared face belong to both cells.
@@ -97,11 +61,6 @@ struct Block
   Vec3 lo{}, hi{};
   double tolerance = 0; // absolute slack on bounding boxes
 };
-
-vtkDataArray* FindScalars(vtkDataSetAttributes* attributes, const std::string& name)
-{
-  return name.empty() ? attributes->GetScalars() : attributes->GetArray(name.c_str());
-}
 
 vtkDataArray* RequestedArray(vtkDataSet* ds, const Options& opt)
 {
@@ -129,18 +88,6 @@ std::vector<char> UsablePoints(vtkDataSet* ds, vtkDataArray* scalars, bool cellD
     usable[id] = ok;
   }
   return usable;
-}
-
-bool IsCellHidden(vtkDataSet* ds, vtkIdType c)
-{
-  vtkUnsignedCharArray* ghost = ds->GetCellGhostArray();
-  if (ghost && (ghost->GetValue(c) & vtkDataSetAttributes::HIDDENCELL))
-    return true;
-  if (auto* sg = vtkStructuredGrid::SafeDownCast(ds))
-    return !sg->IsCellVisible(c);
-  if (auto* ug = vtkUniformGrid::SafeDownCast(ds))
-    return !ug->IsCellVisible(c);
-  return false;
 }
 
 // Grid point id of a block point, added to the grid on first use.
@@ -264,19 +211,8 @@ std::vector<Block> LoadBlocks(vtkDataObject* input, const Options& opt)
     if (BuildBlock(ds, opt, block))
       blocks.push_back(std::move(block));
   };
-  if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkDataObjectTreeIterator> it;
-    it.TakeReference(tree->NewTreeIterator());
-    it->VisitOnlyLeavesOn();
-    it->SkipEmptyNodesOn();
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      add(it->GetCurrentDataObject());
-  }
-  else if (input)
-  {
-    add(input);
-  }
+  for (vtkDataObject* leaf : Leaves(input))
+    add(leaf);
   return blocks;
 }
 
@@ -464,111 +400,6 @@ double Interpolate(const Block& block, vtkIdType c, const Scratch& s)
     value += s.weights[k] * block.pointValues[ids->GetId(k)];
   return value;
 }
-
-// ------------------------------------------------------------------ rays
-struct Ray
-{
-  Vec3 origin, dir; // dir has unit length: t is world distance
-  double depthPerT; // view depth gained per unit t
-  Vec3 At(double t) const { return Add(this->origin, Scale(this->dir, t)); }
-};
-
-// The pixel rays of the reference integrator (same camera model).
-class PixelRays
-{
-public:
-  PixelRays(vtkCamera* cam, int width, int height)
-    : Width(width)
-    , Height(height)
-  {
-    this->Eye = ToVec(cam->GetPosition());
-    this->View = Normalized(Sub(ToVec(cam->GetFocalPoint()), this->Eye));
-    const Vec3 up = ToVec(cam->GetViewUp());
-    this->Up = Normalized(Sub(up, Scale(this->View, Dot(up, this->View))));
-    this->Right = Cross(this->View, this->Up);
-    this->Parallel = cam->GetParallelProjection() != 0;
-    const double pi = std::acos(-1.0);
-    this->Focal = (height / 2.0) / std::tan(cam->GetViewAngle() * pi / 360.0);
-    this->PixelSize = 2.0 * cam->GetParallelScale() / height;
-  }
-
-  Ray Through(int i, int j) const
-  {
-    const double x = i + 0.5 - this->Width / 2.0, y = j + 0.5 - this->Height / 2.0;
-    const Vec3 offset = Add(Scale(this->Right, x), Scale(this->Up, y));
-    if (this->Parallel)
-      return { Add(this->Eye, Scale(offset, this->PixelSize)), this->View, 1.0 };
-    const Vec3 dir = Normalized(Add(Scale(this->View, this->Focal), offset));
-    return { this->Eye, dir, Dot(dir, this->View) };
-  }
-
-private:
-  int Width, Height;
-  Vec3 Eye{}, View{}, Up{}, Right{};
-  bool Parallel = false;
-  double Focal = 1, PixelSize = 1;
-};
-
-// Narrows [tMin, tMax] to the ray's part inside the box (xmin, xmax, ymin,
-// ymax, zmin, zmax); false if none.
-bool ClipToBox(const Ray& ray, const double* b, double& tMin, double& tMax)
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    const double o = ray.origin[a], d = ray.dir[a];
-    if (d == 0)
-    {
-      if (o < b[2 * a] || o > b[2 * a + 1])
-        return false;
-      continue;
-    }
-    double ta = (b[2 * a] - o) / d, tb = (b[2 * a + 1] - o) / d;
-    if (ta > tb)
-      std::swap(ta, tb);
-    tMin = std::max(tMin, ta);
-    tMax = std::min(tMax, tb);
-  }
-  return tMin < tMax;
-}
-
-// ------------------------------------------------------------ transfer
-// Direct evaluation of the property's functions; VTK's evaluators are not
-// documented as thread safe, so calls are serialised.
-class Transfer
-{
-public:
-  explicit Transfer(vtkVolumeProperty* prop)
-  {
-    this->Gray = prop->GetColorChannels() == 1 ? prop->GetGrayTransferFunction(0) : nullptr;
-    this->Color = this->Gray ? nullptr : prop->GetRGBTransferFunction(0);
-    this->Opacity = prop->GetScalarOpacity(0);
-    const double u = prop->GetScalarOpacityUnitDistance(0);
-    this->UnitDistance = u > 0 ? u : 1.0;
-  }
-
-  void Evaluate(double s, double& sigma, Vec3& color) const
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    if (this->Gray)
-    {
-      const double g = this->Gray->GetValue(s);
-      color = { g, g, g };
-    }
-    else
-    {
-      this->Color->GetColor(s, color.data());
-    }
-    const double alpha = std::clamp(this->Opacity->GetValue(s), 0.0, 1.0 - 1e-7);
-    sigma = -std::log(1.0 - alpha) / this->UnitDistance;
-  }
-
-private:
-  vtkPiecewiseFunction* Gray;
-  vtkColorTransferFunction* Color;
-  vtkPiecewiseFunction* Opacity;
-  double UnitDistance;
-  mutable std::mutex Mutex;
-};
 
 // ------------------------------------------------------------ overlap
 // One block covering a sample point.

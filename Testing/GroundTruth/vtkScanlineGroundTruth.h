@@ -1,4 +1,4 @@
-// Ground-truth volume integrator for tests and reports (issue 5, item 3).
+// Ground-truth volume integrator for tests and reports.
 //
 // It integrates the emission-absorption model through the dataset's OWN
 // interpolant, independently of the engine and of the brute-force reference
@@ -59,7 +59,8 @@
 #ifndef vtkScanlineGroundTruth_h
 #define vtkScanlineGroundTruth_h
 
-#include <string>
+#include "OracleOptions.h"
+
 #include <vector>
 
 class vtkCamera;
@@ -69,38 +70,17 @@ class vtkVolumeProperty;
 
 namespace slvgt
 {
-enum class Overlap
-{
-  Average = 0,
-  Priority = 1,
-  Sum = 2
-};
+using Overlap = slvoracle::Overlap;
+using PriorityRule = slvoracle::PriorityRule;
 
-enum class PriorityRule
+struct Options : slvoracle::Options
 {
-  FinestCell = 0,
-  BlockOrder = 1
-};
-
-struct Options
-{
-  std::string arrayName; // scalar array; empty = active scalars
-  bool cellData = false; // true: the array is cell data
-  Overlap overlap = Overlap::Average;
-  PriorityRule priority = PriorityRule::FinestCell;
-  double earlyTermination = 1.0; // stop a ray at this opacity (1 = never)
   // Quadrature step in world units; <= 0 or non-finite: 1/200 of the
   // diagonal of the bounds of the present cells.
   double step = 0;
   // Split steps where the coverage changes (see above); false = plain
   // midpoint sampling, O(step) at discontinuities.
   bool splitAtDiscontinuities = true;
-  // Optional width*height view depths (distance from the eye along the view
-  // direction) where each ray ends, row 0 at the bottom; non-finite = no limit.
-  const std::vector<double>* viewDepthLimit = nullptr;
-  // Optional restrict box (xmin, xmax, ymin, ymax, zmin, zmax): only the parts
-  // of rays inside it are integrated. nullptr = none.
-  const double* clipBox = nullptr;
   // Optional clipping planes: only the parts of rays on the side each normal
   // points to are integrated (VTK's convention). nullptr = none.
   vtkPlaneCollection* clipPlanes = nullptr;

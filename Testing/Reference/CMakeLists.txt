@@ -4,6 +4,6 @@ add_library(ScanlineReference STATIC vtkScanlineReference.cxx)
 target_include_directories(ScanlineReference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(ScanlineReference PUBLIC cxx_std_17)
 set_target_properties(ScanlineReference PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(ScanlineReference PUBLIC
+target_link_libraries(ScanlineReference PUBLIC ScanlineOracleCommon
   VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::RenderingCore
   VTK::RenderingVolume)

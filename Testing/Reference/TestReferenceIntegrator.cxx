@@ -1,5 +1,6 @@
 // Checks the reference integrator against closed-form results, so that it can
 // in turn be trusted as the oracle for the renderer.
+#include "OracleTestMeshes.h"
 #include "vtkScanlineReference.h"
 
 #include <vtkCamera.h>
@@ -236,82 +237,12 @@ void ExpectPixel(const double* px, const std::array<double, 4>& expected, double
 }
 
 // ------------------------------------------------------------- meshes
-enum class Kind
-{
-  Hexahedron,
-  Tetra,
-  Wedge,
-  Pyramid
-};
+using slvoracle::LatticeKind;
 
-// The unit cube as n^3 sub-cubes, each split into cells of the given kind
-// conformingly (shared faces match), with constant point scalars.
-vtkSmartPointer<vtkUnstructuredGrid> Lattice(int n, Kind kind, double value)
+// The shared lattice (OracleTestMeshes.h) with constant point scalars.
+vtkSmartPointer<vtkUnstructuredGrid> Lattice(int n, LatticeKind kind, double value)
 {
-  const int m = n + 1;
-  vtkNew<vtkPoints> points;
-  for (int k = 0; k < m; ++k)
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i)
-        points->InsertNextPoint(double(i) / n, double(j) / n, double(k) / n);
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->Allocate();
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-      {
-        auto c = [&](int a, int b, int d) -> vtkIdType
-        { return (i + a) + m * ((j + b) + m * (k + d)); };
-        if (kind == Kind::Hexahedron)
-        {
-          const vtkIdType hex[8] = { c(0, 0, 0), c(1, 0, 0), c(1, 1, 0), c(0, 1, 0), c(0, 0, 1),
-            c(1, 0, 1), c(1, 1, 1), c(0, 1, 1) };
-          grid->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
-        }
-        else if (kind == Kind::Tetra)
-        {
-          // Freudenthal: one tetrahedron per axis order, all along the 000-111 diagonal.
-          int order[3] = { 0, 1, 2 };
-          do
-          {
-            int v[3] = { 0, 0, 0 };
-            vtkIdType tet[4];
-            tet[0] = c(0, 0, 0);
-            for (int s = 0; s < 3; ++s)
-            {
-              v[order[s]] = 1;
-              tet[s + 1] = c(v[0], v[1], v[2]);
-            }
-            grid->InsertNextCell(VTK_TETRA, 4, tet);
-          } while (std::next_permutation(order, order + 3));
-        }
-        else if (kind == Kind::Wedge)
-        {
-          const vtkIdType w0[6] = { c(0, 0, 0), c(1, 0, 0), c(1, 1, 0), c(0, 0, 1), c(1, 0, 1),
-            c(1, 1, 1) };
-          const vtkIdType w1[6] = { c(0, 0, 0), c(1, 1, 0), c(0, 1, 0), c(0, 0, 1), c(1, 1, 1),
-            c(0, 1, 1) };
-          grid->InsertNextCell(VTK_WEDGE, 6, w0);
-          grid->InsertNextCell(VTK_WEDGE, 6, w1);
-        }
-        else
-        {
-          const vtkIdType apex =
-            points->InsertNextPoint((i + 0.5) / n, (j + 0.5) / n, (k + 0.5) / n);
-          const vtkIdType bases[6][4] = { { c(0, 0, 0), c(0, 1, 0), c(0, 1, 1), c(0, 0, 1) },
-            { c(1, 0, 0), c(1, 1, 0), c(1, 1, 1), c(1, 0, 1) },
-            { c(0, 0, 0), c(1, 0, 0), c(1, 0, 1), c(0, 0, 1) },
-            { c(0, 1, 0), c(1, 1, 0), c(1, 1, 1), c(0, 1, 1) },
-            { c(0, 0, 0), c(1, 0, 0), c(1, 1, 0), c(0, 1, 0) },
-            { c(0, 0, 1), c(1, 0, 1), c(1, 1, 1), c(0, 1, 1) } };
-          for (const auto& b : bases)
-          {
-            const vtkIdType pyr[5] = { b[0], b[1], b[2], b[3], apex };
-            grid->InsertNextCell(VTK_PYRAMID, 5, pyr);
-          }
-        }
-      }
-  grid->SetPoints(points);
+  auto grid = slvoracle::Lattice(n, kind);
   SetPointField(grid, Constant(value));
   return grid;
 }
@@ -485,10 +416,10 @@ TEST(ReferenceIntegrator, MeshInvariance)
     Box({ 0, 0, 0 }, { 0.25, 0.25, 0.25 }, 5, 5, 5, Constant(0.5)),
     Rectilinear({ 0, 0.1, 0.45, 0.8, 1 }, 0.5),
     WarpedGrid(4, 0.5),
-    Lattice(4, Kind::Hexahedron, 0.5),
-    Lattice(3, Kind::Tetra, 0.5),
-    Lattice(3, Kind::Wedge, 0.5),
-    Lattice(2, Kind::Pyramid, 0.5),
+    Lattice(4, LatticeKind::Hexahedron, 0.5),
+    Lattice(3, LatticeKind::Tetrahedron, 0.5),
+    Lattice(3, LatticeKind::Wedge, 0.5),
+    Lattice(2, LatticeKind::Pyramid, 0.5),
   };
   for (size_t m = 0; m < meshes.size(); ++m)
   {
@@ -585,7 +516,7 @@ TEST(ReferenceIntegrator, LinearFieldDenseQuadrature)
   double previous = 1;
   for (int n : { 2, 4, 8 })
   {
-    auto mesh = Lattice(n, Kind::Tetra, 0);
+    auto mesh = Lattice(n, LatticeKind::Tetrahedron, 0);
     SetPointField(mesh, f);
     const double alpha = Pixel(slvref::Render(mesh, prop, cam, w, h, {}), w, i, j)[3];
     const double error = std::abs(alpha - exact);

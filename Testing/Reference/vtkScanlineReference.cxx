@@ -1,69 +1,35 @@
 #include "vtkScanlineReference.h"
 
-#include <vtkCamera.h>
+#include "OracleBoxClip.h"
+#include "OracleCellPresence.h"
+#include "OracleLeaves.h"
+#include "OraclePixelRays.h"
+#include "OracleTransfer.h"
+#include "OracleVec3.h"
+
 #include <vtkCellData.h>
 #include <vtkCellType.h>
-#include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
-#include <vtkDataObjectTree.h>
-#include <vtkDataObjectTreeIterator.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkSMPTools.h>
-#include <vtkSmartPointer.h>
-#include <vtkStructuredGrid.h>
-#include <vtkUniformGrid.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkVolumeProperty.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <mutex>
 #include <utility>
 
 namespace slvref
 {
 namespace
 {
-using Vec3 = std::array<double, 3>;
-
-Vec3 Add(const Vec3& a, const Vec3& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec3 Scale(const Vec3& a, double s)
-{
-  return { a[0] * s, a[1] * s, a[2] * s };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-Vec3 Normalized(const Vec3& a)
-{
-  return Scale(a, 1.0 / Norm(a));
-}
-Vec3 ToVec(const double p[3])
-{
-  return { p[0], p[1], p[2] };
-}
+// Vectors, rays, box clipping, the transfer function, blanking and the
+// leaf order: Testing/OracleCommon.
+using namespace slvoracle;
 
 // Hits of one block closer than this (relative) are one crossing: a ray
 // through a shared edge or vertex hits every triangle that contains it.
@@ -228,16 +194,6 @@ struct Block
   CellBins bins;
 };
 
-bool IsFinite(const Vec3& p)
-{
-  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-}
-
-vtkDataArray* FindScalars(vtkDataSetAttributes* attributes, const std::string& name)
-{
-  return name.empty() ? attributes->GetScalars() : attributes->GetArray(name.c_str());
-}
-
 // A point makes its cells absent when hidden, IBlank==0 or not finite.
 std::vector<char> UsablePoints(vtkDataSet* ds, const Block& block)
 {
@@ -253,18 +209,6 @@ std::vector<char> UsablePoints(vtkDataSet* ds, const Block& block)
     usable[id] = ok;
   }
   return usable;
-}
-
-bool IsCellHidden(vtkDataSet* ds, vtkIdType c)
-{
-  vtkUnsignedCharArray* ghost = ds->GetCellGhostArray();
-  if (ghost && (ghost->GetValue(c) & vtkDataSetAttributes::HIDDENCELL))
-    return true;
-  if (auto* sg = vtkStructuredGrid::SafeDownCast(ds))
-    return !sg->IsCellVisible(c);
-  if (auto* ug = vtkUniformGrid::SafeDownCast(ds))
-    return !ug->IsCellVisible(c);
-  return false;
 }
 
 struct FaceRecord
@@ -393,19 +337,8 @@ std::vector<Block> LoadBlocks(vtkDataObject* input, const Options& opt)
     if (BuildBlock(ds, opt, block))
       blocks.push_back(std::move(block));
   };
-  if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkDataObjectTreeIterator> it;
-    it.TakeReference(tree->NewTreeIterator());
-    it->VisitOnlyLeavesOn();
-    it->SkipEmptyNodesOn();
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      add(it->GetCurrentDataObject());
-  }
-  else
-  {
-    add(input);
-  }
+  for (vtkDataObject* leaf : Leaves(input))
+    add(leaf);
   return blocks;
 }
 
@@ -470,48 +403,6 @@ int FindCell(const Block& block, const Vec3& p)
 }
 
 // ------------------------------------------------------------------ rays
-struct Ray
-{
-  Vec3 origin, dir; // dir has unit length: t is world distance
-  double depthPerT; // view depth gained per unit t
-  Vec3 At(double t) const { return Add(this->origin, Scale(this->dir, t)); }
-};
-
-class PixelRays
-{
-public:
-  PixelRays(vtkCamera* cam, int width, int height)
-    : Width(width)
-    , Height(height)
-  {
-    this->Eye = ToVec(cam->GetPosition());
-    this->View = Normalized(Sub(ToVec(cam->GetFocalPoint()), this->Eye));
-    const Vec3 up = ToVec(cam->GetViewUp());
-    this->Up = Normalized(Sub(up, Scale(this->View, Dot(up, this->View))));
-    this->Right = Cross(this->View, this->Up);
-    this->Parallel = cam->GetParallelProjection() != 0;
-    const double pi = std::acos(-1.0);
-    this->Focal = (height / 2.0) / std::tan(cam->GetViewAngle() * pi / 360.0);
-    this->PixelSize = 2.0 * cam->GetParallelScale() / height;
-  }
-
-  Ray Through(int i, int j) const
-  {
-    const double x = i + 0.5 - this->Width / 2.0, y = j + 0.5 - this->Height / 2.0;
-    const Vec3 offset = Add(Scale(this->Right, x), Scale(this->Up, y));
-    if (this->Parallel)
-      return { Add(this->Eye, Scale(offset, this->PixelSize)), this->View, 1.0 };
-    const Vec3 dir = Normalized(Add(Scale(this->View, this->Focal), offset));
-    return { this->Eye, dir, Dot(dir, this->View) };
-  }
-
-private:
-  int Width, Height;
-  Vec3 Eye{}, View{}, Up{}, Right{};
-  bool Parallel = false;
-  double Focal = 1, PixelSize = 1;
-};
-
 struct Hit
 {
   double t, s;
@@ -592,45 +483,6 @@ bool BlockValue(const std::vector<Hit>& hits, double tMid, double t0, double t1,
   return true;
 }
 
-// ------------------------------------------------------------ transfer
-// Direct evaluation of the property's functions; VTK's evaluators are not
-// documented as thread safe, so calls are serialised.
-class Transfer
-{
-public:
-  explicit Transfer(vtkVolumeProperty* prop)
-  {
-    this->Gray = prop->GetColorChannels() == 1 ? prop->GetGrayTransferFunction(0) : nullptr;
-    this->Color = this->Gray ? nullptr : prop->GetRGBTransferFunction(0);
-    this->Opacity = prop->GetScalarOpacity(0);
-    const double u = prop->GetScalarOpacityUnitDistance(0);
-    this->UnitDistance = u > 0 ? u : 1.0;
-  }
-
-  void Evaluate(double s, double& sigma, Vec3& color) const
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    if (this->Gray)
-    {
-      const double g = this->Gray->GetValue(s);
-      color = { g, g, g };
-    }
-    else
-    {
-      this->Color->GetColor(s, color.data());
-    }
-    const double alpha = std::clamp(this->Opacity->GetValue(s), 0.0, 1.0 - 1e-7);
-    sigma = -std::log(1.0 - alpha) / this->UnitDistance;
-  }
-
-private:
-  vtkPiecewiseFunction* Gray;
-  vtkColorTransferFunction* Color;
-  vtkPiecewiseFunction* Opacity;
-  double UnitDistance;
-  mutable std::mutex Mutex;
-};
-
 // ------------------------------------------------------------ integration
 struct Cover
 {
@@ -690,27 +542,6 @@ std::vector<double> SegmentBounds(const std::vector<std::vector<Hit>>& hits)
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end(), SameT), ts.end());
   return ts;
-}
-
-// Narrows [tMin, tMax] to the ray's part inside the box; false if none.
-bool ClipToBox(const Ray& ray, const double* b, double& tMin, double& tMax)
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    const double o = ray.origin[a], d = ray.dir[a];
-    if (d == 0)
-    {
-      if (o < b[2 * a] || o > b[2 * a + 1])
-        return false;
-      continue;
-    }
-    double ta = (b[2 * a] - o) / d, tb = (b[2 * a + 1] - o) / d;
-    if (ta > tb)
-      std::swap(ta, tb);
-    tMin = std::max(tMin, ta);
-    tMax = std::min(tMax, tb);
-  }
-  return tMin < tMax;
 }
 
 void IntegrateRay(const std::vector<Block>& blocks, const Ray& ray, double tMin, double tMax,

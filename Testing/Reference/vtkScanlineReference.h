@@ -27,7 +27,8 @@
 #ifndef vtkScanlineReference_h
 #define vtkScanlineReference_h
 
-#include <string>
+#include "OracleOptions.h"
+
 #include <vector>
 
 class vtkCamera;
@@ -36,33 +37,9 @@ class vtkVolumeProperty;
 
 namespace slvref
 {
-enum class Overlap
-{
-  Average = 0,
-  Priority = 1,
-  Sum = 2
-};
-
-enum class PriorityRule
-{
-  FinestCell = 0,
-  BlockOrder = 1
-};
-
-struct Options
-{
-  std::string arrayName; // scalar array; empty = active scalars
-  bool cellData = false; // true: the array is cell data
-  Overlap overlap = Overlap::Average;
-  PriorityRule priority = PriorityRule::FinestCell;
-  double earlyTermination = 1.0; // stop a ray at this opacity (1 = never)
-  // Optional width*height view depths (distance from the eye along the view
-  // direction) where each ray ends, row 0 at the bottom; non-finite = no limit.
-  const std::vector<double>* viewDepthLimit = nullptr;
-  // Optional restrict box (xmin, xmax, ymin, ymax, zmin, zmax): only the parts
-  // of rays inside it are integrated. nullptr = none.
-  const double* clipBox = nullptr;
-};
+using Overlap = slvoracle::Overlap;
+using PriorityRule = slvoracle::PriorityRule;
+using Options = slvoracle::Options;
 
 // Returns width*height*4 premultiplied RGBA doubles, row 0 at the bottom; pixel
 // (i,j) is the ray through viewport point (i+0.5, j+0.5) in pixel units.

@@ -7,8 +7,8 @@
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
+#include <vtkDataObjectTree.h>
+#include <vtkDataObjectTreeRange.h>
 #include <vtkDataSetTriangleFilter.h>
 #include <vtkExtractCells.h>
 #include <vtkIdList.h>
@@ -78,13 +78,15 @@ void forEachLeaf(vtkDataObject* d, const std::function<void(vtkDataSet*)>& f)
     f(ds);
     return;
   }
-  auto* cd = vtkCompositeDataSet::SafeDownCast(d);
-  if (!cd)
+  auto* tree = vtkDataObjectTree::SafeDownCast(d);
+  if (!tree)
     return;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(cd->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+  // Leaves in order, empty nodes skipped: spelled out, as VTK 9.2's range
+  // visits only the top-level children, empty ones included, by default.
+  using Opts = vtk::DataObjectTreeOptions;
+  for (vtkDataObject* leaf :
+    vtk::Range(tree, Opts::SkipEmptyNodes | Opts::VisitOnlyLeaves | Opts::TraverseSubTree))
+    if (auto* ds = vtkDataSet::SafeDownCast(leaf))
       f(ds);
 }
 

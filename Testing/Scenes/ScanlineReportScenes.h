@@ -1,4 +1,4 @@
-// The scenes of the accuracy and anchor reports (issues 5 and 8), shared by
+// The scenes of the accuracy and anchor reports, shared by
 // their tools and by the tests that check the same claims
 // (Testing/Cxx/TestIntegrationAccuracy.cxx): the real datasets of
 // ../shared/data read with the settings of its README, the overlapping demo

@@ -24,7 +24,7 @@ namespace slv
 /// on thin pieces, else from the table, looked up bilinearly in
 /// w = 1 - 1 / sqrt(1 + tau) in [0, 1].
 /// psi does not depend on the transfer function: its table is computed once
-/// per size and process and shared (measured build times in
+/// per size and process and shared (its build time: the anchors report in
 /// Testing/Benchmarks); a new transfer function only finds new breakpoints.
 class PreIntegrationTable
 {
@@ -54,8 +54,9 @@ public:
   /// tau_f, tau_b >= 0. The exponent a u + b u^2 (a = tau_f,
   /// b = (tau_b - tau_f) / 2) never exceeds y = (tau_f + tau_b) / 2 on
   /// [0, 1], so the alternating remainder is below y^6 / 720: 9e-8 at
-  /// kSeriesDepth. Thin pieces are most pieces at screen resolution, and
-  /// this costs no square root and no memory access (issue 8's profile).
+  /// kSeriesDepth. Thin pieces are most pieces at screen resolution (the
+  /// profile in the anchors report in Testing/Benchmarks), and this costs no
+  /// square root and no memory access.
   static double psiSeries(double tauFront, double tauBack)
   {
     const double a = tauFront, b = 0.5 * (tauBack - tauFront);

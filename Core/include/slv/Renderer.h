@@ -6,6 +6,7 @@
 #include "slv/KdTree.h"
 #include "slv/PreIntegration.h"
 #include "slv/ScreenTransform.h"
+#include "slv/Settings.h"
 #include "slv/TransferTable.h"
 
 #include <algorithm>
@@ -66,17 +67,21 @@ struct GradientOpacity
   }
 };
 
+/// One frame's settings. Defaults and ranges are slv::settings' (Settings.h).
 struct RenderSettings
 {
-  OverlapPolicy overlap = OverlapPolicy::Average;
-  PriorityRule priorityRule = PriorityRule::FinestCell;
-  IntegrationMethod integration = IntegrationMethod::Homogeneous;
-  int subdivisions = 8; ///< sub-steps per interval under Subdivided (1..1024)
+  OverlapPolicy overlap = static_cast<OverlapPolicy>(settings::overlapPolicy.byDefault);
+  PriorityRule priorityRule = static_cast<PriorityRule>(settings::priorityRule.byDefault);
+  IntegrationMethod integration =
+    static_cast<IntegrationMethod>(settings::integrationMethod.byDefault);
+  int subdivisions = settings::subdivisions.byDefault; ///< sub-steps per interval under Subdivided
   /// The table for PreIntegrated, built from the same TransferTable; when
-  /// null, render() builds one of size 256 for the frame.
+  /// null, render() builds one of the default size for the frame.
   const PreIntegrationTable* preIntegration = nullptr;
-  double earlyTerminationOpacity = 0.99; ///< stop compositing a ray at this opacity
-  int threads = 0; ///< scan-line threads; 0 = all OpenMP offers (1 without OpenMP)
+  /// Stop compositing a ray at this opacity.
+  double earlyTerminationOpacity = settings::earlyTerminationOpacity.byDefault;
+  /// Scan-line threads; 0 = all OpenMP offers (1 without OpenMP).
+  int threads = settings::numberOfThreads.byDefault;
   /// The restrict box (3.1.5; vtkVolumeMapper's cropping planes): only the
   /// parts of rays inside it are composited, partial segments included.
   bool crop = false;
@@ -84,7 +89,7 @@ struct RenderSettings
   /// Clipping planes (vtkAbstractMapper::AddClippingPlane): like the box,
   /// each ray is composited only where it is on every plane's kept side.
   std::vector<Plane> clipPlanes;
-  BlendMode blend = BlendMode::Composite;
+  BlendMode blend = static_cast<BlendMode>(settings::blendMode.byDefault);
   /// Under AverageIntensity only scalars in [lo, hi] count (VTK's
   /// AverageIPScalarRange; the default counts all).
   double averageRange[2] = { -1e300, 1e300 };
@@ -104,14 +109,17 @@ struct RenderSettings
   const KdTree* tree = nullptr;
 };
 
+/// One frame's statistics: what the renderer counted and timed, and what
+/// the layers above add for the same frame (previews, parallel phases).
+/// vtkScanlineVolumeMapper keeps the last one and reads it in its getters.
 struct RenderStats
 {
   std::uint64_t triangles = 0;            ///< triangle IDs of all grids
   std::uint64_t activeTriangles = 0;      ///< triangles that entered a Y-bucket
   std::uint64_t fragments = 0;            ///< pixel-face crossings
   std::uint64_t nearClippedTriangles = 0; ///< faces cut at the near plane (NearClip.h)
-  std::uint64_t stateErrors =
-    0; ///< inside/outside contradictions: missed crossings, or a grid overlapping itself
+  /// Inside/outside contradictions: missed crossings, or a grid overlapping itself.
+  std::uint64_t stateErrors = 0;
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
   bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
   bool treeMismatch = false; ///< the tree indexes more triangles than these grids have: not used
@@ -122,6 +130,14 @@ struct RenderStats
   /// model of more cores needs (Testing/Benchmarks).
   double bucketSerialSeconds = 0;
   std::vector<double> bandSeconds;
+  /// A k-d tree preview (3.4.3): the boxes drawn and their largest error
+  /// term; 0 for an exact render.
+  std::uint64_t previewBoxes = 0;
+  double previewError = 0;
+  /// The slowest process's seconds preparing triangles (transform, culling,
+  /// packing), exchanging them and scanning; in serial the frame's
+  /// transform and culling, 0, and its Y-buckets and scan.
+  double slowestPhaseSeconds[3] = { 0, 0, 0 };
 };
 
 /// Premultiplied RGBA, float, row 0 at the bottom (as VTK's framebuffer).

@@ -1,7 +1,8 @@
-// Sort-first rendering of one image by several processes (issue 9): the
-// scan-line algorithm partitions the image by rows, so a process that has
-// every triangle covering its rows renders them exactly as one process
-// would, whatever the grids' overlap.
+// Sort-first rendering of one image by several processes (design and
+// measurements: the parallel report in Testing/Benchmarks): the scan-line
+// algorithm partitions the image by rows, so a process that has every
+// triangle covering its rows renders them exactly as one process would,
+// whatever the grids' overlap.
 #pragma once
 
 #include "slv/BandPartition.h"

@@ -1,4 +1,5 @@
-"""Parallel rendering on ParaView's MPI (issue 9): the overlap demo's three
+"""Parallel rendering on ParaView's MPI (sort-first: each rank scan-converts
+its own row band from every rank's triangles): the overlap demo's three
 intersecting grids, spread so that overlapping blocks sit on different
 ranks, must give screenshots bitwise identical to the serial render:
 - pvbatch serially (the reference);

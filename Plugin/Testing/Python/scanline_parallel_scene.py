@@ -1,5 +1,6 @@
-"""The scene of the parallel tests and benchmark (issue 9), for pvbatch run
-serially or under mpirun, and for a pvpython client of an MPI pvserver.
+"""The scene of the parallel tests and of the parallel benchmark (its report
+is in Testing/Benchmarks), for pvbatch run serially or under mpirun, and
+for a pvpython client of an MPI pvserver.
 
 As a script (pvbatch):
   scanline_parallel_scene.py OUT_PREFIX [--pieces 0,1,0] [--source overlap|shuttle]

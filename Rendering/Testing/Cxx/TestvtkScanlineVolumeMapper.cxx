@@ -163,7 +163,8 @@ TEST(vtkScanlineVolumeMapper, PreIntegrationTableFollowsTheTransferFunctionNotTh
     box(lo, hi, 5, [](double x, double y, double z) { return 0.5 + 0.4 * x * y + 0.3 * z; });
   auto prop = rampProperty(0, 1, 0.8, 0.5);
   {
-    // The defaults (PRE_INTEGRATED chosen from Testing/Benchmarks/AccuracyVsTime.md).
+    // The defaults (PRE_INTEGRATED chosen from the accuracy-vs-time report in
+    // Testing/Benchmarks).
     vtkNew<vtkScanlineVolumeMapper> fresh;
     EXPECT_EQ(fresh->GetIntegrationMethod(), vtkScanlineVolumeMapper::PRE_INTEGRATED);
     EXPECT_EQ(fresh->GetSubdivisions(), 8);
@@ -413,9 +414,10 @@ TEST(vtkScanlineVolumeMapper, NumberOfThreadsNeverChangesTheImage)
   EXPECT_EQ(m->GetNumberOfThreads(), 0);
 }
 
-// Issue 9: a controller of one process (a plain VTK app, pvbatch without
-// MPI) renders serially: the same image, nothing exchanged. The parallel
-// path itself is tested under mpirun (ScanlineVolumePlugin.Parallel).
+// A controller of one process (a plain VTK app, pvbatch without MPI) renders
+// serially, without the sort-first exchange: the same image, nothing
+// exchanged. The parallel path itself is tested under mpirun
+// (ScanlineVolumePlugin.Parallel).
 TEST(vtkScanlineVolumeMapper, OneProcessControllerRendersSerially)
 {
   const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
@@ -448,8 +450,8 @@ TEST(vtkScanlineVolumeMapper, OneProcessControllerRendersSerially)
   }
 }
 
-// Issue 7: the kernel follows the effects the scene uses, through the VTK
-// API: blend modes, clipping planes, the cropping box and opaque props.
+// The kernel follows the effects the scene uses, through the VTK API: blend
+// modes, clipping planes, the cropping box and opaque props.
 TEST(vtkScanlineVolumeMapper, KernelFollowsBlendModeClippingAndOpaqueProps)
 {
   const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };
@@ -540,10 +542,10 @@ TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
   }
 }
 
-// Issue 7: volume shading through vtkVolumeProperty. Neutral shading
-// (ambient 1, diffuse and specular 0) is the unshaded image bit for bit;
-// VTK's default lighting coefficients change it; gradients are computed once
-// per dataset and array, not per frame or camera.
+// Volume shading through vtkVolumeProperty. Neutral shading (ambient 1,
+// diffuse and specular 0) is the unshaded image bit for bit; VTK's default
+// lighting coefficients change it; gradients are computed once per dataset
+// and array, not per frame or camera.
 TEST(vtkScanlineVolumeMapper, ShadingFollowsTheVolumePropertyAndComputesGradientsOnce)
 {
   const double lo[3] = { -0.6, -0.5, -0.4 }, hi[3] = { 0.6, 0.5, 0.4 };

@@ -1,0 +1,186 @@
+// vtkScanlineFrameSettings and vtkScanlineTransferTables (private to the
+// mapper): VTK's frame description turned into the core's, and the tables
+// kept across frames. Each case against what VTK's own objects say.
+#include "vtkScanlineFrameSettings.h"
+#include "vtkScanlineSceneBuilder.h"
+#include "vtkScanlineTransferTables.h"
+#include "vtkScanlineVolumeMapper.h"
+
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkRenderer.h>
+#include <vtkVolumeProperty.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace fs = vtkScanlineFrameSettings;
+
+TEST(FrameSettings, InvertibleAffineOnlyForFiniteAffineInvertibleMatrices)
+{
+  std::array<double, 16> m = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  EXPECT_TRUE(fs::InvertibleAffine(m));
+  std::array<double, 16> tiny = m;
+  for (int k : { 0, 5, 10 })
+    tiny[k] = 1e-6; // scale-free: a small uniform scale is invertible
+  EXPECT_TRUE(fs::InvertibleAffine(tiny));
+  std::array<double, 16> flat = m;
+  flat[10] = 0;
+  EXPECT_FALSE(fs::InvertibleAffine(flat));
+  std::array<double, 16> projective = m;
+  projective[14] = 0.5;
+  EXPECT_FALSE(fs::InvertibleAffine(projective));
+  std::array<double, 16> nan = m;
+  nan[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(fs::InvertibleAffine(nan));
+}
+
+TEST(FrameSettings, CameraKeepsVtkCameraValuesAndNearPlane)
+{
+  vtkNew<vtkCamera> cam;
+  cam->SetPosition(1, 2, 3);
+  cam->SetFocalPoint(0, 0, -1);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetViewAngle(40);
+  cam->SetClippingRange(0.25, 100);
+  cam->SetParallelScale(7);
+  const slv::Camera c = fs::Camera(cam);
+  EXPECT_EQ(c.position.z, 3);
+  EXPECT_EQ(c.focalPoint.z, -1);
+  EXPECT_EQ(c.viewAngle, 40);
+  EXPECT_EQ(c.nearClip, 0.25);
+  EXPECT_FALSE(c.parallel);
+  EXPECT_EQ(c.parallelScale, 7);
+}
+
+TEST(FrameSettings, VolumeMapperSettingsAndTheirErrors)
+{
+  vtkNew<vtkScanlineSceneBuilder> scene; // identity matrix: the box stays a box
+  vtkNew<vtkScanlineVolumeMapper> m;
+  slv::RenderSettings rs;
+  std::string error;
+  ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
+  EXPECT_FALSE(rs.crop);
+  EXPECT_TRUE(rs.clipPlanes.empty());
+  EXPECT_EQ(rs.blend, slv::BlendMode::Composite);
+
+  m->CroppingOn();
+  m->SetCroppingRegionPlanes(-1, 1, -2, 2, -3, 3);
+  rs = {};
+  ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
+  EXPECT_TRUE(rs.crop);
+  EXPECT_EQ(rs.cropBox.lo[1], -2);
+  EXPECT_EQ(rs.cropBox.hi[2], 3);
+
+  m->SetCroppingRegionFlagsToFence();
+  rs = {};
+  EXPECT_FALSE(fs::FromVolumeMapper(m, *scene, rs, error));
+  EXPECT_NE(error.find("CroppingRegionFlags"), std::string::npos) << error;
+  m->SetCroppingRegionFlagsToSubVolume();
+  m->SetCroppingRegionPlanes(1, -1, -2, 2, -3, 3);
+  rs = {};
+  EXPECT_FALSE(fs::FromVolumeMapper(m, *scene, rs, error));
+  EXPECT_NE(error.find("not a box"), std::string::npos) << error;
+  m->CroppingOff();
+
+  m->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  rs = {};
+  EXPECT_FALSE(fs::FromVolumeMapper(m, *scene, rs, error));
+  EXPECT_NE(error.find("BlendMode"), std::string::npos) << error;
+  m->SetBlendModeToMaximumIntensity();
+  rs = {};
+  ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
+  EXPECT_EQ(rs.blend, slv::BlendMode::MaximumIntensity);
+
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0, 0, 1);
+  plane->SetNormal(0, 0, -1);
+  m->AddClippingPlane(plane);
+  rs = {};
+  ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
+  ASSERT_EQ(rs.clipPlanes.size(), 1u);
+  EXPECT_EQ(rs.clipPlanes[0].normal.z, -1);
+  vtkNew<vtkPlane> bad;
+  bad->SetNormal(0, 0, 0);
+  m->AddClippingPlane(bad);
+  rs = {};
+  EXPECT_FALSE(fs::FromVolumeMapper(m, *scene, rs, error));
+  EXPECT_NE(error.find("Clipping plane 1"), std::string::npos) << error;
+}
+
+TEST(FrameSettings, GradientsOnlyWhenShadingOrAGradientOpacityNeedsThem)
+{
+  vtkNew<vtkVolumeProperty> prop;
+  slv::RenderSettings rs;
+  fs::FromProperty(prop, rs);
+  EXPECT_FALSE(fs::NeedsGradients(rs)) << "VTK's default gradient opacity is 1 everywhere";
+  prop->ShadeOn();
+  prop->SetAmbient(0.3);
+  rs = {};
+  fs::FromProperty(prop, rs);
+  EXPECT_TRUE(rs.shading.enabled);
+  EXPECT_EQ(rs.shading.ambient, 0.3);
+  EXPECT_TRUE(fs::NeedsGradients(rs));
+  prop->ShadeOff();
+  vtkNew<vtkPiecewiseFunction> go;
+  go->AddPoint(0, 0);
+  go->AddPoint(1, 1);
+  prop->SetGradientOpacity(go);
+  rs = {};
+  fs::FromProperty(prop, rs);
+  EXPECT_TRUE(fs::NeedsGradients(rs));
+  prop->DisableGradientOpacityOn();
+  rs = {};
+  fs::FromProperty(prop, rs);
+  EXPECT_FALSE(fs::NeedsGradients(rs));
+}
+
+TEST(FrameSettings, NoLightsMeansAHeadlightAndNoWindowMeansNoDepth)
+{
+  vtkNew<vtkRenderer> ren;
+  ren->GetActiveCamera()->SetPosition(0, 0, 5);
+  ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+  std::vector<slv::Light> lights;
+  fs::AddLights(ren, lights);
+  ASSERT_EQ(lights.size(), 1u);
+  EXPECT_NEAR(lights[0].direction.z, 1, 1e-12);
+  EXPECT_EQ(lights[0].colour.x, 1);
+  EXPECT_TRUE(fs::OpaqueDepth(ren, 8, 8).empty());
+}
+
+TEST(TransferTables, SampledOnChangeAndPreIntegratedOnlyWhenTheSamplesDiffer)
+{
+  vtkNew<vtkVolumeProperty> prop;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0, 0);
+  opacity->AddPoint(1, 0.5);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(0, 0, 0, 1);
+  colour->AddRGBPoint(1, 1, 0, 0);
+  prop->SetScalarOpacity(opacity);
+  prop->SetColor(colour);
+  vtkScanlineTransferTables t;
+  t.Update(prop, 64, false, 32);
+  EXPECT_EQ(t.GetTable().entries.size(), 64u);
+  EXPECT_EQ(t.GetPreIntegration(), nullptr) << "not needed yet";
+  t.Update(prop, 64, true, 32);
+  EXPECT_EQ(t.GetPreIntegrationBuildCount(), 1);
+  ASSERT_NE(t.GetPreIntegration(), nullptr);
+  EXPECT_EQ(t.GetPreIntegration()->size(), 32);
+  prop->Modified(); // a new time, the same samples
+  t.Update(prop, 64, true, 32);
+  EXPECT_EQ(t.GetPreIntegrationBuildCount(), 1);
+  opacity->AddPoint(0.5, 1.0);
+  t.Update(prop, 64, true, 32);
+  EXPECT_EQ(t.GetPreIntegrationBuildCount(), 2);
+  t.Update(prop, 64, true, 16);
+  EXPECT_EQ(t.GetPreIntegrationBuildCount(), 3) << "a new size";
+  EXPECT_EQ(t.GetTable().lo, 0);
+  EXPECT_EQ(t.GetTable().hi, 1);
+}

@@ -1,0 +1,61 @@
+// From VTK's frame description to the core's (private to
+// vtkScanlineVolumeMapper): the mapper's settings, the vtkVolumeProperty,
+// the renderer's camera, lights and depth buffer become slv::Camera,
+// slv::RenderSettings and per-ray depth limits. Free functions without
+// state; what must persist across frames lives in vtkScanlineScene and
+// vtkScanlineTransferTables.
+#ifndef vtkScanlineFrameSettings_h
+#define vtkScanlineFrameSettings_h
+
+#include "slv/Renderer.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkRenderer;
+class vtkScanlineSceneBuilder;
+class vtkVolumeMapper;
+class vtkVolumeProperty;
+
+namespace vtkScanlineFrameSettings
+{
+/// Is the volume's matrix (row-major) an affine map with an inverse, in
+/// finite numbers? A projective last row would send points through
+/// infinity, and a singular matrix flattens the cells to nothing.
+bool InvertibleAffine(const std::array<double, 16>& m);
+
+/// The camera as the core takes it; its near clipping plane cuts the
+/// volume as it does VTK's other mappers (the core's NearClip).
+slv::Camera Camera(vtkCamera* camera);
+
+/// vtkVolumeMapper's settings: its cropping (the restrict box, thesis
+/// 3.1.5), clipping planes, blend mode and average-intensity range, into
+/// `rs`. False, with the reason in `error`, for what cannot be rendered
+/// (nothing is then drawn). Under a volume matrix the box, in data
+/// coordinates, becomes six world planes through `scene`.
+bool FromVolumeMapper(vtkVolumeMapper* mapper, const vtkScanlineSceneBuilder& scene,
+  slv::RenderSettings& rs, std::string& error);
+
+/// The property's gradient opacity and shading (component 0) into `rs`.
+void FromProperty(vtkVolumeProperty* property, slv::RenderSettings& rs);
+
+/// Whether `rs` needs the grids' gradients (shading, or a gradient opacity
+/// other than 1 everywhere).
+bool NeedsGradients(const slv::RenderSettings& rs);
+
+/// The renderer's lights, as directions towards them, appended to `lights`;
+/// before the first render there are none yet: a headlight, as VTK creates
+/// by default.
+void AddLights(vtkRenderer* renderer, std::vector<slv::Light>& lights);
+
+/// The depth of the opaque geometry drawn before the volume, per ray of an
+/// imageW x imageH image over the renderer's tiled viewport (view depth from
+/// the camera's clipping range, sampled at each ray's pixel; +inf where
+/// nothing was drawn). Empty when nothing opaque is in the renderer or the
+/// buffer is clear: a scene without opaque geometry never reads it.
+std::vector<double> OpaqueDepth(vtkRenderer* renderer, int imageW, int imageH);
+}
+
+#endif
