@@ -11,11 +11,29 @@ set(scanline_representation_xml "${CMAKE_CURRENT_BINARY_DIR}/ScanlineVolumeRepre
 scanline_configure_with_settings(ScanlineVolumeRepresentation.xml.in
   "${scanline_representation_xml}")
 
-# scanline_extension(<representation> <data> <shared subproxy> <note>): the
-# extension offering Scan-line Volume in <representation>, made from the one
-# template. Its XML lands in scanline_extension_xmls.
+# scanline_extension(<representation> <data> <shared subproxy> <note>
+#                    [STOCK_NAMES <name>...]): the extension offering Scan-line
+# Volume in <representation>, made from the one template. Its XML lands in
+# scanline_extension_xmls. STOCK_NAMES are this representation's own
+# properties that the plugin also has (BlendMode, Shade of image data's
+# Volume): exposing ours under the same name would replace ParaView's, so
+# they are exposed as Scanline<name>, and not shared, which leaves stock
+# Volume exactly as it is without the plugin.
 set(scanline_extension_xmls "")
 function(scanline_extension extended data shared note)
+  cmake_parse_arguments(arg "" "" "STOCK_NAMES" ${ARGN})
+  set(SCANLINE_SHARE_EXCEPTIONS "")
+  set(SCANLINE_BLEND_SHADE_PROPERTIES "")
+  foreach(name IN ITEMS BlendMode Shade)
+    if(name IN_LIST arg_STOCK_NAMES)
+      string(APPEND SCANLINE_SHARE_EXCEPTIONS "          <Exception name=\"${name}\" />\n")
+      string(APPEND SCANLINE_BLEND_SHADE_PROPERTIES
+        "            <Property name=\"${name}\" exposed_name=\"Scanline${name}\" />\n")
+    else()
+      string(APPEND SCANLINE_BLEND_SHADE_PROPERTIES "            <Property name=\"${name}\" />\n")
+    endif()
+  endforeach()
+  string(REGEX REPLACE "\n$" "" SCANLINE_BLEND_SHADE_PROPERTIES "${SCANLINE_BLEND_SHADE_PROPERTIES}")
   set(SCANLINE_EXTENDED "${extended}")
   set(SCANLINE_EXTENDED_DATA "${data}")
   set(SCANLINE_SHARED_SUBPROXY "${shared}")
@@ -45,13 +63,15 @@ scanline_extension(StructuredGridRepresentation
   "structured grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
 if(SCANLINE_PARAVIEW_HAS_RECTILINEAR_REPRESENTATION)
   scanline_extension(UniformGridRepresentation
-    "image data (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
+    "image data (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
+    STOCK_NAMES BlendMode Shade)
   scanline_extension(RectilinearGridRepresentation
-    "rectilinear grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}")
+    "rectilinear grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
+    STOCK_NAMES BlendMode Shade)
 else()
   scanline_extension(UniformGridRepresentation
     "image data and rectilinear grids (single or in multiblocks)" VolumeRepresentation
-    "${scanline_volume_note}")
+    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade)
 endif()
 
 paraview_add_plugin(ScanlineVolume

@@ -38,7 +38,36 @@ bool InvertibleAffine(const std::array<double, 16>& m)
   return std::isfinite(det) && std::abs(det) > 1e-12 * scale * scale * scale;
 }
 
-slv::Camera Camera(vtkCamera* cam)
+namespace
+{
+/// What a renderer subclass's own aspect computation adds to the viewport's
+/// (vtkRenderer::GetTiledAspectRatio): 1 for VTK's renderers.
+double aspectModification(vtkRenderer* ren)
+{
+  double aspect[2], plain[2];
+  ren->ComputeAspect();
+  ren->GetAspect(aspect);
+  ren->vtkViewport::ComputeAspect();
+  ren->vtkViewport::GetAspect(plain);
+  const double m = aspect[0] * plain[1] / (aspect[1] * plain[0]);
+  return std::isfinite(m) && m > 0 ? m : 1.0;
+}
+
+/// A camera that its position, focal point, view-up and vertical view angle
+/// or parallel scale describe: the core projects it as it always has, bit
+/// for bit. Every other vtkCamera setting changes the projection matrix.
+bool plainCamera(vtkCamera* cam, vtkRenderer* ren)
+{
+  const double* centre = cam->GetWindowCenter();
+  const double* shear = cam->GetViewShear();
+  return !cam->GetUseExplicitProjectionTransformMatrix() && !cam->GetUseOffAxisProjection() &&
+         !cam->GetUseHorizontalViewAngle() && !cam->GetUseExplicitAspectRatio() &&
+         !cam->GetStereo() && centre[0] == 0 && centre[1] == 0 && shear[0] == 0 && shear[1] == 0 &&
+         !cam->GetUserTransform() && !cam->GetUserViewTransform() &&
+         cam->GetModelTransformMatrix()->IsIdentity() && aspectModification(ren) == 1.0;
+}
+
+slv::Camera viewAngleCamera(vtkCamera* cam)
 {
   slv::Camera c;
   const double* p = cam->GetPosition();
@@ -52,6 +81,44 @@ slv::Camera Camera(vtkCamera* cam)
   c.parallelScale = cam->GetParallelScale();
   c.nearClip = cam->GetClippingRange()[0];
   return c;
+}
+
+/// The focal point in world coordinates: the scale the core measures
+/// "near" and "ahead" against when the eye is inside the scene.
+slv::Vec3 worldFocalPoint(vtkCamera* cam)
+{
+  double inverse[16];
+  vtkMatrix4x4::Invert(&cam->GetModelViewTransformMatrix()->Element[0][0], inverse);
+  const double eye[4] = { 0, 0, -cam->GetDistance(), 1 };
+  double f[4];
+  vtkMatrix4x4::MultiplyPoint(inverse, eye, f);
+  return f[3] != 0 ? slv::Vec3{ f[0] / f[3], f[1] / f[3], f[2] / f[3] } : slv::Vec3{ 0, 0, 0 };
+}
+} // namespace
+
+bool Camera(
+  vtkRenderer* ren, double viewportW, double viewportH, slv::Camera& out, std::string& error)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  out = viewAngleCamera(cam);
+  if (plainCamera(cam, ren))
+    return true;
+  // World -> clip as vtkOpenGLCamera composes it, over this viewport's
+  // aspect: everything the camera does to the image is in these numbers.
+  const double aspect = aspectModification(ren) * viewportW / viewportH;
+  double worldToClip[16];
+  vtkMatrix4x4::Multiply4x4(&cam->GetProjectionTransformMatrix(aspect, -1, 1)->Element[0][0],
+    &cam->GetModelViewTransformMatrix()->Element[0][0], worldToClip);
+  std::string why;
+  if (!slv::cameraFromWorldToClip(worldToClip, out, why))
+  {
+    error = "The camera's projection is not supported: " + why +
+            " (the scan-line renderer needs a pinhole or parallel projection whose near plane is "
+            "perpendicular to the view); nothing rendered.";
+    return false;
+  }
+  out.focalPoint = worldFocalPoint(cam);
+  return true;
 }
 
 namespace
@@ -236,11 +303,16 @@ std::vector<double> OpaqueDepth(vtkRenderer* ren, int iw, int ih)
   if (!win->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, zbuf.data()) ||
       std::none_of(zbuf.begin(), zbuf.end(), [](float z) { return z < 1.0f; }))
     return depth;
+  slv::Camera camera;
+  std::string error;
+  if (!Camera(ren, vw, vh, camera, error))
+    return depth; // the frame is refused with this error
   vtkCamera* cam = ren->GetActiveCamera();
   double range[2];
   cam->GetClippingRange(range);
   const double n = range[0], f = range[1];
-  const bool parallel = cam->GetParallelProjection() != 0;
+  const bool parallel = camera.parallel;
+  const slv::Projection& projection = camera.projection;
   depth.assign(static_cast<std::size_t>(iw) * ih, std::numeric_limits<double>::infinity());
   for (int j = 0; j < ih; ++j)
     for (int i = 0; i < iw; ++i)
@@ -250,8 +322,12 @@ std::vector<double> OpaqueDepth(vtkRenderer* ren, int iw, int ih)
       const double zb = zbuf[static_cast<std::size_t>(py) * vw + px];
       if (zb >= 1.0)
         continue;
+      // A plain camera's depth row is its clipping range's; any other is
+      // read from the projection matrix, in the core's world view depth.
       depth[static_cast<std::size_t>(j) * iw + i] =
-        parallel ? n + zb * (f - n) : 2 * n * f / ((f + n) - (2 * zb - 1) * (f - n));
+        projection.enabled ? projection.viewDepthOfNdc(2 * zb - 1, parallel)
+        : parallel         ? n + zb * (f - n)
+                           : 2 * n * f / ((f + n) - (2 * zb - 1) * (f - n));
     }
   return depth;
 }

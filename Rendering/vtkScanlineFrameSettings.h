@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-class vtkCamera;
 class vtkRenderer;
 class vtkScanlineSceneBuilder;
 class vtkVolumeMapper;
@@ -26,9 +25,18 @@ namespace vtkScanlineFrameSettings
 /// infinity, and a singular matrix flattens the cells to nothing.
 bool InvertibleAffine(const std::array<double, 16>& m);
 
-/// The camera as the core takes it; its near clipping plane cuts the
-/// volume as it does VTK's other mappers (the core's NearClip).
-slv::Camera Camera(vtkCamera* camera);
+/// The renderer's camera as the core takes it, for a viewport of
+/// viewportW x viewportH pixels; its near clipping plane cuts the volume as
+/// it does VTK's other mappers (the core's NearClip). A plain camera keeps
+/// its position, focal point, view-up and view angle or parallel scale;
+/// anything else vtkCamera can do (window centre, off-axis screen, view
+/// shear, stereo eye, horizontal view angle, model and user transforms,
+/// an explicit projection matrix) becomes the general projection of the
+/// composed model-view and projection matrices, exactly what OpenGL draws
+/// with. False, with the reason in `error`, for a projection the core
+/// cannot draw; `out` then defines none (its ScreenTransform is invalid).
+bool Camera(
+  vtkRenderer* renderer, double viewportW, double viewportH, slv::Camera& out, std::string& error);
 
 /// vtkVolumeMapper's settings: its cropping (the restrict box, thesis
 /// 3.1.5), clipping planes, blend mode and average-intensity range, into
@@ -52,8 +60,8 @@ void AddLights(vtkRenderer* renderer, std::vector<slv::Light>& lights);
 
 /// The depth of the opaque geometry drawn before the volume, per ray of an
 /// imageW x imageH image over the renderer's tiled viewport (view depth from
-/// the camera's clipping range, sampled at each ray's pixel; +inf where
-/// nothing was drawn). Empty when nothing opaque is in the renderer or the
+/// the camera's projection, sampled at each ray's pixel; +inf where nothing
+/// was drawn). Empty when nothing opaque is in the renderer or the
 /// buffer is clear: a scene without opaque geometry never reads it.
 std::vector<double> OpaqueDepth(vtkRenderer* renderer, int imageW, int imageH);
 }

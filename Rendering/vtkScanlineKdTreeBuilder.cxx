@@ -7,6 +7,7 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -83,8 +84,17 @@ struct Samples
         }
         positions[base + i] = (1.0 / std::max<vtkIdType>(1, ids->GetNumberOfIds())) * c;
       }
-      // PLOT3D IBLANK <= 0: a hole, or a fringe value owned by another grid.
+      // PLOT3D IBLANK <= 0: a hole, or a fringe value owned by another grid;
+      // and the ghosts the scene builder leaves out (hidden points, hidden
+      // and duplicate cells), so that the approximations sample the cells
+      // the tree indexes.
       vtkDataArray* iblank = cells ? nullptr : ds->GetPointData()->GetArray("IBlank");
+      vtkDataArray* ghosts = attrs->GetArray(vtkDataSetAttributes::GhostArrayName());
+      if (ghosts && ghosts->GetNumberOfTuples() != n)
+        ghosts = nullptr;
+      const unsigned char skipped =
+        cells ? vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL
+              : vtkDataSetAttributes::HIDDENPOINT;
       for (int a = 0; a < attrs->GetNumberOfArrays(); ++a)
       {
         vtkDataArray* arr = attrs->GetArray(a);
@@ -96,7 +106,9 @@ struct Samples
         v.resize(base + n);
         for (vtkIdType i = 0; i < n; ++i)
         {
-          const bool hidden = iblank && iblank->GetTuple1(i) <= 0;
+          const bool hidden =
+            (iblank && iblank->GetTuple1(i) <= 0) ||
+            (ghosts && static_cast<unsigned char>(ghosts->GetTuple1(i)) & skipped);
           v[base + i] = hidden ? std::numeric_limits<float>::quiet_NaN()
                                : static_cast<float>(arr->GetComponent(i, 0));
         }
@@ -135,6 +147,10 @@ bool vtkScanlineKdTreeBuilder::Attach(vtkDataObject* input, vtkDataObject* outpu
   vtkScanlineSceneBuilder::Selection geometry;
   geometry.geometryOnly = true;
   geometry.quadSplit = this->QuadSplit;
+  // Under MPI a process may hold nothing, or empty blocks: normal there.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
+  scene->SetQuietEmptyBlocks(parallel);
   scene->Build(input, geometry, this);
   std::vector<const slv::Grid*> grids;
   std::size_t triangles = 0;
@@ -145,7 +161,8 @@ bool vtkScanlineKdTreeBuilder::Attach(vtkDataObject* input, vtkDataObject* outpu
   }
   if (grids.empty())
   {
-    vtkWarningMacro("The input has no block with renderable cells; no k-d tree attached.");
+    if (!(parallel && scene->GetAllBlocksQuiet()))
+      vtkWarningMacro("The input has no block with renderable cells; no k-d tree attached.");
     return false;
   }
   if (triangles >= std::numeric_limits<std::uint32_t>::max())

@@ -34,7 +34,7 @@ vtkMTimeType deepMTime(vtkDataObject* obj)
 
 bool vtkScanlineScene::Update(vtkDataObject* input, vtkDataObject* surfaces,
   const vtkScanlineSceneBuilder::Selection& sel, bool useTree, const std::array<double, 16>& matrix,
-  vtkObject* owner)
+  vtkObject* owner, bool parallel)
 {
   const vtkMTimeType t = std::max(input ? deepMTime(input) : 0, surfaces ? deepMTime(surfaces) : 0);
   if (this->Built && this->BuiltFrom == input && this->BuiltSurfacesFrom == surfaces &&
@@ -43,6 +43,7 @@ bool vtkScanlineScene::Update(vtkDataObject* input, vtkDataObject* surfaces,
     return !this->Grids.empty();
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
+  this->Builder->SetQuietEmptyBlocks(parallel);
   this->Builder->Build(input, sel, owner, surfaces, matrix.data());
   this->BuiltFrom = input;
   this->BuiltSurfacesFrom = surfaces;
@@ -62,8 +63,10 @@ bool vtkScanlineScene::Update(vtkDataObject* input, vtkDataObject* surfaces,
   timer->StopTimer();
   this->LastBuildTime = timer->GetElapsedTime();
   // Said once per build, not per frame. ParaView's client-side placeholder
-  // (a bare vtkDataObject) is silently empty.
-  if (this->Grids.empty() &&
+  // (a bare vtkDataObject) is silently empty, and so is a process of a
+  // parallel run that holds no cells (or only ghosts): its share is nothing.
+  // Blocks skipped for a reason still say so, and then this too.
+  if (this->Grids.empty() && !(parallel && this->Builder->GetAllBlocksQuiet()) &&
       (vtkDataSet::SafeDownCast(input) || vtkDataObjectTree::SafeDownCast(input)))
     vtkWarningWithObjectMacro(owner, "Nothing to render: the input "
                                        << input->GetClassName()

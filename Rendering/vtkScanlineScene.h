@@ -36,10 +36,12 @@ public:
 
   /// Brings the grids up to date (see the class description); true when
   /// there is a grid to render. `matrix`: the volume's (row-major), an
-  /// invertible affine map the caller has checked.
+  /// invertible affine map the caller has checked. `parallel`: this process
+  /// is one of several, whose share of the data may be nothing at all or
+  /// empty blocks, which is then not worth a warning.
   bool Update(vtkDataObject* input, vtkDataObject* surfaces,
     const vtkScanlineSceneBuilder::Selection& sel, bool useTree,
-    const std::array<double, 16>& matrix, vtkObject* owner);
+    const std::array<double, 16>& matrix, vtkObject* owner, bool parallel = false);
 
   /// Fills every grid's point gradients, once per build.
   void UpdateGradients(vtkObject* owner);

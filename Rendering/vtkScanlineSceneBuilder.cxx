@@ -63,6 +63,24 @@ void applyIBlank(vtkPointData* pd, vtkIdType n, std::vector<unsigned char>& vis)
       vis[i] = 0;
 }
 
+/// Selection::vectorMode values (vtkScanlineVolumeMapper::VectorModeType).
+constexpr int kMagnitude = 0;
+constexpr int kComponent = 1;
+
+/// The value of tuple i that a block renders: component `component`, or
+/// with -1 the magnitude over all components (summed in double, in
+/// component order).
+double renderedValue(vtkDataArray* a, vtkIdType i, int component, std::vector<double>& tuple)
+{
+  if (component >= 0)
+    return a->GetComponent(i, component);
+  a->GetTuple(i, tuple.data());
+  double sum = 0;
+  for (double v : tuple)
+    sum += v * v;
+  return std::sqrt(sum);
+}
+
 slv::CellShape shapeOf(int vtkType)
 {
   switch (vtkType)
@@ -146,6 +164,8 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection
   this->Keys.clear();
   this->ArrayName.clear();
   this->CellScalars = false;
+  this->ArrayComponent = 0;
+  this->Blocks = this->QuietlySkipped = 0;
   emptyBounds(this->Bounds);
   emptyBounds(this->ModelBounds);
   static const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
@@ -173,6 +193,7 @@ void vtkScanlineSceneBuilder::AddTree(
   { return (static_cast<std::uint64_t>(port) << 32) | flatIndex; };
   const auto add = [&](vtkDataSet* ds, const std::string& name)
   {
+    ++this->Blocks;
     if (auto* pd = vtkPolyData::SafeDownCast(ds))
       this->AddSurface(pd, name, owner);
     else
@@ -198,6 +219,7 @@ void vtkScanlineSceneBuilder::AddTree(
       auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
       if (!leaf)
       {
+        ++this->Blocks;
         vtkWarningWithObjectMacro(owner, << name.str() << ": not a dataset ("
                                          << it->GetCurrentDataObject()->GetClassName()
                                          << "), skipped.");
@@ -314,9 +336,13 @@ bool vtkScanlineSceneBuilder::AddBlock(
 {
   if (ds->GetNumberOfPoints() == 0 || ds->GetNumberOfCells() == 0)
   {
-    vtkWarningWithObjectMacro(owner, << name << ": empty (" << ds->GetNumberOfPoints()
-                                     << " points, " << ds->GetNumberOfCells()
-                                     << " cells), skipped.");
+    // In parallel a process's share of a partitioned dataset may be empty.
+    if (this->QuietEmptyBlocks)
+      ++this->QuietlySkipped;
+    else
+      vtkWarningWithObjectMacro(owner, << name << ": empty (" << ds->GetNumberOfPoints()
+                                       << " points, " << ds->GetNumberOfCells()
+                                       << " cells), skipped.");
     return false;
   }
   const bool structured = vtkStructuredGrid::SafeDownCast(ds) || vtkImageData::SafeDownCast(ds) ||
@@ -367,18 +393,38 @@ bool vtkScanlineSceneBuilder::AddBlock(
                                    << "; block skipped.");
     return false;
   }
-  if (scalars && scalars->GetNumberOfComponents() > 1)
-    vtkDebugWithObjectMacro(owner, << name << ": using component 0 of " << scalars->GetName());
+  // The scalars: one-component arrays as they are; of others component 0,
+  // the magnitude or the chosen component (the mapper's VectorMode).
+  const int ncomp = scalars ? scalars->GetNumberOfComponents() : 1;
+  int component = 0;
+  if (ncomp > 1 && sel.vectorMode == kMagnitude)
+    component = -1;
+  else if (ncomp > 1 && sel.vectorMode == kComponent)
+  {
+    component = sel.vectorComponent;
+    if (component >= ncomp)
+    {
+      vtkWarningWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "
+                                       << ncomp << " components, no component " << component
+                                       << "; component " << ncomp - 1 << " rendered.");
+      component = ncomp - 1;
+    }
+  }
   std::vector<float> values(nvals, 0.0f);
+  std::vector<double> tuple(ncomp);
   for (vtkIdType i = 0; scalars && i < nvals; ++i)
-    values[i] = static_cast<float>(scalars->GetComponent(i, 0));
+    values[i] = static_cast<float>(renderedValue(scalars, i, component, tuple));
 
+  // Ghosts as VTK's mappers skip them: hidden points and cells, and
+  // duplicate cells, which another block owns (under Sum a ghost layer
+  // would otherwise count twice). Duplicate points stay: they are the
+  // corners of the block's own cells.
   const vtkIdType np = ds->GetNumberOfPoints();
   std::vector<unsigned char> pointVis =
     visibility(ds->GetPointData(), np, vtkDataSetAttributes::HIDDENPOINT);
   applyIBlank(ds->GetPointData(), np, pointVis);
-  std::vector<unsigned char> cellVis =
-    visibility(ds->GetCellData(), ds->GetNumberOfCells(), vtkDataSetAttributes::HIDDENCELL);
+  std::vector<unsigned char> cellVis = visibility(ds->GetCellData(), ds->GetNumberOfCells(),
+    vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL);
 
   slv::BuildReport report;
   slv::Grid grid;
@@ -456,9 +502,17 @@ bool vtkScanlineSceneBuilder::AddBlock(
     vtkWarningWithObjectMacro(
       owner, << name << ": " << report.nonManifoldFaces
              << " faces shared by more than two cells; treated as boundary.");
-  if (grid.faces->size() == 0)
+  // A block of ghost or blanked cells only (a process's ghost layer, a
+  // fully blanked grid) is normal: skipped silently. (A structured grid's
+  // faces are derived from IDs, so it has faces even then.)
+  const bool allBlanked = report.blankedCells == static_cast<std::size_t>(ds->GetNumberOfCells()) &&
+                          report.invalidPoints == 0 && report.invalidCellScalars == 0;
+  if (grid.faces->size() == 0 || allBlanked)
   {
-    vtkWarningWithObjectMacro(owner, << name << ": no renderable cells left, skipped.");
+    if (allBlanked)
+      ++this->QuietlySkipped;
+    else
+      vtkWarningWithObjectMacro(owner, << name << ": no renderable cells left, skipped.");
     return false;
   }
   grid.name = name;
@@ -468,6 +522,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
   {
     this->ArrayName = scalars->GetName() ? scalars->GetName() : "";
     this->CellScalars = cellScalars;
+    this->ArrayComponent = component;
   }
   this->Keep(std::move(grid), ds);
   return true;

@@ -4,13 +4,17 @@
  *          vtkScanlineVolumeMapper).
  *
  * Each leaf block (vtkStructuredGrid, vtkUnstructuredGrid, vtkImageData,
- * vtkRectilinearGrid) becomes one slv::Grid. Blanking: vtkGhostType HIDDEN
- * points/cells, and a PLOT3D "IBlank" point array where values <= 0 are
- * blanked (0 = hole; negative = fringe point owned by another grid), are
- * outside the grid. vtkPolyData blocks become embedded surfaces
- * (slv::buildSurface; thesis 3.1.7): their polygons and triangle strips,
- * with unsigned char RGB(A) point scalars as per-point colours and point
- * normals when present; vertices and lines are skipped with a warning.
+ * vtkRectilinearGrid) becomes one slv::Grid; its scalars are the selected
+ * array's component 0, magnitude or chosen component (Selection::vectorMode).
+ * Blanking: vtkGhostType HIDDEN points/cells, and a PLOT3D "IBlank" point
+ * array where values <= 0 are blanked (0 = hole; negative = fringe point
+ * owned by another grid), are outside the grid; so are DUPLICATECELL ghost
+ * cells, which another block (on this or another process) owns, as VTK's
+ * own mappers skip them. Skipping ghosts is silent, even of a whole block.
+ * vtkPolyData blocks become embedded surfaces (slv::buildSurface; thesis
+ * 3.1.7): their polygons and triangle strips, with unsigned char RGB(A)
+ * point scalars as per-point colours and point normals when present;
+ * vertices and lines are skipped with a warning.
  * Problems are reported through the owner's vtkWarningMacro/vtkErrorMacro
  * naming the block.
  */
@@ -45,11 +49,16 @@ public:
     /// indexes, the same as with any array free of NaN/Inf.
     bool geometryOnly = false;
     int quadSplit = 2; ///< triangles per quadrilateral face: 2 or 4
+    /// Multi-component arrays (vtkScanlineVolumeMapper::VectorMode): -1
+    /// component 0, 0 the magnitude, 1 component vectorComponent.
+    int vectorMode = -1;
+    int vectorComponent = 0;
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
              arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly &&
-             quadSplit == o.quadSplit;
+             quadSplit == o.quadSplit && vectorMode == o.vectorMode &&
+             vectorComponent == o.vectorComponent;
     }
   };
 
@@ -66,6 +75,16 @@ public:
   /// How many of the grids came from `input` (the first ones; a k-d tree on
   /// the input indexes exactly these).
   std::size_t GetNumberOfInputGrids() const { return this->InputGrids; }
+  /// Parallel: a process's share of the data may be empty blocks, which
+  /// are then skipped silently (default: with a warning each).
+  void SetQuietEmptyBlocks(bool quiet) { this->QuietEmptyBlocks = quiet; }
+  /// Whether the last Build had nothing to say: every block it met (none
+  /// at all included) gave a grid, or was empty under QuietEmptyBlocks or
+  /// all ghost or blanked cells, and so was skipped silently.
+  bool GetAllBlocksQuiet() const
+  {
+    return this->Blocks == this->Grids.size() + this->QuietlySkipped;
+  }
   /// The block each grid was built from (for per-block display attributes).
   const std::vector<vtkDataObject*>& GetSources() const { return this->Sources; }
   /// Each grid's place in the scene, the same on every process of a
@@ -92,6 +111,9 @@ public:
   /// whether it is cell data.
   const std::string& GetArrayName() const { return this->ArrayName; }
   bool GetCellScalars() const { return this->CellScalars; }
+  /// What the first grid's scalars are of that array: 0 its component 0
+  /// (and any one-component array), -1 its magnitude, k > 0 component k.
+  int GetArrayComponent() const { return this->ArrayComponent; }
 
 protected:
   vtkScanlineSceneBuilder() = default;
@@ -123,6 +145,10 @@ private:
   double NormalMatrix[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; ///< inverse transpose, for normals
   std::string ArrayName;
   bool CellScalars = false;
+  int ArrayComponent = 0;
+  bool QuietEmptyBlocks = false;
+  std::size_t Blocks = 0;         ///< leaves the last Build met
+  std::size_t QuietlySkipped = 0; ///< of them, skipped without a message
 };
 
 #endif

@@ -357,6 +357,12 @@ std::vector<double> vtkScanlineSortFirst::GeometryKey(const slv::Camera& cam, do
     double(rs.overlap == slv::OverlapPolicy::Priority &&
            rs.priorityRule == slv::PriorityRule::FinestCell),
     double(rs.crop), double(rs.tree != nullptr), double(surfaces) };
+  // A general projection (window centre, off-axis, stereo, explicit matrix):
+  // its frame and image map move the triangles as the fields above do.
+  const slv::Projection& pr = cam.projection;
+  key.insert(key.end(), { double(pr.enabled), pr.right.x, pr.right.y, pr.right.z, pr.up.x, pr.up.y,
+                          pr.up.z, pr.direction.x, pr.direction.y, pr.direction.z });
+  key.insert(key.end(), pr.ndc, pr.ndc + 6);
   for (double v : rs.cropBox.lo)
     key.push_back(rs.crop ? v : 0);
   for (double v : rs.cropBox.hi)

@@ -152,9 +152,11 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.arrayId = this->ArrayId;
   sel.arrayName = this->ArrayName ? this->ArrayName : "";
   sel.quadSplit = this->QuadSplit;
+  sel.vectorMode = this->VectorMode;
+  sel.vectorComponent = this->VectorComponent;
   Internals& d = *this->Impl;
-  const bool any = d.Scene->Update(
-    this->GetInputDataObject(0, 0), surfaces, sel, this->UseKdTree != 0, d.Matrix, this);
+  const bool any = d.Scene->Update(this->GetInputDataObject(0, 0), surfaces, sel,
+    this->UseKdTree != 0, d.Matrix, this, this->IsParallel());
   if (d.PreviewBuild != d.Scene->GetBuildCount())
   {
     // A new build: the preview's tree is gone, and its warning may apply anew.
@@ -183,16 +185,19 @@ const slv::KdApproximation* vtkScanlineVolumeMapper::PreviewApproximation(bool p
   const std::string& name = d.Scene->GetBuilder()->GetArrayName();
   const auto& fields = d.Scene->GetBuilder()->GetCellScalars() ? tree.cellFields : tree.pointFields;
   const auto it = fields.find(name);
-  if (d.Scene->GetTreeUsable() && it != fields.end())
+  // The tree approximates each array's component 0 only.
+  const bool component0 = d.Scene->GetBuilder()->GetArrayComponent() == 0;
+  if (d.Scene->GetTreeUsable() && it != fields.end() && component0)
     return &it->second;
   if (!d.PreviewWarned)
   {
     vtkWarningMacro("PreviewDepth "
                     << this->PreviewDepth << " needs "
-                    << (d.Scene->GetTreeUsable()
-                           ? "an approximation of the array '" + name + "' in the k-d tree"
-                           : std::string("a k-d tree on the input "
-                                         "(vtkScanlineKdTreeFilter)"))
+                    << (!d.Scene->GetTreeUsable()
+                           ? std::string("a k-d tree on the input (vtkScanlineKdTreeFilter)")
+                         : !component0
+                           ? "component 0 of '" + name + "' (the k-d tree approximates no other)"
+                           : "an approximation of the array '" + name + "' in the k-d tree")
                     << "; rendering exactly.");
     d.PreviewWarned = true;
   }
@@ -350,13 +355,19 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     }
   }
   const slv::Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const slv::Camera camera = vtkScanlineFrameSettings::Camera(ren->GetActiveCamera());
+  slv::Camera camera;
+  std::string cameraError;
+  const bool cameraOk =
+    vtkScanlineFrameSettings::Camera(ren, viewportW, viewportH, camera, cameraError);
   const slv::ScreenTransform xf(camera, viewportW, viewportH, imageW, imageH, centre);
   if (!xf.valid())
   {
-    vtkErrorMacro("The camera defines no projection (position on the focal point, view-up along "
-                  "the view direction, or a non-positive view angle or parallel scale); nothing "
-                  "rendered.");
+    if (!cameraOk)
+      vtkErrorMacro(<< cameraError);
+    else
+      vtkErrorMacro("The camera defines no projection (position on the focal point, view-up "
+                    "along the view direction, or a non-positive view angle or parallel scale); "
+                    "nothing rendered.");
     if (!parallel)
       return false;
     // Every process finds the same: the exchange below then carries nothing.
@@ -497,6 +508,9 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   static const char* rules[] = { "FinestCell", "BlockOrder" };
   os << indent << "OverlapPolicy: " << policies[this->OverlapPolicy] << "\n";
   os << indent << "PriorityRule: " << rules[this->PriorityRule] << "\n";
+  static const char* vectorModes[] = { "Disabled", "Magnitude", "Component" };
+  os << indent << "VectorMode: " << vectorModes[this->VectorMode + 1] << "\n";
+  os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "TransferFunctionSamples: " << this->TransferFunctionSamples << "\n";

@@ -17,14 +17,15 @@
  * It honours vtkVolumeMapper's blend modes (composite, maximum, minimum,
  * average intensity, additive), cropping (VTK_CROP_SUBVOLUME: the restrict
  * box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume
- * property's colour, scalar opacity (component 0, unit distance), shading
- * and gradient opacity, opaque geometry drawn before it, and the camera's
- * near plane. Blanked points and cells (vtkGhostType, PLOT3D IBlank) are
- * outside their grid. An attached k-d tree (vtkScanlineKdTreeFilter) culls
- * and gives previews (thesis 3.4); SetController renders one image
- * sort-first over several processes. Bad blocks are skipped with a warning
- * naming the block; settings that cannot be rendered are an error and
- * nothing is drawn.
+ * property's colour, scalar opacity (unit distance), shading and gradient
+ * opacity, opaque geometry drawn before it, and the camera's near plane.
+ * Multi-component scalars render component 0, their magnitude or a chosen
+ * component (VectorMode). Blanked points and cells (vtkGhostType HIDDEN,
+ * PLOT3D IBlank) are outside their grid, and duplicate ghost cells
+ * (vtkGhostType DUPLICATECELL) are left out. An attached k-d tree
+ * (vtkScanlineKdTreeFilter) culls and gives previews (thesis 3.4);
+ * SetController renders one image sort-first over several processes. Bad blocks are skipped with a
+ * warning naming the block; settings that cannot be rendered are an error and nothing is drawn.
  *
  * Each setting's default and range are in slv/Settings.h, the one table
  * every layer reads. The design, section by section of the thesis, is
@@ -82,6 +83,12 @@ public:
     PRE_INTEGRATED = 1,
     SUBDIVIDED = 2
   };
+  enum VectorModeType
+  {
+    DISABLED = -1,
+    MAGNITUDE = 0,
+    COMPONENT = 1
+  };
 
   ///@{
   /**
@@ -117,6 +124,35 @@ public:
   vtkSetClampMacro(EarlyTerminationOpacity, double, slv::settings::earlyTerminationOpacity.lo,
     slv::settings::earlyTerminationOpacity.hi);
   vtkGetMacro(EarlyTerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /**
+   * What a multi-component scalar array renders, as vtkSmartVolumeMapper's
+   * settings of the same names: DISABLED (-1, default) component 0,
+   * MAGNITUDE (0) the magnitude over all its components, COMPONENT (1)
+   * component VectorComponent. Range -1..1. One-component arrays render as
+   * they are in every mode. The transfer functions apply to the rendered
+   * value, so their range should be its range (ParaView's colour map
+   * rescales to it). ParaView's representation sets both from the colour
+   * map each frame.
+   */
+  vtkSetClampMacro(VectorMode, int, slv::settings::vectorMode.lo, slv::settings::vectorMode.hi);
+  vtkGetMacro(VectorMode, int);
+  void SetVectorModeToDisabled() { this->SetVectorMode(DISABLED); }
+  void SetVectorModeToMagnitude() { this->SetVectorMode(MAGNITUDE); }
+  void SetVectorModeToComponent() { this->SetVectorMode(COMPONENT); }
+  ///@}
+
+  ///@{
+  /**
+   * The component rendered under VectorMode COMPONENT. Default 0, range
+   * 0..1023; a block whose array has fewer components renders its last
+   * one, with a warning naming the block.
+   */
+  vtkSetClampMacro(
+    VectorComponent, int, slv::settings::vectorComponent.lo, slv::settings::vectorComponent.hi);
+  vtkGetMacro(VectorComponent, int);
   ///@}
 
   ///@{
@@ -472,6 +508,8 @@ protected:
 
   int OverlapPolicy = slv::settings::overlapPolicy.byDefault;
   int PriorityRule = slv::settings::priorityRule.byDefault;
+  int VectorMode = slv::settings::vectorMode.byDefault;
+  int VectorComponent = slv::settings::vectorComponent.byDefault;
   double EarlyTerminationOpacity = slv::settings::earlyTerminationOpacity.byDefault;
   double ImageSampleDistance = slv::settings::imageSampleDistance.byDefault;
   int TransferFunctionSamples = slv::settings::transferFunctionSamples.byDefault;

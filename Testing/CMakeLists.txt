@@ -31,6 +31,14 @@ scanline_add_gtest(TestvtkScanlineVolumeMapper
 scanline_add_gtest(TestvtkScanlineFrameSettings
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineFrameSettings.cxx
   LIBS ${scanline_test_libs})
+# vtkCamera's whole camera model: tiles, off-axis, explicit matrices, stereo.
+scanline_add_gtest(TestvtkScanlineCamera
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineCamera.cxx
+  LIBS ${scanline_test_libs})
+# Multi-component scalars (VectorMode) and ghost cells.
+scanline_add_gtest(TestvtkScanlineVectorsAndGhosts
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineVectorsAndGhosts.cxx
+  LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineOverlapSource
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineOverlapSource.cxx
   LIBS ${scanline_test_libs})

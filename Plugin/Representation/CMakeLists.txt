@@ -1,4 +1,9 @@
 # The "Scan-line Volume" representation: a vtkPVDataRepresentation holding a
-# plain vtkVolume with vtkScanlineVolumeMapper (see the class documentation).
+# plain vtkVolume with vtkScanlineVolumeMapper (see the class documentation),
+# and its client-side proxy class.
 vtk_module_add_module(ScanlineVolume::Representation
-  CLASSES vtkScanlineVolumeRepresentation)
+  CLASSES
+    vtkScanlineVolumeRepresentation
+    vtkSMScanlineVolumeRepresentationProxy
+  PRIVATE_CLASSES
+    vtkScanlineBlockSelection)

@@ -5,6 +5,7 @@
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositeDataSetRange.h"
 #include "vtkDataArray.h"
@@ -19,9 +20,11 @@
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkScanlineBlockSelection.h"
 #include "vtkScanlineVolumeMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
@@ -76,9 +79,9 @@ const char* associationName(int association)
 struct ArrayScan
 {
   int leaves = 0;                                // dataset leaves with points
+  int volumeLeaves = 0;                          // of those, not polygonal data
   int withPointArray = 0;                        // leaves whose point data has it (numeric)
   int withCellArray = 0;                         // leaves whose cell data has it (numeric)
-  int maxComponents = 0;                         // of the arrays found
   std::set<std::string> pointArrays, cellArrays; // numeric arrays there are
 };
 
@@ -93,6 +96,7 @@ ArrayScan scanArrays(vtkDataObject* data, const std::string& name)
         return;
       }
       ++s.leaves;
+      s.volumeLeaves += vtkPolyData::SafeDownCast(ds) ? 0 : 1;
       auto scanAttributes = [&](vtkDataSetAttributes* attr, std::set<std::string>& names)
       {
         vtkDataArray* found = nullptr;
@@ -107,10 +111,6 @@ ArrayScan scanArrays(vtkDataObject* data, const std::string& name)
               found = a;
             }
           }
-        }
-        if (found)
-        {
-          s.maxComponents = std::max(s.maxComponents, found->GetNumberOfComponents());
         }
         return found != nullptr;
       };
@@ -148,6 +148,7 @@ vtkScanlineVolumeRepresentation::vtkScanlineVolumeRepresentation()
   this->Volume->SetUseBounds(false);
   // pvbatch's and pvserver's MPI processes (one process elsewhere: serial).
   this->Mapper->SetController(vtkMultiProcessController::GetGlobalController());
+  this->Mapper->SetCompositeDataDisplayAttributes(this->BlockAttributes);
   this->Property->SetScalarOpacityUnitDistance(1.0);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
@@ -195,6 +196,7 @@ int vtkScanlineVolumeRepresentation::RequestData(
     vtkSmartPointer<vtkDataObject> cache;
     cache.TakeReference(input->NewInstance());
     cache->ShallowCopy(input);
+    this->Blocks->Apply(cache); // hidden blocks out, before bounds and the mapper
     this->Cache = cache;
 
     vtkBoundingBox box;
@@ -262,6 +264,7 @@ int vtkScanlineVolumeRepresentation::ProcessViewRequest(
       producer->GetProducer()->Update(producer->GetIndex());
       delivered = producer->GetProducer()->GetOutputDataObject(producer->GetIndex());
     }
+    this->Blocks->FillAttributes(delivered, this->BlockAttributes);
     const bool drawable = this->UpdateMapperParameters(inInfo, delivered);
     // In parallel a rank without blocks of its own still renders (the
     // mapper's steps are collective); UpdateMapperParameters then refuses
@@ -322,6 +325,13 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetQuadSplit(this->QuadSplit);
   this->Mapper->SetUseKdTree(this->UseKdTree);
   this->Mapper->SetPreviewTolerance(this->PreviewTolerance);
+  // A vector renders as the colour map shows it (Magnitude or a component),
+  // as ParaView's Volume does; RGB colouring has no volume meaning here.
+  vtkColorTransferFunction* lut = this->Property->GetRGBTransferFunction();
+  this->Mapper->SetVectorMode(lut->GetVectorMode() == vtkScalarsToColors::MAGNITUDE
+                                ? vtkScanlineVolumeMapper::MAGNITUDE
+                                : vtkScanlineVolumeMapper::COMPONENT);
+  this->Mapper->SetVectorComponent(lut->GetVectorComponent());
 
   // The restrict box: the mapper's cropping with one sub-volume.
   if (this->UseRestrictBox)
@@ -374,11 +384,29 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   {
     // ParaView's placeholder (a bare vtkDataObject) where the data is not,
     // e.g. on the client of a client-server session: silently nothing.
-    if (report &&
+    // Every block hidden in the Multiblock Inspector: an empty view is
+    // what was asked for.
+    if (report && this->Blocks->GetNumberOfHiddenBlocks() == 0 &&
         (vtkDataSet::SafeDownCast(delivered) || vtkCompositeDataSet::SafeDownCast(delivered)))
     {
       vtkWarningMacro("Scan-line Volume: the input " << delivered->GetClassName()
                                                      << " has no points; nothing is drawn.");
+    }
+    return false;
+  }
+
+  // Polygonal blocks are drawn only as surfaces embedded in a volume; with
+  // no volume at all ParaView still offers this representation (it offers
+  // every type of a composite representation), so say why nothing shows.
+  if (scan.volumeLeaves == 0 && !parallel)
+  {
+    if (report)
+    {
+      vtkWarningMacro(
+        "Scan-line Volume renders volumes; the input holds only polygonal data ("
+        << scan.leaves << (scan.leaves == 1 ? " vtkPolyData block" : " vtkPolyData blocks")
+        << "), so nothing is drawn. Show it as Surface, or volume render a dataset with "
+           "3D cells.");
     }
     return false;
   }
@@ -429,11 +457,6 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
       vtkWarningMacro("Scan-line Volume: " << scan.leaves - found << " of " << scan.leaves
                                            << " blocks lack the " << (cells ? "cell" : "point")
                                            << " array '" << name << "' and are not drawn.");
-    }
-    if (report && scan.maxComponents > 1)
-    {
-      vtkWarningMacro("Scan-line Volume: '" << name << "' has " << scan.maxComponents
-                                            << " components; component 0 is rendered.");
     }
   }
 
@@ -566,6 +589,51 @@ void vtkScanlineVolumeRepresentation::OnRendererEnd()
     ren->SetUseDepthPeelingForVolumes(true);
   }
   this->RestoreDepthPeelingForVolumes = false;
+}
+
+//----------------------------------------------------------------------------
+// Block properties: the selection applies in RequestData, hence MarkModified.
+void vtkScanlineVolumeRepresentation::AddBlockSelector(const char* selector)
+{
+  this->Blocks->AddSelector(selector);
+  this->MarkModified();
+}
+
+void vtkScanlineVolumeRepresentation::RemoveAllBlockSelectors()
+{
+  this->Blocks->RemoveAllSelectors();
+  this->MarkModified();
+}
+
+void vtkScanlineVolumeRepresentation::SetBlockColor(
+  const char* selector, double r, double g, double b)
+{
+  this->Blocks->SetColor(selector, r, g, b);
+  this->MarkModified();
+}
+
+void vtkScanlineVolumeRepresentation::RemoveAllBlockColors()
+{
+  this->Blocks->RemoveAllColors();
+  this->MarkModified();
+}
+
+void vtkScanlineVolumeRepresentation::SetBlockOpacity(const char* selector, double opacity)
+{
+  this->Blocks->SetOpacity(selector, opacity);
+  this->MarkModified();
+}
+
+void vtkScanlineVolumeRepresentation::RemoveAllBlockOpacities()
+{
+  this->Blocks->RemoveAllOpacities();
+  this->MarkModified();
+}
+
+void vtkScanlineVolumeRepresentation::SetActiveAssembly(const char* name)
+{
+  this->Blocks->SetAssembly(name);
+  this->MarkModified();
 }
 
 //----------------------------------------------------------------------------
@@ -931,4 +999,6 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DataSize (KiB): " << this->DataSize << "\n";
   os << indent << "Mapper:\n";
   this->Mapper->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Blocks:\n";
+  this->Blocks->PrintSelf(os, indent.GetNextIndent());
 }

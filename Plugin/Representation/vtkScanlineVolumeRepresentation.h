@@ -32,6 +32,8 @@
 #include <string> // For std::string
 
 class vtkColorTransferFunction;
+class vtkCompositeDataDisplayAttributes;
+class vtkScanlineBlockSelection;
 class vtkPiecewiseFunction;
 class vtkRenderer;
 class vtkScalarsToColors;
@@ -280,6 +282,24 @@ public:
   double GetLastRenderMaxScanTime();
   ///@}
 
+  ///@{
+  /**
+   * The Multiblock Inspector's block visibility, colour and opacity, shared
+   * with ParaView's Surface representation under the same names
+   * (BlockSelectors, BlockColors, BlockOpacities, Assembly). Hidden blocks
+   * and blocks of opacity 0 are not drawn and take no part in overlaps;
+   * colour and other opacities apply to embedded surface blocks (see
+   * vtkScanlineBlockSelection). Default: every block shown, "Hierarchy".
+   */
+  void AddBlockSelector(const char* selector);
+  void RemoveAllBlockSelectors();
+  void SetBlockColor(const char* selector, double r, double g, double b);
+  void RemoveAllBlockColors();
+  void SetBlockOpacity(const char* selector, double opacity);
+  void RemoveAllBlockOpacities();
+  void SetActiveAssembly(const char* name);
+  ///@}
+
   /**
    * 1 if this representation switched the renderer's depth peeling for
    * volumes off for the last render of its view on this process (it was on
@@ -337,6 +357,8 @@ protected:
   vtkNew<vtkScanlineVolumeMapper> Mapper;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkScanlineBlockSelection> Blocks;
+  vtkNew<vtkCompositeDataDisplayAttributes> BlockAttributes;
 
   vtkSmartPointer<vtkDataObject> Cache;
   double DataBounds[6];

@@ -9,7 +9,14 @@
 #   ScanlineVolumePlugin.BadProperties   (c) clamped and refused values, unknown arrays
 #   ScanlineVolumePlugin.Effects         (e) embedded surface block and Shade from the panel
 #   ScanlineVolumePlugin.Interaction     interactive LOD sample distance, depth peeling, occlusion
+#   ScanlineVolumePlugin.StockVolume     stock Volume on image data identical with and without the plugin
+#   ScanlineVolumePlugin.UnitDistance    a refused unit distance goes back in the property and the state
+#   ScanlineVolumePlugin.PickArray       block or solid colour switched to Scan-line Volume picks a point array
+#   ScanlineVolumePlugin.BlockVisibility hidden blocks (Multiblock Inspector) against ExtractBlock
+#   ScanlineVolumePlugin.PolyData        polygonal data: nothing drawn, one warning saying why
 #   ScanlineVolumePlugin.KdTree          Scan-line K-d Tree filter, restrict box, previews, preview as LOD
+#   ScanlineVolumePlugin.Vectors         a vector by Magnitude / a component = the scalar; stock Volume alike
+#   ScanlineVolumePlugin.TiledScreenshot screenshot at 3x the view (tiles) = a 3x view rendered directly
 #   ScanlineVolumePlugin.ClientServer    pvserver + client
 #   ScanlineVolumePlugin.Parallel        mpirun -np 2/3 pvbatch, mpirun -np 2 pvserver: bitwise = serial
 #   ScanlineVolumePlugin.PluginPath      auto-load from PV_PLUGIN_PATH (build tree)
@@ -70,6 +77,14 @@ scanline_plugin_test(BadProperties TestScanlineVolumeBadProperties.py)
 scanline_plugin_test(Effects TestScanlineVolumeEffects.py)
 scanline_plugin_test(Interaction TestScanlineVolumeInteraction.py)
 scanline_plugin_test(KdTree TestScanlineVolumeKdTree.py)
+scanline_plugin_test(UnitDistance TestScanlineVolumeUnitDistance.py)
+scanline_plugin_test(PickArray TestScanlineVolumePickArray.py)
+scanline_plugin_test(BlockVisibility TestScanlineVolumeBlockVisibility.py)
+scanline_plugin_test(PolyData TestScanlineVolumePolyData.py)
+scanline_plugin_test(Vectors TestScanlineVolumeVectors.py)
+scanline_plugin_test(TiledScreenshot TestScanlineVolumeTiledScreenshot.py)
+scanline_plugin_test(StockVolume TestScanlineVolumeStockVolume.py
+  ENV "SCANLINE_PVPYTHON=${scanline_pvpython}")
 if(scanline_pvserver)
   scanline_plugin_test(ClientServer TestScanlineVolumeClientServer.py
     ENV "SCANLINE_PVSERVER=${scanline_pvserver}")

@@ -4,8 +4,33 @@
 #include "slv/Box.h"
 #include "slv/Types.h"
 
+#include <string>
+
 namespace slv
 {
+
+/// The image plane of a camera that a view angle cannot describe: a
+/// shifted principal point (vtkCamera's WindowCenter, tiled screenshots),
+/// an off-axis screen, a view shear, a stereo eye, a horizontal view angle
+/// or an explicit projection matrix (cameraFromWorldToClip). Normalized
+/// device coordinates, -1..1 across the viewport, are the affine map `ndc`
+/// (row-major 2x3) of (x_e / z_e, y_e / z_e, 1) in perspective and of
+/// (x_e, y_e, 1) in parallel projection, x_e, y_e, z_e being the point's
+/// coordinates along right, up and direction from the camera's position.
+struct Projection
+{
+  bool enabled = false;
+  Vec3 right{ 1, 0, 0 }, up{ 0, 1, 0 }, direction{ 0, 0, -1 }; ///< orthonormal
+  double ndc[6] = { 0, 0, 0, 0, 0, 0 };
+  /// The depth row: z_ndc = depth[0] + depth[1] / z_e (perspective) or
+  /// depth[0] + depth[1] * z_e (parallel), to read a depth buffer with.
+  double depth[2] = { 0, 0 };
+  /// The view depth z_e at normalized device depth zNdc (-1 near, 1 far).
+  double viewDepthOfNdc(double zNdc, bool parallel) const
+  {
+    return parallel ? (zNdc - depth[0]) / depth[1] : depth[1] / (zNdc - depth[0]);
+  }
+};
 
 struct Camera
 {
@@ -19,7 +44,23 @@ struct Camera
   /// volume in front of it is cut away (NearClip.h). 0 = as close to the eye
   /// as projection allows (1e-9 of the distance to the scene centre).
   double nearClip = 0.0;
+  /// When enabled, the image plane instead of viewUp, viewAngle and
+  /// parallelScale; position is then the centre of projection (in parallel
+  /// projection a point on the near plane's central ray) and focalPoint only
+  /// says how far ahead the scene is.
+  Projection projection;
 };
+
+/// The camera of a world -> clip matrix (row-major; OpenGL's conventions:
+/// x_ndc, y_ndc in [-1, 1] across the viewport, z_ndc -1 on the near plane,
+/// w > 0 in front), as vtkCamera's model-view and projection matrices
+/// compose: any pinhole camera with its centre of projection anywhere
+/// (perspective: w varies over space) or any parallel one (w constant).
+/// False, with the reason in `why`, for what the scan-line renderer cannot
+/// draw: a matrix that is not finite, flattens the view, mirrors the image,
+/// has w <= 0 everywhere (parallel) or a depth row not parallel to w (an
+/// oblique near plane); `out` then has no valid projection.
+bool cameraFromWorldToClip(const double worldToClip[16], Camera& out, std::string& why);
 
 struct ScreenVertex
 {
@@ -39,8 +80,8 @@ class ScreenTransform
 {
 public:
   /// viewport: the full-resolution viewport in pixels; image: the pixels
-  /// actually rendered (smaller with ImageSampleDistance > 1); sceneCenter:
-  /// the point mapped to depth 0.
+  /// actually rendered (smaller with ImageSampleDistance > 1), which cover
+  /// the viewport exactly; sceneCenter: the point mapped to depth 0.
   ScreenTransform(const Camera& cam, double viewportWidth, double viewportHeight, int imageWidth,
     int imageHeight, const Vec3& sceneCenter);
 
@@ -78,16 +119,29 @@ public:
   Vec3 towardsEye(const Vec3& p) const;
   /// False for a camera that defines no projection: position on the focal
   /// point, view-up along the view direction, a parallel scale or view angle
-  /// that is not positive and finite, or an empty viewport.
+  /// that is not positive and finite, an image map that is singular, mirrored
+  /// or not finite, or an empty viewport.
   bool valid() const { return Valid; }
   int width() const { return W; }
   int height() const { return H; }
 
 private:
+  void fromViewAngle(const Camera& cam, double viewportWidth, double viewportHeight);
+  void fromProjection(const Projection& p);
+  void setDepth(const Camera& cam);
+  /// Pixels of a point at (a, b) = (x_e / z_e, y_e / z_e) or (x_e, y_e).
+  void toPixel(double xe, double ye, double ze, double& px, double& py) const;
+  /// (a, b) of pixel point (px, py): toPixel's inverse.
+  void fromPixel(double px, double py, double& a, double& b) const;
+
   Vec3 Eye, Dir, Right, Up, Center;
   bool Parallel;
-  double Ex, Ey; ///< pixels per unit of x_e/z_e (perspective) or per world unit (parallel)
-  double Cx, Cy; ///< principal point in image pixels
+  /// Image pixels of (x_e/z_e, y_e/z_e, 1) (perspective) or (x_e, y_e, 1)
+  /// (parallel), row-major 2x3; Diagonal when it does not mix x and y (then
+  /// computed as the separate scales and principal point it is).
+  double A[6] = { 1, 0, 0, 0, 1, 0 };
+  double Inv[4] = { 1, 0, 0, 1 }; ///< the inverse of A's 2x2 part
+  bool Diagonal = true;
   double K = 1;  ///< perspective depth scale
   double Zc = 1; ///< view depth of the scene centre
   double OmegaA = 1, OmegaB = 0;

@@ -61,6 +61,13 @@ inline constexpr Setting<int> previewDepth{ "PreviewDepth", -1, 64, -1 };
 inline constexpr Setting<int> interactivePreviewDepth{ "InteractivePreviewDepth", -1, 64, -1 };
 /// A preview node whose error term is at most this is drawn whole.
 inline constexpr Setting<double> previewTolerance{ "PreviewTolerance", 0.0, 1e30, 0.0 };
+/// Multi-component scalars (vtkScanlineVolumeMapper::VectorModeType, as
+/// vtkSmartVolumeMapper's): -1 Disabled (component 0), 0 Magnitude, 1
+/// Component. One-component arrays render as they are in every mode.
+inline constexpr Setting<int> vectorMode{ "VectorMode", -1, 1, -1 };
+/// The component rendered under VectorMode Component; a block whose array
+/// has fewer renders its last one (with a warning).
+inline constexpr Setting<int> vectorComponent{ "VectorComponent", 0, 1023, 0 };
 /// Colour embedded surfaces by their RGB(A) point scalars.
 inline constexpr Setting<int> surfaceScalarVisibility{ "SurfaceScalarVisibility", 0, 1, 1 };
 /// The ParaView representation's restrict box: on/off, and each component

@@ -9,7 +9,11 @@ ranks, must give screenshots bitwise identical to the serial render:
 - mpirun -np 2 pvserver with this pvpython as the client, block 1 on rank 0
   and blocks 0 and 2 on rank 1.
 Each at two views (the second frame's bands are balanced by the first's
-band times); the 2-rank pvbatch case also with the Scan-line K-d Tree
+band times); the rank holding no data prints no warning (its log is
+checked). Ghost cells: a wavelet spread by RedistributeDataSet with a ghost
+layer from the ghost cells generator, under the Sum policy, on 2 and 3
+ranks and on 3 ranks with 2 pieces (one rank empty), is bitwise the serial
+render: the duplicated cells count once. the 2-rank pvbatch case also with the Scan-line K-d Tree
 filter and a restrict box (each rank culls with the tree of its own blocks). Also checked: the fragments equal the serial ones, rank 0 held
 the blocks it was given and received triangles from the others, and the
 serial render exchanged nothing.
@@ -117,6 +121,36 @@ for name, ranks, pieces, root_grids in [("np2", 2, "0,1,0", 2), ("np3", 3, "0,2,
           edited["LastRenderBytesReceived"] == 0,
           "%s: no triangles exchanged (sent %d, received %d bytes)"
           % (what, edited["LastRenderBytesSent"], edited["LastRenderBytesReceived"]))
+
+
+
+def warnings_in_log(name, only_scanline=False):
+    """The warning lines of a run's log (of this plugin's classes only, with
+    `only_scanline`: ParaView's own filters may warn about their inputs)."""
+    with open(u.output_path(name + ".log")) as f:
+        lines = [l for l in f.read().splitlines() if "WARN|" in l]
+    return [l for l in lines if "Scanline" in l] if only_scanline else lines
+
+
+# The rank holding nothing (np3: rank 1) has nothing to say.
+if ref:
+    quiet = warnings_in_log("np3")
+    check(not quiet, "np3 (rank 1 holds no data): no warning printed (%s)" % quiet)
+
+# Ghost cells (DUPLICATECELL) are skipped as VTK's mappers skip them.
+ref_ghosts = run("serial-ghosts", [pvbatch], ["--source", "ghosts"])
+for name, ranks, extra in [("np2-ghosts", 2, []), ("np3-ghosts", 3, []),
+                           ("np3-ghosts-2pieces", 3, ["--partitions", "2"])]:
+    got = run(name, [mpirun, "-np", str(ranks), pvbatch], ["--source", "ghosts"] + extra)
+    if not (got and ref_ghosts):
+        continue
+    for v in range(len(got["views"])):
+        same_image(u.output_path("serial-ghosts-%d.png" % v), u.output_path("%s-%d.png" % (name, v)),
+                   "%s, Sum over a ghost layer, view %d" % (name, v))
+    same_image(u.output_path("serial-ghosts-tf.png"), u.output_path("%s-tf.png" % name),
+               "%s, Sum over a ghost layer, after a transfer function edit" % name)
+    said = warnings_in_log(name, only_scanline=True)
+    check(not said, "%s: no warning from Scan-line Volume (%s)" % (name, said))
 
 # Each rank culls its own triangles with the k-d tree of its own blocks
 # (the Scan-line K-d Tree filter upstream, a restrict box): the same bits.

@@ -3,12 +3,18 @@ is in Testing/Benchmarks), for pvbatch run serially or under mpirun, and
 for a pvpython client of an MPI pvserver.
 
 As a script (pvbatch):
-  scanline_parallel_scene.py OUT_PREFIX [--pieces 0,1,0] [--source overlap|shuttle]
-      [--size W H] [--frames N] [--kdtree]
+  scanline_parallel_scene.py OUT_PREFIX [--pieces 0,1,0] [--source overlap|shuttle|ghosts]
+      [--size W H] [--frames N] [--kdtree] [--partitions N]
 renders the overlap demo (or the synthetic shuttle) with block b generated
 on process pieces[b] (BlockPieces), saves OUT_PREFIX-<k>.png for each of two
 views and writes OUT_PREFIX.json: what rank 0's representation reported
-(processes, its grids, fragments, bytes, times) per view.
+(processes, its grids, fragments, bytes, times) per view. The source
+"ghosts" is a tetrahedralised wavelet spread over the processes by
+RedistributeDataSet, with one layer of ghost cells (duplicates of the
+neighbours' cells) from the ghost cells generator, rendered under Sum:
+each cell must count once, as in a serial render. --partitions N makes it
+N pieces (RedistributeDataSet's NumberOfPartitions; 0, the default: one per
+process), so that with fewer pieces than processes some hold nothing.
 
 FXAA is off: it filters the composited image of a parallel render, not the
 serial one, so with it the two differ at edges (measured: up to 5 of 255).
@@ -32,7 +38,7 @@ INFO = ["LastRenderProcesses", "LastRenderNumberOfGrids", "LastRenderFragmentCou
 VIEWS = [(30, 20), (-50, 35)]  # azimuth, elevation after a reset
 
 
-def build(pieces=None, source="overlap", size=(240, 200), kdtree=False):
+def build(pieces=None, source="overlap", size=(240, 200), kdtree=False, partitions=0):
     """The view and representation of the scene, ready to render. With
     `kdtree`, through the Scan-line K-d Tree filter (each rank builds the
     tree of its own blocks) and with a restrict box the tree culls to."""
@@ -42,16 +48,31 @@ def build(pieces=None, source="overlap", size=(240, 200), kdtree=False):
     if source == "shuttle":
         src = ScanlineSyntheticShuttle()
         array = ("POINTS", "Density")
+    elif source == "ghosts":
+        wavelet = Wavelet()
+        wavelet.WholeExtent = [-6, 6, -6, 6, -6, 6]
+        spread = RedistributeDataSet(Input=Tetrahedralize(Input=wavelet))
+        spread.NumberOfPartitions = partitions
+        src = u.ghost_cells(spread)
+        array = ("POINTS", "RTData")
     else:
         src = ScanlineOverlapDemo()
         src.Resolution = 17
         array = ("POINTS", "Field")
-    if pieces:
+    if pieces and source != "ghosts":
         src.BlockPieces = list(pieces)
     shown = ScanlineKdTree(Input=src) if kdtree else src
     rep = Show(shown, view)
     rep.SetRepresentationType("Scan-line Volume")
     u.colour_volume(rep, array)
+    if source == "ghosts":
+        # Subdivided: what Sum integrates wherever grids may overlap (the
+        # processes' pieces), and so also where one grid cannot (serial).
+        rep.OverlapPolicy = "Sum"
+        rep.IntegrationMethod = "Subdivided"
+        # ParaView's default is about one cell length from the cell count,
+        # which counts the ghost cells.
+        rep.ScalarOpacityUnitDistance = 2.0
     if kdtree:
         rep.UseRestrictBox = 1
         rep.RestrictBoxPosition = [-0.8, -0.9, -0.7]
@@ -79,7 +100,7 @@ def report(rep):
 def main():
     args = sys.argv[1:]
     prefix = args[0]
-    pieces, source, size, frames, kdtree = None, "overlap", (240, 200), 1, False
+    pieces, source, size, frames, kdtree, partitions = None, "overlap", (240, 200), 1, False, 0
     k = 1
     while k < len(args):
         if args[k] == "--pieces":
@@ -94,13 +115,16 @@ def main():
         elif args[k] == "--frames":
             frames = int(args[k + 1])
             k += 2
+        elif args[k] == "--partitions":
+            partitions = int(args[k + 1])
+            k += 2
         elif args[k] == "--kdtree":
             kdtree = True
             k += 1
         else:
             raise SystemExit("unknown argument %s" % args[k])
     u.load_plugin(globals())
-    view, rep = build(pieces, source, size, kdtree)
+    view, rep = build(pieces, source, size, kdtree, partitions)
     out = {"pieces": pieces, "source": source, "size": list(size), "views": []}
     for v in range(len(VIEWS)):
         # Timed frames: the camera turns by 0.01 degree and back, so every

@@ -153,6 +153,21 @@ INFERNO = matplotlib_preset("Inferno")
 TRANSLATION = "Translation" if paraview_version() >= (5, 13) else "Position"
 
 
+def ghost_cells(source, layers=1):
+    """ParaView's ghost cells generator on `source`, building `layers` layers
+    whether or not downstream asks: "Ghost Cells" (GhostCells) with
+    NumberOfGhostLayers from ParaView 5.12, "Ghost Cells Generator"
+    (GhostCellsGenerator) with MinimumNumberOfGhosts before."""
+    import paraview.simple as simple
+    make = getattr(simple, "GhostCells", None) or simple.GhostCellsGenerator
+    ghosts = make(Input=source)
+    names = ghosts.ListProperties()
+    ghosts.BuildIfRequired = 0
+    setattr(ghosts, "NumberOfGhostLayers" if "NumberOfGhostLayers" in names
+            else "MinimumNumberOfGhosts", layers)
+    return ghosts
+
+
 def make_view(size=(400, 400)):
     from paraview.simple import CreateView
     view = CreateView("RenderView")

@@ -50,7 +50,12 @@ TEST(FrameSettings, CameraKeepsVtkCameraValuesAndNearPlane)
   cam->SetViewAngle(40);
   cam->SetClippingRange(0.25, 100);
   cam->SetParallelScale(7);
-  const slv::Camera c = fs::Camera(cam);
+  vtkNew<vtkRenderer> ren;
+  ren->SetActiveCamera(cam);
+  slv::Camera c;
+  std::string error;
+  ASSERT_TRUE(fs::Camera(ren, 64, 48, c, error)) << error;
+  EXPECT_FALSE(c.projection.enabled) << "a plain camera keeps its view angle";
   EXPECT_EQ(c.position.z, 3);
   EXPECT_EQ(c.focalPoint.z, -1);
   EXPECT_EQ(c.viewAngle, 40);

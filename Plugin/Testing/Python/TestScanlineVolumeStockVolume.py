@@ -1,0 +1,172 @@
+"""ParaView's own 'Volume' on image data behaves exactly as without the plugin.
+
+The plugin extends image data's representation (UniformGridRepresentation,
+and RectilinearGridRepresentation on ParaView 6) with 'Scan-line Volume'.
+Stock Volume there has its own BlendMode (with Isosurface and Slice) and
+Shade; the plugin's must not replace them. The test runs this script twice
+as child processes, without and with the plugin, and compares:
+  - stock Volume's images for composite, shaded, isosurface and slice blend
+    modes: identical pixels;
+  - the BlendMode values stock Volume offers, and that it takes them;
+  - a state file saved without the plugin, loaded with it: same blend mode,
+    same image;
+  - no warning or error printed by loading the plugin and showing a source.
+With the plugin, Scan-line Volume keeps its own controls under the names
+ScanlineBlendMode and ScanlineShade, independent of stock Volume's.
+"""
+import json
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scanline_test_utils as u
+
+CONFIGS = [  # (name, BlendMode, Shade)
+    ("composite", "Composite", 0),
+    ("shaded", "Composite", 1),
+    ("isosurface", "Isosurface", 1),
+    ("slice", "Slice", 0),
+]
+
+
+def problems(text):
+    """The warning and error lines of captured output (pvpython also routes
+    print() through VTK's output window)."""
+    return [line for line in text.splitlines()
+            if any(w in line.lower() for w in ("warn", "error", "err|"))]
+
+
+def child(mode, outdir):
+    """Renders stock Volume; writes images and a JSON record to outdir."""
+    from paraview.simple import (ColorBy, GetActiveView, GetOpacityTransferFunction, LoadState,
+                                 Render, ResetSession, SaveScreenshot, SaveState, Show, Wavelet)
+    record = {"mode": mode}
+    with u.CapturedMessages() as messages:
+        if mode == "plugin":
+            u.load_plugin(globals())
+        view = u.make_view((240, 240))
+        src = Wavelet()
+        src.WholeExtent = [-12, 12, -12, 12, -12, 12]
+        rep = Show(src, view)
+        rep.Representation = "Volume"
+        ColorBy(rep, ("POINTS", "RTData"))
+        rep.RescaleTransferFunctionToDataRange(True, False)
+        GetOpacityTransferFunction("RTData").Points = [40.0, 0.0, 0.5, 0.0, 280.0, 0.6, 0.5, 0.0]
+        rep.IsosurfaceValues = [160.0]
+        view.CameraPosition = [40.0, 30.0, 55.0]
+        view.CameraFocalPoint = [0.0, 0.0, 0.0]
+        view.CameraViewUp = [0.0, 1.0, 0.0]
+        record["properties"] = sorted(rep.ListProperties())
+        record["blend_modes"] = [str(v) for v in rep.GetProperty("BlendMode").Available]
+        record["taken"] = {}
+        for name, blend, shade in CONFIGS:
+            rep.BlendMode = blend
+            rep.Shade = shade
+            Render(view)
+            record["taken"][name] = [rep.GetProperty("BlendMode").GetData(), int(rep.Shade)]
+            SaveScreenshot(os.path.join(outdir, name + ".png"), view, ImageResolution=[240, 240],
+                           TransparentBackground=0)
+        if mode == "stock":
+            SaveState(os.path.join(outdir, "state.pvsm"))
+    record["messages"] = messages.text
+
+    if mode == "plugin":
+        # The state file stock ParaView saved, loaded with the plugin.
+        stock_state = os.path.join(os.path.dirname(outdir), "stock", "state.pvsm")
+        with u.CapturedMessages() as messages:
+            ResetSession()  # the plugin stays loaded
+            LoadState(stock_state)
+            view = GetActiveView()
+            from paraview.simple import GetRepresentation, GetSources
+            src = list(GetSources().values())[0]
+            rep = GetRepresentation(src, view)
+            record["state_blend"] = [rep.GetProperty("BlendMode").GetData(), int(rep.Shade)]
+            Render(view)
+            SaveScreenshot(os.path.join(outdir, "from_state.png"), view,
+                           ImageResolution=[240, 240], TransparentBackground=0)
+            # Scan-line Volume on the same data keeps its own controls.
+            rep.Representation = "Scan-line Volume"
+            rep.ScanlineBlendMode = "Maximum Intensity"
+            rep.ScanlineShade = 0
+            Render(view)
+            record["scanline_blend_info"] = u.info(rep, "BlendModeInfo")
+            record["stock_blend_after"] = rep.GetProperty("BlendMode").GetData()
+            rep.BlendMode = "Composite"  # stock Volume's, not shared with ours
+            Render(view)
+            record["scanline_blend_info_after_stock_change"] = u.info(rep, "BlendModeInfo")
+            SaveScreenshot(os.path.join(outdir, "scanline_mip.png"), view,
+                           ImageResolution=[240, 240], TransparentBackground=0)
+        record["state_messages"] = messages.text
+    with open(os.path.join(outdir, "record.json"), "w") as f:
+        json.dump(record, f, indent=1)
+
+
+def run_child(mode):
+    outdir = u.output_path(mode)
+    os.makedirs(outdir, exist_ok=True)
+    pvpython = os.environ["SCANLINE_PVPYTHON"]
+    proc = subprocess.run([pvpython, os.path.abspath(__file__), mode, outdir],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          timeout=240)
+    u.log("---- %s child (exit %d) ----\n%s" % (mode, proc.returncode, proc.stdout))
+    u.check(proc.returncode == 0, "%s child exits with 0" % mode)
+    record = os.path.join(outdir, "record.json")
+    if not os.path.isfile(record):
+        u.check(False, "%s child wrote its record" % mode)
+        sys.exit(u.finish("TestScanlineVolumeStockVolume"))
+    with open(record) as f:
+        return outdir, json.load(f), proc.stdout
+
+
+def parent():
+    check = u.check
+    stock_dir, stock, _ = run_child("stock")
+    plugin_dir, plugin, plugin_out = run_child("plugin")
+
+    check(problems(stock["messages"]) == [], "stock ParaView warns of nothing (baseline)")
+    check(problems(plugin["messages"]) == [],
+          "loading the plugin and showing image data prints no warning or error")
+    check("already exists" not in plugin_out, "no exposed property is replaced")
+    check("WARN|" not in plugin_out and "ERR|" not in plugin_out,
+          "nothing logged as a warning or error with the plugin")
+    check("Scan-line Volume" not in str(stock["properties"]), "baseline has no plugin")
+    check(plugin["blend_modes"] == stock["blend_modes"],
+          "stock Volume offers the same blend modes with the plugin: %s" % plugin["blend_modes"])
+    check(plugin["taken"] == stock["taken"],
+          "stock Volume takes every blend mode and Shade as without the plugin: %s"
+          % plugin["taken"])
+    for name, _, _ in CONFIGS:
+        a = u.Image(os.path.join(stock_dir, name + ".png"))
+        b = u.Image(os.path.join(plugin_dir, name + ".png"))
+        fg = a.stats()["foreground_fraction"]
+        check(fg > 0.05, "%s: stock Volume draws something (%.0f%% of pixels)" % (name, 100 * fg))
+        check(a.max_difference(b) == 0,
+              "%s: stock Volume's image is identical with the plugin (max difference %d)"
+              % (name, a.max_difference(b)))
+    shaded = u.Image(os.path.join(stock_dir, "shaded.png"))
+    flat = u.Image(os.path.join(stock_dir, "composite.png"))
+    check(shaded.max_difference(flat) > 8, "Shade changes stock Volume's image (sanity)")
+
+    check(plugin["state_blend"] == ["Slice", 0],
+          "a state saved without the plugin loads with its blend mode: %s" % plugin["state_blend"])
+    a = u.Image(os.path.join(stock_dir, "slice.png"))
+    b = u.Image(os.path.join(plugin_dir, "from_state.png"))
+    check(a.max_difference(b) == 0, "the state renders as saved (max difference %d)"
+          % a.max_difference(b))
+    check(problems(plugin["state_messages"]) == [], "loading the state warns of nothing")
+    check(plugin["scanline_blend_info"] == 1, "ScanlineBlendMode drives Scan-line Volume (MIP)")
+    check(plugin["stock_blend_after"] == "Slice", "ScanlineBlendMode leaves stock BlendMode alone")
+    check(plugin["scanline_blend_info_after_stock_change"] == 1,
+          "stock BlendMode leaves Scan-line Volume's alone")
+    u.check_volume_image(os.path.join(plugin_dir, "scanline_mip.png"),
+                         "Scan-line Volume MIP on image data", min_fraction=0.05, min_colours=10)
+    sys.exit(u.finish("TestScanlineVolumeStockVolume"))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 3:
+        child(sys.argv[1], sys.argv[2])
+        u.exit_with("child " + sys.argv[1])
+    else:
+        parent()
