@@ -24,10 +24,14 @@ demo.Resolution = 11
 single = ScanlineOverlapDemo()
 single.Mode = "Single"
 single.Resolution = 9
+# Beside the demo, not inside it: the single grid holds the demo's own field,
+# so where the two overlap hiding one would hardly show.
+beside = Transform(Input=single)
+beside.Transform.Translate = [2.2, 0.0, 0.0]
 cases = [
     ("structured", demo, ["/Root/grid0", "/Root/grid2"], "/Root/grid1"),
     ("unstructured", Tetrahedralize(Input=demo), ["/Root/grid0", "/Root/grid2"], "/Root/grid1"),
-    ("mixed", GroupDatasets(Input=[demo, Tetrahedralize(Input=single)]),
+    ("mixed", GroupDatasets(Input=[demo, Tetrahedralize(Input=beside)]),
      ["/Root/ScanlineOverlapDemo1"], "/Root/Tetrahedralize3"),
 ]
 

@@ -10,6 +10,7 @@ as child processes, without and with the plugin, and compares:
   - the BlendMode values stock Volume offers, and that it takes them;
   - a state file saved without the plugin, loaded with it: same blend mode,
     same image;
+  - stock Volume on a rectilinear grid, shaded: identical pixels;
   - no warning or error printed by loading the plugin and showing a source.
 With the plugin, Scan-line Volume keeps its own controls under the names
 ScanlineBlendMode and ScanlineShade, independent of stock Volume's.
@@ -39,8 +40,9 @@ def problems(text):
 
 def child(mode, outdir):
     """Renders stock Volume; writes images and a JSON record to outdir."""
-    from paraview.simple import (ColorBy, GetActiveView, GetOpacityTransferFunction, LoadState,
-                                 Render, ResetSession, SaveScreenshot, SaveState, Show, Wavelet)
+    from paraview.simple import (ColorBy, GetActiveView, GetOpacityTransferFunction, Hide,
+                                 LoadState, ProgrammableSource, Render, ResetSession,
+                                 SaveScreenshot, SaveState, Show, Wavelet)
     record = {"mode": mode}
     with u.CapturedMessages() as messages:
         if mode == "plugin":
@@ -69,6 +71,41 @@ def child(mode, outdir):
                            TransparentBackground=0)
         if mode == "stock":
             SaveState(os.path.join(outdir, "state.pvsm"))
+        # A rectilinear grid: its own representation from ParaView 6.0.
+        Hide(src, view)
+        rect = ProgrammableSource(OutputDataSetType="vtkRectilinearGrid")
+        rect.ScriptRequestInformation = (
+            "from paraview import util\n"
+            "util.SetOutputWholeExtent(self, [0, 15, 0, 15, 0, 15])\n")
+        rect.Script = (
+            "from vtkmodules.vtkCommonCore import vtkDoubleArray\n"
+            "out = self.GetRectilinearGridOutput()\n"
+            "out.SetExtent(0, 15, 0, 15, 0, 15)\n"
+            "c = [-1.0 + 2.0 * (i / 15.0) ** 1.5 for i in range(16)]\n"
+            "for setter in (out.SetXCoordinates, out.SetYCoordinates, out.SetZCoordinates):\n"
+            "    a = vtkDoubleArray()\n"
+            "    for v in c:\n"
+            "        a.InsertNextValue(v)\n"
+            "    setter(a)\n"
+            "f = vtkDoubleArray()\n"
+            "f.SetName('Field')\n"
+            "for k in range(16):\n"
+            "    for j in range(16):\n"
+            "        for i in range(16):\n"
+            "            f.InsertNextValue(c[i] ** 2 + c[j] ** 2 + c[k] ** 2)\n"
+            "out.GetPointData().AddArray(f)\n")
+        rrep = Show(rect, view)
+        rrep.Representation = "Volume"
+        ColorBy(rrep, ("POINTS", "Field"))
+        rrep.RescaleTransferFunctionToDataRange(True, False)
+        rrep.Shade = 1
+        view.ResetCamera()
+        Render(view)
+        record["rect_blend_modes"] = [str(v) for v in rrep.GetProperty("BlendMode").Available]
+        SaveScreenshot(os.path.join(outdir, "rectilinear.png"), view, ImageResolution=[240, 240],
+                       TransparentBackground=0)
+        Hide(rect, view)
+        Show(src, view)
     record["messages"] = messages.text
 
     if mode == "plugin":
@@ -144,6 +181,13 @@ def parent():
         check(a.max_difference(b) == 0,
               "%s: stock Volume's image is identical with the plugin (max difference %d)"
               % (name, a.max_difference(b)))
+    check(plugin["rect_blend_modes"] == stock["rect_blend_modes"],
+          "rectilinear grids: stock Volume offers the same blend modes with the plugin")
+    a = u.Image(os.path.join(stock_dir, "rectilinear.png"))
+    b = u.Image(os.path.join(plugin_dir, "rectilinear.png"))
+    check(a.stats()["foreground_fraction"] > 0.05 and a.max_difference(b) == 0,
+          "rectilinear grids: stock Volume's shaded image is identical with the plugin "
+          "(max difference %d)" % a.max_difference(b))
     shaded = u.Image(os.path.join(stock_dir, "shaded.png"))
     flat = u.Image(os.path.join(stock_dir, "composite.png"))
     check(shaded.max_difference(flat) > 8, "Shade changes stock Volume's image (sanity)")
