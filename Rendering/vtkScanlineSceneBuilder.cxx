@@ -1,4 +1,5 @@
 #include "vtkScanlineSceneBuilder.h"
+#include "vtkScanlineVolumeMapper.h" // For its VectorMode values
 
 #include "vtkAbstractMapper.h"
 #include "vtkCellArray.h"
@@ -62,10 +63,6 @@ void applyIBlank(vtkPointData* pd, vtkIdType n, std::vector<unsigned char>& vis)
     if (ib->GetTuple1(i) <= 0)
       vis[i] = 0;
 }
-
-/// Selection::vectorMode values (vtkScanlineVolumeMapper::VectorModeType).
-constexpr int kMagnitude = 0;
-constexpr int kComponent = 1;
 
 /// The value of tuple i that a block renders: component `component`, or
 /// with -1 the magnitude over all components (summed in double, in
@@ -397,9 +394,9 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // the magnitude or the chosen component (the mapper's VectorMode).
   const int ncomp = scalars ? scalars->GetNumberOfComponents() : 1;
   int component = 0;
-  if (ncomp > 1 && sel.vectorMode == kMagnitude)
+  if (ncomp > 1 && sel.vectorMode == vtkScanlineVolumeMapper::MAGNITUDE)
     component = -1;
-  else if (ncomp > 1 && sel.vectorMode == kComponent)
+  else if (ncomp > 1 && sel.vectorMode == vtkScanlineVolumeMapper::COMPONENT)
   {
     component = sel.vectorComponent;
     if (component >= ncomp)

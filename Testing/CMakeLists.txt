@@ -88,6 +88,21 @@ add_test(NAME scanline-render.LegacyVtkTetrahedra
     --size 64x64 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/post.png)
 set_tests_properties(scanline-render.LegacyVtkTetrahedra PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+# A vector (PLOT3D function 200, velocity): its magnitude, and a component.
+foreach(mode IN ITEMS magnitude component:2)
+  string(MAKE_C_IDENTIFIER "${mode}" mode_name)
+  add_test(NAME scanline-render.BluntFinVector_${mode_name}
+    COMMAND $<TARGET_FILE:scanline-render>
+      --xyz ${SCANLINE_DATA_DIR}/bluntfin/bluntfinxyz.bin --q ${SCANLINE_DATA_DIR}/bluntfin/bluntfinq.bin
+      --plot3d-binary 1 --multigrid 0 --byte-count 0 --iblanking 0 --byte-order big --function 200
+      --vector-mode ${mode} --size 40x30 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin_${mode_name}.png)
+endforeach()
+set_tests_properties(scanline-render.BluntFinVector_magnitude PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"vectorMode\":0,\"vectorComponent\":0,"
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+set_tests_properties(scanline-render.BluntFinVector_component_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"vectorMode\":1,\"vectorComponent\":2,"
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 # The thesis-size shuttle scene, small (--demo-scale), with its default view.
 add_test(NAME scanline-render.ShuttleDemo
   COMMAND $<TARGET_FILE:scanline-render> --demo shuttle --demo-scale 0.25 --size 64x48 --stats
@@ -161,7 +176,7 @@ foreach(bad IN ITEMS "--demo;shuttle;--demo-scale;9" "--demo-scale;0.5"
     "--crop;1,0,0,1,0,1" "--crop;0,1,0,1" "--crop;0,1,0,1,0,nan" "--leaf-threshold;8"
     "--preview-depth;65" "--preview-tolerance;0.1" "--kdtree;--leaf-threshold;0"
     "--integration;exact" "--integration;subdivided:0" "--preintegration-table;8"
-    "--quad-split;3")
+    "--quad-split;3" "--vector-mode;length" "--vector-mode;component:1024")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

@@ -160,8 +160,7 @@ std::vector<OptionGroup> MakeTable()
     {
       { { "--array" }, "NAME",
         "point array to render (default: the active point scalars, else a 1-component point "
-        "array, else the cell scalars or a 1-component cell array, else any array; vectors "
-        "render component 0)",
+        "array, else the cell scalars or a 1-component cell array, else any array)",
         [](ParseState& s, const std::string&, const std::string& value)
         {
           s.opt.arrayName = value;
@@ -179,6 +178,27 @@ std::vector<OptionGroup> MakeTable()
           }
           s.opt.arrayName = value;
           s.opt.cellArray = true;
+        } },
+      { { "--vector-mode" }, "component0|magnitude|component:N",
+        "what a multi-component array renders: component 0 (default), the magnitude, or "
+        "component N in " +
+          Range(S::vectorComponent) + " (the mapper's VectorMode)",
+        [](ParseState& s, const std::string& option, const std::string& value)
+        {
+          const std::string prefix = "component:";
+          if (value == "component0")
+            s.opt.vectorMode = vtkScanlineVolumeMapper::DISABLED;
+          else if (value == "magnitude")
+            s.opt.vectorMode = vtkScanlineVolumeMapper::MAGNITUDE;
+          else if (value.compare(0, prefix.size(), prefix) == 0)
+          {
+            s.opt.vectorMode = vtkScanlineVolumeMapper::COMPONENT;
+            s.opt.vectorComponent = ParseInt(
+              option, value.substr(prefix.size()), S::vectorComponent.lo, S::vectorComponent.hi);
+          }
+          else
+            throw UsageError(
+              option + " takes component0, magnitude or component:N, not '" + value + "'");
         } },
     },
     "" });

@@ -74,9 +74,11 @@ struct Options
   int integration = slv::settings::integrationMethod.byDefault; ///< IntegrationMethods
   int subdivisions = slv::settings::subdivisions.byDefault;     ///< with --integration subdivided:N
   std::optional<int> preIntegrationTableSize;
-  int quadSplit = slv::settings::quadSplit.byDefault; ///< triangles per quadrilateral face
-  int blend = slv::settings::blendMode.byDefault;     ///< vtkVolumeMapper::BlendModes
-  std::vector<std::array<double, 6>> clipPlanes;      ///< origin, normal
+  int quadSplit = slv::settings::quadSplit.byDefault;   ///< triangles per quadrilateral face
+  int blend = slv::settings::blendMode.byDefault;       ///< vtkVolumeMapper::BlendModes
+  std::vector<std::array<double, 6>> clipPlanes;        ///< origin, normal
+  int vectorMode = slv::settings::vectorMode.byDefault; ///< VectorModeType
+  int vectorComponent = slv::settings::vectorComponent.byDefault; ///< with component:N
 
   // k-d tree (vtkScanlineKdTreeFilter) and what the mapper does with it.
   bool kdTree = false;                       ///< --kdtree, or implied by --preview-depth

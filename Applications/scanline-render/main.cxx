@@ -254,6 +254,8 @@ void SetupVolume(
   mapper->SetSubdivisions(options.subdivisions);
   mapper->SetQuadSplit(options.quadSplit);
   mapper->SetBlendMode(options.blend);
+  mapper->SetVectorMode(options.vectorMode);
+  mapper->SetVectorComponent(options.vectorComponent);
   for (const auto& p : options.clipPlanes)
   {
     vtkNew<vtkPlane> plane;
@@ -436,6 +438,8 @@ void PrintStats(const Scene& scene, const Options& options, const LoadedData& lo
      << ",\"integration\":" << String(NameOf(IntegrationNames(), options.integration))
      << ",\"subdivisions\":" << mapper->GetSubdivisions()
      << ",\"quadSplit\":" << mapper->GetQuadSplit() << ",\"blendMode\":" << mapper->GetBlendMode()
+     << ",\"vectorMode\":" << mapper->GetVectorMode()
+     << ",\"vectorComponent\":" << mapper->GetVectorComponent()
      << ",\"clipPlanes\":" << options.clipPlanes.size()
      << ",\"kernel\":" << String(mapper->GetLastKernel())
      << ",\"preIntegrationSeconds\":" << Number(mapper->GetLastPreIntegrationBuildTime())

@@ -3,19 +3,54 @@
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVXMLElement.h"
 #include "vtkSMArrayListDomain.h"
 #include "vtkSMDoubleVectorProperty.h"
 #include "vtkSMPVRepresentationProxy.h"
+#include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMPropertyLink.h"
 
 #include "vtkNew.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <string>
 
 vtkStandardNewMacro(vtkSMScanlineVolumeRepresentationProxy);
+
+namespace
+{
+// The composite's groups that style its surface (ParaView 5.11 to 6.1 use
+// these labels). Every property in them is for polygons and ParaView's own
+// mappers, except those the volume's shading reads.
+const char* const SurfaceGroups[] = { "Scalar Coloring", "Styling", "Lighting", "Texturing",
+  "Surface Normals", "Edge Styling", "Backface Styling", "Ray Tracing" };
+// Shading of the volume (vtkVolumeProperty), used when Shade is on.
+const char* const ShadingControls[] = { "Ambient", "Diffuse", "Specular", "SpecularPower" };
+// Controls of other groups that only the OpenGL polygon mappers use.
+const char* const PolygonControls[] = { "CoordinateShiftScaleMethod", "Triangulate",
+  "UseShaderReplacements", "ShaderReplacements", "NonlinearSubdivisionLevel",
+  "MatchBoundariesIgnoringCellOrder", "BlockColorsDistinctValues" };
+
+template<std::size_t N>
+bool listed(const char* const (&list)[N], const char* name)
+{
+  return name && std::any_of(std::begin(list), std::end(list),
+                   [name](const char* entry) { return std::strcmp(entry, name) == 0; });
+}
+
+bool hidesForScanline(vtkPVXMLElement* element)
+{
+  const char* value = element->GetAttribute("value");
+  const char* inverse = element->GetAttribute("inverse");
+  return value && inverse &&
+         std::strcmp(value, vtkSMScanlineVolumeRepresentationProxy::TypeName()) == 0 &&
+         std::strcmp(inverse, "1") == 0;
+}
+} // namespace
 
 vtkSMScanlineVolumeRepresentationProxy::vtkSMScanlineVolumeRepresentationProxy() = default;
 
@@ -47,6 +82,67 @@ void vtkSMScanlineVolumeRepresentationProxy::CreateVTKObjects()
       &vtkSMScanlineVolumeRepresentationProxy::OnRepresentationModified);
   }
   this->LinkBlockProperties();
+  this->HideInertControls();
+}
+
+//----------------------------------------------------------------------------
+void vtkSMScanlineVolumeRepresentationProxy::HideInertControls()
+{
+  // The panel (pqProxyWidget) hides a property's widget when any decorator in
+  // the property's hints says so. Each inert property gets its own copy of its
+  // hints plus one decorator that is false only for Scan-line Volume, so
+  // Surface, Volume and the rest show exactly what they show without the
+  // plugin. This composite's properties are its own: nothing is shared with
+  // other representations.
+  vtkSMProxy* parent = this->GetParentProxy();
+  if (!parent)
+  {
+    return;
+  }
+  for (size_t g = 0; g < parent->GetNumberOfPropertyGroups(); ++g)
+  {
+    vtkSMPropertyGroup* group = parent->GetPropertyGroup(g);
+    const bool surfaceGroup = listed(SurfaceGroups, group->GetXMLLabel());
+    for (unsigned int i = 0; i < group->GetNumberOfProperties(); ++i)
+    {
+      const char* name = group->GetPropertyName(i);
+      if ((surfaceGroup && !listed(ShadingControls, name)) || listed(PolygonControls, name))
+      {
+        HideForScanline(group->GetProperty(i));
+      }
+    }
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkSMScanlineVolumeRepresentationProxy::HideForScanline(vtkSMProperty* property)
+{
+  if (!property)
+  {
+    return;
+  }
+  vtkNew<vtkPVXMLElement> hints;
+  hints->SetName("Hints");
+  if (vtkPVXMLElement* old = property->GetHints())
+  {
+    for (unsigned int i = 0; i < old->GetNumberOfNestedElements(); ++i)
+    {
+      if (hidesForScanline(old->GetNestedElement(i)))
+      {
+        return; // in two groups, or a second call
+      }
+    }
+    old->CopyTo(hints);
+  }
+  vtkNew<vtkPVXMLElement> decorator;
+  decorator->SetName("PropertyWidgetDecorator");
+  decorator->AddAttribute("type", "GenericDecorator");
+  decorator->AddAttribute("mode", "visibility");
+  decorator->AddAttribute("property", "Representation");
+  decorator->AddAttribute("value", TypeName());
+  decorator->AddAttribute("inverse", "1");
+  hints->AddNestedElement(decorator);
+  property->SetHints(hints);
 }
 
 //----------------------------------------------------------------------------

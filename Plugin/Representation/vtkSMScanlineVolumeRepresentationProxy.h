@@ -3,7 +3,7 @@
  * @brief   Client-side proxy of "Scan-line Volume": keeps the properties a
  *          user sees equal to what the representation uses.
  *
- * Two things the server-side representation cannot do, because only the
+ * What the server-side representation cannot do, because only the
  * proxy holds the values the panel and saved states show:
  *
  * - A ScalarOpacityUnitDistance that is not a positive finite number (0,
@@ -19,6 +19,12 @@
  *   or a field array such as vtkBlockColors), it colours by the first point
  *   array, else the first cell array, and rescales the transfer functions,
  *   as ParaView's own "Volume" does (vtkSMPVRepresentationProxy).
+ * - The composite's surface controls that do nothing to the volume (Scalar
+ *   Coloring, Styling, Texturing, Surface Normals, Edge and Backface Styling,
+ *   Ray Tracing, the lighting of polygons and the OpenGL-only options) get a
+ *   panel decorator that hides them while "Scan-line Volume" is the chosen
+ *   representation, as ParaView hides them for its own "Volume". Ambient,
+ *   Diffuse, Specular and SpecularPower stay: the volume's shading uses them.
  */
 #ifndef vtkSMScanlineVolumeRepresentationProxy_h
 #define vtkSMScanlineVolumeRepresentationProxy_h
@@ -64,6 +70,8 @@ private:
 
   void OnRepresentationModified();
   void LinkBlockProperties();
+  void HideInertControls();
+  static void HideForScanline(vtkSMProperty* property);
 
   double AcceptedUnitDistance = 1.0;
   bool Reverting = false;
