@@ -2,6 +2,7 @@
 
 #include "vtkActor2D.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
@@ -196,11 +197,11 @@ bool FromVolumeMapper(vtkVolumeMapper* m, const vtkScanlineSceneBuilder& scene,
   rs.averageRange[1] = average[1];
   bool ok = !m->GetCropping() || crop(m, scene, rs, why);
   const int blend = m->GetBlendMode();
-  if (ok && (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::ADDITIVE_BLEND))
+  if (ok && (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::ISOSURFACE_BLEND))
   {
     why << "BlendMode " << blend
-        << " is not supported (composite, maximum, minimum, average intensity and additive "
-           "are); nothing rendered.";
+        << " is not supported (composite, maximum, minimum, average intensity, additive and "
+           "isosurface are); nothing rendered.";
     ok = false;
   }
   rs.blend = static_cast<slv::BlendMode>(blend);
@@ -211,6 +212,13 @@ bool FromVolumeMapper(vtkVolumeMapper* m, const vtkScanlineSceneBuilder& scene,
 
 void FromProperty(vtkVolumeProperty* prop, slv::RenderSettings& rs)
 {
+  // The iso-values of ISOSURFACE_BLEND; a value that is not finite is
+  // crossed nowhere.
+  rs.isoValues.clear();
+  vtkContourValues* iso = prop->GetIsoSurfaceValues();
+  for (int i = 0; iso && i < iso->GetNumberOfContours(); ++i)
+    if (std::isfinite(iso->GetValue(i)))
+      rs.isoValues.push_back(iso->GetValue(i));
   if (!prop->GetDisableGradientOpacity(0))
   {
     // VTK's default function is 1 everywhere: then the core finds it

@@ -15,7 +15,9 @@
  * their values.
  *
  * It honours vtkVolumeMapper's blend modes (composite, maximum, minimum,
- * average intensity, additive), cropping (VTK_CROP_SUBVOLUME: the restrict
+ * average intensity, additive, isosurface: the volume property's
+ * IsoSurfaceValues, unshaded, each surface of the colour and opacity the
+ * transfer functions give its value, front to back), cropping (VTK_CROP_SUBVOLUME: the restrict
  * box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume
  * property's colour, scalar opacity (unit distance), shading and gradient
  * opacity, opaque geometry drawn before it, and the camera's near plane.

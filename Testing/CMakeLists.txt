@@ -88,6 +88,12 @@ add_test(NAME scanline-render.LegacyVtkTetrahedra
     --size 64x64 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/post.png)
 set_tests_properties(scanline-render.LegacyVtkTetrahedra PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+# Isosurfaces of the overlap demo's field: something is drawn, by the generic kernel.
+add_test(NAME scanline-render.BlendIsosurface
+  COMMAND $<TARGET_FILE:scanline-render> --blend isosurface --iso-values 0.5,0.8 --size 64x48 --stats)
+set_tests_properties(scanline-render.BlendIsosurface PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":5.*\"kernel\":\"generic\""
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 # A vector (PLOT3D function 200, velocity): its magnitude, and a component.
 foreach(mode IN ITEMS magnitude component:2)
   string(MAKE_C_IDENTIFIER "${mode}" mode_name)
@@ -164,7 +170,8 @@ set_tests_properties(scanline-render.ClipPlane PROPERTIES
 
 # Bad usage: a clear message and exit status 2, never a crash.
 foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median"
-    "--blend;isosurface" "--clip-plane;0,0,0,0,0,0")
+    "--blend;slice" "--iso-values;0.5" "--blend;isosurface;--iso-values;1,nan"
+    "--clip-plane;0,0,0,0,0,0")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

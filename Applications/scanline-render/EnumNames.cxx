@@ -32,7 +32,8 @@ const EnumNames& BlendNames()
     { "max", vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND },
     { "min", vtkVolumeMapper::MINIMUM_INTENSITY_BLEND },
     { "average", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND },
-    { "additive", vtkVolumeMapper::ADDITIVE_BLEND } };
+    { "additive", vtkVolumeMapper::ADDITIVE_BLEND },
+    { "isosurface", vtkVolumeMapper::ISOSURFACE_BLEND } };
   return names;
 }
 

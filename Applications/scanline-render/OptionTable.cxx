@@ -7,6 +7,7 @@
 
 #include <slv/Settings.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace scanline
@@ -322,6 +323,20 @@ std::vector<OptionGroup> MakeTable()
         "blend mode" + Default(NameOf(BlendNames(), S::blendMode.byDefault)),
         [](ParseState& s, const std::string& option, const std::string& value)
         { s.opt.blend = ParseEnum(option, value, BlendNames()); } },
+      { { "--iso-values" }, "v[,v...]",
+        "with --blend isosurface: the scalar values of the surfaces (data units; default 0, "
+        "as vtkVolumeProperty)",
+        [](ParseState& s, const std::string& option, const std::string& value)
+        {
+          s.opt.isoValues.clear();
+          for (const std::string& part : Split(value, ','))
+          {
+            const double v = ParseDouble(option, part);
+            if (!std::isfinite(v))
+              throw UsageError(option + ": '" + part + "' is not a finite number");
+            s.opt.isoValues.push_back(v);
+          }
+        } },
       { { "--clip-plane" }, "ox,oy,oz,nx,ny,nz", "keep the side the normal points to (repeatable)",
         [](ParseState& s, const std::string& option, const std::string& value)
         {

@@ -2,6 +2,8 @@
 
 #include "OptionTable.h"
 
+#include <vtkVolumeMapper.h>
+
 namespace scanline
 {
 //------------------------------------------------------------------------------
@@ -113,6 +115,10 @@ Options ParseOptions(int argc, char* argv[])
     {
       s.opt.zoom = 1.15;
     }
+  }
+  if (!s.opt.isoValues.empty() && s.opt.blend != vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    throw UsageError("--iso-values applies with --blend isosurface only");
   }
   if (s.presetNameGiven && s.opt.presetFile.empty())
   {

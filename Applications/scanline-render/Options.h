@@ -77,6 +77,7 @@ struct Options
   int quadSplit = slv::settings::quadSplit.byDefault;   ///< triangles per quadrilateral face
   int blend = slv::settings::blendMode.byDefault;       ///< vtkVolumeMapper::BlendModes
   std::vector<std::array<double, 6>> clipPlanes;        ///< origin, normal
+  std::vector<double> isoValues;                        ///< --iso-values, with --blend isosurface
   int vectorMode = slv::settings::vectorMode.byDefault; ///< VectorModeType
   int vectorComponent = slv::settings::vectorComponent.byDefault; ///< with component:N
 

@@ -19,6 +19,7 @@
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkContourValues.h>
 #include <vtkImageData.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
@@ -296,6 +297,12 @@ void SetupVolume(
   property->SetScalarOpacityUnitDistance(scene.unitDistance);
   property->SetInterpolationTypeToLinear();
   property->ShadeOff();
+  if (!options.isoValues.empty())
+  {
+    property->GetIsoSurfaceValues()->SetNumberOfContours(int(options.isoValues.size()));
+    for (std::size_t i = 0; i < options.isoValues.size(); ++i)
+      property->GetIsoSurfaceValues()->SetValue(int(i), options.isoValues[i]);
+  }
 
   scene.volume->SetMapper(mapper);
   scene.volume->SetProperty(property);

@@ -473,6 +473,25 @@ bool Compositor::compositeSurface(const Rgba& c, double C[3], double& A) const
 void Compositor::accumulate(const Fragment* f, double ua, double ub)
 {
   const BlendMode mode = Settings.blend;
+  if (mode == BlendMode::Isosurface)
+  {
+    // Under Sum every grid is a separate medium with surfaces of its own;
+    // otherwise the covering field's.
+    if (Settings.overlap == OverlapPolicy::Sum)
+      for (std::uint32_t g : Covering)
+      {
+        double va, vb;
+        gridEnds(g, f, ua, ub, va, vb);
+        crossIsoValues(va, vb);
+      }
+    else
+    {
+      double s0 = 0, s1 = 0;
+      coveringEnds(f, ua, ub, s0, s1);
+      crossIsoValues(s0, s1);
+    }
+    return;
+  }
   if (mode == BlendMode::MaximumIntensity || mode == BlendMode::MinimumIntensity)
   {
     // Each covering grid's field is linear over [ua, ub]: its extremum is at an end.
@@ -528,9 +547,41 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
   }
 }
 
+void Compositor::crossIsoValues(double va, double vb)
+{
+  // Half-open at the front: where consecutive intervals meet, a value equal
+  // to the shared end is crossed once, by the interval in front. A constant
+  // field equal to an iso-value crosses nothing (no surface has a side).
+  Crossings.clear();
+  if (!(va != vb))
+    return;
+  for (double v : Settings.isoValues)
+    if ((va < v && v <= vb) || (va > v && v >= vb))
+      Crossings.emplace_back((v - va) / (vb - va), v);
+  std::sort(Crossings.begin(), Crossings.end());
+  for (const auto& [t, v] : Crossings)
+  {
+    if (Blend.A >= Settings.earlyTerminationOpacity)
+      return;
+    const TransferTable::Entry e = Tf.lookup(v);
+    const double w = (1 - Blend.A) * opacityOf(Tf, e);
+    Blend.C[0] += w * e.r;
+    Blend.C[1] += w * e.g;
+    Blend.C[2] += w * e.b;
+    Blend.A += w;
+  }
+}
+
 void Compositor::finishBlend(float rgba[4]) const
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
+  if (Settings.blend == BlendMode::Isosurface)
+  {
+    for (int c = 0; c < 3; ++c)
+      rgba[c] = float(Blend.C[c]);
+    rgba[3] = float(Blend.A);
+    return;
+  }
   if (Settings.blend == BlendMode::MaximumIntensity ||
       Settings.blend == BlendMode::MinimumIntensity)
   {

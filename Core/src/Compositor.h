@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace slv
@@ -115,7 +116,12 @@ private:
     bool any = false;
     double extremum = 0;
     double sum = 0, length = 0;
+    double C[3] = { 0, 0, 0 }, A = 0; ///< Isosurface: premultiplied, front to back
   };
+  /// Composites, in depth order, the iso-surfaces that a field linear over
+  /// an interval, va at its front and vb at its back, crosses.
+  void crossIsoValues(double va, double vb);
+  std::vector<std::pair<double, double>> Crossings; ///< (fraction, value), reused
   BlendState Blend;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?
   bool outranks(std::uint32_t g, std::uint32_t h) const;

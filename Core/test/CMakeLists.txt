@@ -15,6 +15,7 @@ add_executable(CoreTests
   TestStability.cpp
   TestKernels.cpp
   TestShading.cpp
+  TestIsosurface.cpp
   TestSurfaces.cpp
   TestPieceBatch.cpp)
 target_include_directories(CoreTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

@@ -93,6 +93,9 @@ struct RenderSettings
   /// Under AverageIntensity only scalars in [lo, hi] count (VTK's
   /// AverageIPScalarRange; the default counts all).
   double averageRange[2] = { -1e300, 1e300 };
+  /// The iso-values of BlendMode::Isosurface (VTK's vtkVolumeProperty
+  /// IsoSurfaceValues); with none, nothing is drawn.
+  std::vector<double> isoValues;
   /// Use the generic kernel, with run-time checks for every effect, even
   /// where a specialised one applies (Kernels.h): for tests and benchmarks.
   bool genericKernel = false;

@@ -86,7 +86,11 @@ enum class BlendMode : int
   MaximumIntensity = 1, ///< the largest scalar along the ray, through the transfer function
   MinimumIntensity = 2, ///< the smallest scalar along the ray
   AverageIntensity = 3, ///< mean of s * opacity(s) over the length whose s is in a range; grey
-  Additive = 4          ///< integral of s * opacity(s) per unit distance; grey
+  Additive = 4,         ///< integral of s * opacity(s) per unit distance; grey
+  /// Surfaces where the field crosses RenderSettings::isoValues, each of the
+  /// colour and opacity the transfer function gives its value, composited
+  /// front to back (VTK's ISOSURFACE_BLEND).
+  Isosurface = 5
 };
 
 /// A clipping plane: the half-space dot(p - origin, normal) >= 0 is kept

@@ -8,6 +8,7 @@
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkContourValues.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
@@ -19,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace fs = vtkScanlineFrameSettings;
 
@@ -94,10 +96,14 @@ TEST(FrameSettings, VolumeMapperSettingsAndTheirErrors)
   EXPECT_NE(error.find("not a box"), std::string::npos) << error;
   m->CroppingOff();
 
-  m->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  m->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
   rs = {};
   EXPECT_FALSE(fs::FromVolumeMapper(m, *scene, rs, error));
-  EXPECT_NE(error.find("BlendMode"), std::string::npos) << error;
+  EXPECT_NE(error.find("BlendMode 6"), std::string::npos) << error;
+  m->SetBlendModeToIsoSurface();
+  rs = {};
+  ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
+  EXPECT_EQ(rs.blend, slv::BlendMode::Isosurface);
   m->SetBlendModeToMaximumIntensity();
   rs = {};
   ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
@@ -144,6 +150,25 @@ TEST(FrameSettings, GradientsOnlyWhenShadingOrAGradientOpacityNeedsThem)
   rs = {};
   fs::FromProperty(prop, rs);
   EXPECT_FALSE(fs::NeedsGradients(rs));
+}
+
+TEST(FrameSettings, IsoValuesFromTheVolumeProperty)
+{
+  vtkNew<vtkVolumeProperty> prop;
+  slv::RenderSettings rs;
+  rs.isoValues = { 7.0 }; // a previous frame's: replaced
+  fs::FromProperty(prop, rs);
+  EXPECT_EQ(rs.isoValues, std::vector<double>{ 0.0 }) << "VTK's default: one value, 0";
+  prop->GetIsoSurfaceValues()->SetNumberOfContours(0);
+  fs::FromProperty(prop, rs);
+  EXPECT_TRUE(rs.isoValues.empty());
+  prop->GetIsoSurfaceValues()->SetValue(0, 0.25);
+  prop->GetIsoSurfaceValues()->SetValue(1, std::numeric_limits<double>::quiet_NaN());
+  prop->GetIsoSurfaceValues()->SetValue(2, -3.0);
+  fs::FromProperty(prop, rs);
+  ASSERT_EQ(rs.isoValues.size(), 2u) << "a NaN value is crossed nowhere";
+  EXPECT_EQ(rs.isoValues[0], 0.25);
+  EXPECT_EQ(rs.isoValues[1], -3.0);
 }
 
 TEST(FrameSettings, NoLightsMeansAHeadlightAndNoWindowMeansNoDepth)

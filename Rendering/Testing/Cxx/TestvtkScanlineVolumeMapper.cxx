@@ -6,7 +6,10 @@
 
 #include <vtkActor.h>
 #include <vtkAutoInit.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkCompositeDataDisplayAttributes.h>
+#include <vtkContourValues.h>
+#include <vtkDataSetTriangleFilter.h>
 #include <vtkDummyController.h>
 #include <vtkMatrix4x4.h>
 #include <vtkMultiBlockDataSet.h>
@@ -528,7 +531,7 @@ TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
     r.mapper->AddObserver(vtkCommand::WarningEvent, messages);
     vtkNew<vtkPlane> bad;
     if (which == 0)
-      r.mapper->SetBlendModeToIsoSurface();
+      r.mapper->SetBlendModeToSlice();
     else
     {
       bad->SetNormal(0, 0, 0);
@@ -539,6 +542,58 @@ TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
     EXPECT_GE(messages->errors, 1);
     EXPECT_NE(messages->text.find(which == 0 ? "BlendMode" : "Clipping plane"), std::string::npos)
       << messages->text;
+  }
+}
+
+// ISOSURFACE_BLEND through vtkVolumeProperty's IsoSurfaceValues: a box
+// whose field is linear along the view crosses each value on one plane, so
+// every pixel inside shows the transfer functions at that value, the
+// nearer surface over the farther (closed form), on image data and on the
+// same box as tetrahedra alike.
+TEST(vtkScanlineVolumeMapper, IsosurfaceBlendShowsTheTransferFunctionsAtEachValue)
+{
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  auto im = box(lo, hi, 4, [](double, double, double z) { return z + 0.5; });
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(im);
+  tets->Update();
+  auto prop = constantProperty(0.6, 0, 1);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(0, 0, 1, 0.5);
+  colour->AddRGBPoint(1, 1, 0, 0.5);
+  prop->SetColor(colour);
+  prop->GetIsoSurfaceValues()->SetValue(0, 0.3);
+  prop->GetIsoSurfaceValues()->SetValue(1, 0.8);
+  // Looking down -z: s = 0.8 is nearer than 0.3.
+  const auto surface = [](double s) {
+    return std::array<double, 4>{ 0.6 * s, 0.6 * (1 - s), 0.3, 0.6 };
+  };
+  const auto front = surface(0.8), back = surface(0.3);
+  std::array<double, 4> want;
+  for (int c = 0; c < 4; ++c)
+    want[c] = front[c] + (1 - front[3]) * back[c];
+  for (vtkDataObject* data : { static_cast<vtkDataObject*>(im), tets->GetOutputDataObject(0) })
+  {
+    Render r;
+    r.mapper->SetBlendModeToIsoSurface();
+    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
+    orthoCamera(r.renderer->GetActiveCamera(), dir, up, 1.0, focal);
+    const std::vector<float>& img = r.run(data, prop, 24, 24);
+    ASSERT_EQ(img.size(), 24u * 24u * 4u);
+    double worst = 0;
+    int inside = 0;
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 24; ++i)
+      {
+        const double x = -1 + 2.0 * (i + 0.5) / 24, y = -1 + 2.0 * (j + 0.5) / 24;
+        if (std::abs(x) > 0.45 || std::abs(y) > 0.45)
+          continue;
+        ++inside;
+        for (int c = 0; c < 4; ++c)
+          worst = std::max(worst, std::abs(img[4 * (j * 24 + i) + c] - want[c]));
+      }
+    EXPECT_GT(inside, 80);
+    EXPECT_LT(worst, 1e-5) << data->GetClassName();
   }
 }
 
