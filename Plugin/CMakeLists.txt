@@ -15,8 +15,8 @@ scanline_configure_with_settings(ScanlineVolumeRepresentation.xml.in
 #                    [STOCK_NAMES <name>...]): the extension offering Scan-line
 # Volume in <representation>, made from the one template. Its XML lands in
 # scanline_extension_xmls. STOCK_NAMES are this representation's own
-# properties that the plugin also has (BlendMode, Shade of image data's
-# Volume): exposing ours under the same name would replace ParaView's, so
+# properties that the plugin also has (BlendMode, Shade, IsosurfaceValues of
+# image data's Volume): exposing ours under the same name would replace ParaView's, so
 # they are exposed as Scanline<name>, and not shared, which leaves stock
 # Volume exactly as it is without the plugin.
 set(scanline_extension_xmls "")
@@ -35,6 +35,18 @@ function(scanline_extension extended data shared note)
     endif()
   endforeach()
   string(REGEX REPLACE "\n$" "" SCANLINE_BLEND_SHADE_PROPERTIES "${SCANLINE_BLEND_SHADE_PROPERTIES}")
+  # The iso-values, shown while the blend mode (whichever name it has here)
+  # is Isosurface.
+  set(SCANLINE_BLEND_NAME BlendMode)
+  set(SCANLINE_ISO_PROPERTY "<Property name=\"IsosurfaceValues\" />")
+  if("BlendMode" IN_LIST arg_STOCK_NAMES)
+    set(SCANLINE_BLEND_NAME ScanlineBlendMode)
+  endif()
+  if("IsosurfaceValues" IN_LIST arg_STOCK_NAMES)
+    list(APPEND exceptions IsosurfaceValues)
+    set(SCANLINE_ISO_PROPERTY
+      "<Property name=\"IsosurfaceValues\" exposed_name=\"ScanlineIsosurfaceValues\" />")
+  endif()
   set(sources ${shared})
   if(NOT shared STREQUAL "SurfaceRepresentation")
     list(APPEND sources SurfaceRepresentation)
@@ -78,14 +90,14 @@ scanline_extension(StructuredGridRepresentation
 if(SCANLINE_PARAVIEW_HAS_RECTILINEAR_REPRESENTATION)
   scanline_extension(UniformGridRepresentation
     "image data (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
-    STOCK_NAMES BlendMode Shade)
+    STOCK_NAMES BlendMode Shade IsosurfaceValues)
   scanline_extension(RectilinearGridRepresentation
     "rectilinear grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
-    STOCK_NAMES BlendMode Shade)
+    STOCK_NAMES BlendMode Shade IsosurfaceValues)
 else()
   scanline_extension(UniformGridRepresentation
     "image data and rectilinear grids (single or in multiblocks)" VolumeRepresentation
-    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade)
+    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade IsosurfaceValues)
 endif()
 
 paraview_add_plugin(ScanlineVolume

@@ -1,5 +1,4 @@
 #include "vtkScanlineSceneBuilder.h"
-#include "vtkScanlineVolumeMapper.h" // For its VectorMode values
 
 #include "vtkAbstractMapper.h"
 #include "vtkCellArray.h"
@@ -390,15 +389,13 @@ bool vtkScanlineSceneBuilder::AddBlock(
                                    << "; block skipped.");
     return false;
   }
-  // The scalars: one-component arrays as they are; of others component 0,
-  // the magnitude or the chosen component (the mapper's VectorMode).
+  // The scalars: one-component arrays as they are; of others the magnitude
+  // or the chosen component (the mapper's VectorMode).
   const int ncomp = scalars ? scalars->GetNumberOfComponents() : 1;
   int component = 0;
-  if (ncomp > 1 && sel.vectorMode == vtkScanlineVolumeMapper::MAGNITUDE)
-    component = -1;
-  else if (ncomp > 1 && sel.vectorMode == vtkScanlineVolumeMapper::COMPONENT)
+  if (ncomp > 1)
   {
-    component = sel.vectorComponent;
+    component = sel.component;
     if (component >= ncomp)
     {
       vtkWarningWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "

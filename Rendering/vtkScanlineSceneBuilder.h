@@ -5,7 +5,7 @@
  *
  * Each leaf block (vtkStructuredGrid, vtkUnstructuredGrid, vtkImageData,
  * vtkRectilinearGrid) becomes one slv::Grid; its scalars are the selected
- * array's component 0, magnitude or chosen component (Selection::vectorMode).
+ * array's magnitude or chosen component (Selection::component).
  * Blanking: vtkGhostType HIDDEN points/cells, and a PLOT3D "IBlank" point
  * array where values <= 0 are blanked (0 = hole; negative = fringe point
  * owned by another grid), are outside the grid; so are DUPLICATECELL ghost
@@ -49,16 +49,14 @@ public:
     /// indexes, the same as with any array free of NaN/Inf.
     bool geometryOnly = false;
     int quadSplit = 2; ///< triangles per quadrilateral face: 2 or 4
-    /// Multi-component arrays (vtkScanlineVolumeMapper::VectorMode): -1
-    /// component 0, 0 the magnitude, 1 component vectorComponent.
-    int vectorMode = -1;
-    int vectorComponent = 0;
+    /// What a multi-component array renders (the mapper's VectorMode and
+    /// VectorComponent): -1 its magnitude, else this component.
+    int component = 0;
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
              arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly &&
-             quadSplit == o.quadSplit && vectorMode == o.vectorMode &&
-             vectorComponent == o.vectorComponent;
+             quadSplit == o.quadSplit && component == o.component;
     }
   };
 

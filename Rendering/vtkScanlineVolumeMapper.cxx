@@ -152,8 +152,9 @@ bool vtkScanlineVolumeMapper::UpdateScene()
   sel.arrayId = this->ArrayId;
   sel.arrayName = this->ArrayName ? this->ArrayName : "";
   sel.quadSplit = this->QuadSplit;
-  sel.vectorMode = this->VectorMode;
-  sel.vectorComponent = this->VectorComponent;
+  sel.component = this->VectorMode == MAGNITUDE   ? -1
+                  : this->VectorMode == COMPONENT ? this->VectorComponent
+                                                  : 0;
   Internals& d = *this->Impl;
   const bool any = d.Scene->Update(this->GetInputDataObject(0, 0), surfaces, sel,
     this->UseKdTree != 0, d.Matrix, this, this->IsParallel());

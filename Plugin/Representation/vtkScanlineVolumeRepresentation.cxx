@@ -8,6 +8,7 @@
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositeDataSetRange.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -150,6 +151,8 @@ vtkScanlineVolumeRepresentation::vtkScanlineVolumeRepresentation()
   this->Mapper->SetController(vtkMultiProcessController::GetGlobalController());
   this->Mapper->SetCompositeDataDisplayAttributes(this->BlockAttributes);
   this->Property->SetScalarOpacityUnitDistance(1.0);
+  // vtkVolumeProperty starts with one iso-value, 0; ParaView's with none.
+  this->Property->GetIsoSurfaceValues()->SetNumberOfContours(0);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
 
@@ -668,6 +671,17 @@ bool finiteValue(vtkObject* self, const char* name, double v)
   return false;
 }
 } // namespace
+
+void vtkScanlineVolumeRepresentation::SetNumberOfIsosurfaces(int n)
+{
+  this->Property->GetIsoSurfaceValues()->SetNumberOfContours(std::max(0, n));
+}
+
+void vtkScanlineVolumeRepresentation::SetIsosurfaceValue(int i, double value)
+{
+  if (i >= 0 && finiteValue(this, "IsosurfaceValues", value))
+    this->Property->GetIsoSurfaceValues()->SetValue(i, value);
+}
 
 void vtkScanlineVolumeRepresentation::SetShade(int shade)
 {

@@ -148,10 +148,20 @@ public:
   /**
    * How samples along a ray combine (vtkVolumeMapper's blend modes):
    * 0 Composite (default), 1 Maximum intensity, 2 Minimum intensity,
-   * 3 Average intensity, 4 Additive; clamped to 0..4.
+   * 3 Average intensity, 4 Additive, 5 Isosurface; clamped to 0..5.
    */
   vtkSetClampMacro(BlendMode, int, slv::settings::blendMode.lo, slv::settings::blendMode.hi);
   vtkGetMacro(BlendMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * The iso-values BlendMode Isosurface draws (the volume property's
+   * IsoSurfaceValues; ParaView's IsosurfaceValues): none until set, as
+   * ParaView's Volume. A value that is not finite is refused with an error.
+   */
+  void SetNumberOfIsosurfaces(int n);
+  void SetIsosurfaceValue(int i, double value);
   ///@}
 
   ///@{

@@ -51,8 +51,9 @@ inline constexpr Setting<int> subdivisions{ "Subdivisions", 1, 1024, 8 };
 inline constexpr Setting<int> preIntegrationTableSize{ "PreIntegrationTableSize", 16, 1024, 256 };
 /// Triangles per quadrilateral face: 2 or 4 (a value below 3 means 2).
 inline constexpr Setting<int> quadSplit{ "QuadSplit", 2, 4, 2 };
-/// slv::BlendMode: Composite, Maximum, Minimum, Average intensity, Additive.
-inline constexpr Setting<int> blendMode{ "BlendMode", 0, 4, 0 };
+/// slv::BlendMode: Composite, Maximum, Minimum, Average intensity, Additive,
+/// Isosurface.
+inline constexpr Setting<int> blendMode{ "BlendMode", 0, 5, 0 };
 /// Use an attached k-d tree (culling, previews).
 inline constexpr Setting<int> useKdTree{ "UseKdTree", 0, 1, 1 };
 /// -1 renders the cells; 0..64 draws the k-d tree's preview at that depth.
