@@ -19,8 +19,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scanline_test_utils as u
-from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunction, Hide, Render,
-                             Show, Tetrahedralize, Wavelet)
+from paraview.simple import (GetColorTransferFunction, Hide, Render, Show, Tetrahedralize,
+                             Wavelet)
 
 u.hold_x_display()
 u.load_plugin(globals())

@@ -25,7 +25,6 @@ It runs itself twice as child processes, without and with the plugin:
 import builtins
 import json
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -227,26 +226,13 @@ def render_effects(view):
 
 
 def run_child(mode):
-    outdir = u.output_path(mode)
-    os.makedirs(outdir, exist_ok=True)
-    pvpython = os.environ["SCANLINE_PVPYTHON"]
-    proc = subprocess.run([pvpython, os.path.abspath(__file__), mode, outdir],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=240)
-    u.log("---- %s child (exit %d) ----\n%s" % (mode, proc.returncode, proc.stdout[-4000:]))
-    u.check(proc.returncode == 0, "%s child exits with 0" % mode)
-    record = os.path.join(outdir, "record.json")
-    if not os.path.isfile(record):
-        u.check(False, "%s child wrote its record" % mode)
-        sys.exit(u.finish("TestScanlineVolumePanel"))
-    with open(record) as f:
-        return json.load(f), proc.stdout
+    return u.run_child(__file__, mode, "TestScanlineVolumePanel")
 
 
 def parent():
     check = u.check
-    stock, _ = run_child("stock")
-    plugin, plugin_out = run_child("plugin")
+    _, stock, _ = run_child("stock")
+    _, plugin, plugin_out = run_child("plugin")
     check("Failed to locate property" not in plugin_out, "no property group refers to a missing property")
     for name in [n for n in stock if n != "images"]:
         s, p = stock[name], plugin[name]

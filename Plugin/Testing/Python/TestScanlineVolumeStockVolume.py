@@ -17,7 +17,6 @@ ScanlineBlendMode and ScanlineShade, independent of stock Volume's.
 """
 import json
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -140,20 +139,7 @@ def child(mode, outdir):
 
 
 def run_child(mode):
-    outdir = u.output_path(mode)
-    os.makedirs(outdir, exist_ok=True)
-    pvpython = os.environ["SCANLINE_PVPYTHON"]
-    proc = subprocess.run([pvpython, os.path.abspath(__file__), mode, outdir],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=240)
-    u.log("---- %s child (exit %d) ----\n%s" % (mode, proc.returncode, proc.stdout))
-    u.check(proc.returncode == 0, "%s child exits with 0" % mode)
-    record = os.path.join(outdir, "record.json")
-    if not os.path.isfile(record):
-        u.check(False, "%s child wrote its record" % mode)
-        sys.exit(u.finish("TestScanlineVolumeStockVolume"))
-    with open(record) as f:
-        return outdir, json.load(f), proc.stdout
+    return u.run_child(__file__, mode, "TestScanlineVolumeStockVolume")
 
 
 def parent():

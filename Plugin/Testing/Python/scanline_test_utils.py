@@ -87,6 +87,29 @@ def exit_with(name):
     sys.exit(code)
 
 
+def run_child(script, mode, name, timeout=240):
+    """Runs `script` again as a child pvpython (SCANLINE_PVPYTHON) with the
+    arguments `mode outdir`, outdir a fresh folder of the output; the child
+    writes its findings to outdir/record.json. Returns (outdir, record,
+    captured output); a child that fails or writes no record fails the test
+    `name` and ends it."""
+    import json
+    import subprocess
+    outdir = output_path(mode)
+    os.makedirs(outdir, exist_ok=True)
+    proc = subprocess.run([os.environ["SCANLINE_PVPYTHON"], os.path.abspath(script), mode, outdir],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          timeout=timeout)
+    log("---- %s child (exit %d) ----\n%s" % (mode, proc.returncode, proc.stdout))
+    check(proc.returncode == 0, "%s child exits with 0" % mode)
+    record = os.path.join(outdir, "record.json")
+    if not os.path.isfile(record):
+        check(False, "%s child wrote its record" % mode)
+        sys.exit(finish(name))
+    with open(record) as f:
+        return outdir, json.load(f), proc.stdout
+
+
 def output_dir():
     d = os.environ.get("SCANLINE_TEST_OUTPUT") or os.getcwd()
     os.makedirs(d, exist_ok=True)
