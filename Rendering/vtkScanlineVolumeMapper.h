@@ -16,13 +16,12 @@
  *
  * It honours vtkVolumeMapper's blend modes (composite, maximum, minimum,
  * average intensity, additive, isosurface: the volume property's
- * IsoSurfaceValues, unshaded, each surface of the colour and opacity the
- * transfer functions give its value, front to back), cropping (VTK_CROP_SUBVOLUME: the restrict
- * box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume
- * property's colour, scalar opacity (unit distance), shading and gradient
- * opacity, opaque geometry drawn before it, and the camera's near plane.
- * Multi-component scalars render component 0, their magnitude or a chosen
- * component (VectorMode). Blanked points and cells (vtkGhostType HIDDEN,
+ * IsoSurfaceValues, each surface of the colour and opacity the transfer
+ * functions give its value, lit when Shade is on, front to back), cropping (VTK_CROP_SUBVOLUME: the
+ * restrict box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume property's
+ * colour, scalar opacity (unit distance), shading and gradient opacity, opaque geometry drawn
+ * before it, and the camera's near plane. Multi-component scalars render component 0, their
+ * magnitude or a chosen component (VectorMode). Blanked points and cells (vtkGhostType HIDDEN,
  * PLOT3D IBlank) are outside their grid, and duplicate ghost cells
  * (vtkGhostType DUPLICATECELL) are left out. An attached k-d tree
  * (vtkScanlineKdTreeFilter) culls and gives previews (thesis 3.4);

@@ -154,10 +154,16 @@ Vec3 Compositor::gridGradient(std::uint32_t g, double u) const
 
 Compositor::Tint Compositor::tintOf(const Fragment*, double ua, double ub) const
 {
+  return tintAt(0.5 * (ua + ub), -1);
+}
+
+Compositor::Tint Compositor::tintAt(double um, std::int32_t grid) const
+{
   Tint tint;
-  const double um = 0.5 * (ua + ub);
   Vec3 g{ 0, 0, 0 };
-  if (Settings.overlap == OverlapPolicy::Priority)
+  if (grid >= 0)
+    g = gridGradient(std::uint32_t(grid), um);
+  else if (Settings.overlap == OverlapPolicy::Priority)
   {
     std::uint32_t best = Covering[0];
     for (std::uint32_t h : Covering)
@@ -260,7 +266,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   if (n == 0)
     return 0;
   const bool compositing = Settings.blend == BlendMode::Composite;
-  Grads = compositing ? attributes.gradients : nullptr;
+  const bool shadedSurfaces = Settings.blend == BlendMode::Isosurface && ShadeOn;
+  Grads = compositing || shadedSurfaces ? attributes.gradients : nullptr;
   const Rgba* colours = compositing ? attributes.colours : nullptr;
   if (Grads)
   {
@@ -482,13 +489,13 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
       {
         double va, vb;
         gridEnds(g, f, ua, ub, va, vb);
-        crossIsoValues(va, vb);
+        crossIsoValues(va, vb, ua, ub, std::int32_t(g));
       }
     else
     {
       double s0 = 0, s1 = 0;
       coveringEnds(f, ua, ub, s0, s1);
-      crossIsoValues(s0, s1);
+      crossIsoValues(s0, s1, ua, ub, -1);
     }
     return;
   }
@@ -547,7 +554,7 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
   }
 }
 
-void Compositor::crossIsoValues(double va, double vb)
+void Compositor::crossIsoValues(double va, double vb, double ua, double ub, std::int32_t g)
 {
   // Half-open at the front: where consecutive intervals meet, a value equal
   // to the shared end is crossed once, by the interval in front. A constant
@@ -565,9 +572,11 @@ void Compositor::crossIsoValues(double va, double vb)
       return;
     const TransferTable::Entry e = Tf.lookup(v);
     const double w = (1 - Blend.A) * opacityOf(Tf, e);
-    Blend.C[0] += w * e.r;
-    Blend.C[1] += w * e.g;
-    Blend.C[2] += w * e.b;
+    // Shading changes the colour only: a surface's opacity is its value's.
+    const TransferTable::Entry lit = Grads ? tintAt(ua + t * (ub - ua), g)(e) : e;
+    Blend.C[0] += w * lit.r;
+    Blend.C[1] += w * lit.g;
+    Blend.C[2] += w * lit.b;
     Blend.A += w;
   }
 }

@@ -100,6 +100,8 @@ private:
     }
   };
   Tint tintOf(const Fragment* f, double ua, double ub) const;
+  /// The tint at u from the covering field's gradient, or grid g's (g >= 0).
+  Tint tintAt(double u, std::int32_t g) const;
   /// Grid g's gradient at u, linear between its crossings.
   Vec3 gridGradient(std::uint32_t g, double u) const;
   const Vec3* Grads = nullptr; ///< this pixel's fragment gradients, or none
@@ -119,8 +121,9 @@ private:
     double C[3] = { 0, 0, 0 }, A = 0; ///< Isosurface: premultiplied, front to back
   };
   /// Composites, in depth order, the iso-surfaces that a field linear over
-  /// an interval, va at its front and vb at its back, crosses.
-  void crossIsoValues(double va, double vb);
+  /// [ua, ub], va at its front and vb at its back, crosses; shaded, when
+  /// shading is on, by the gradient there (of grid g when g >= 0).
+  void crossIsoValues(double va, double vb, double ua, double ub, std::int32_t g);
   std::vector<std::pair<double, double>> Crossings; ///< (fraction, value), reused
   BlendState Blend;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?

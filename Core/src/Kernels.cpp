@@ -59,7 +59,8 @@ Effects Effects::of(const std::vector<GridSummary>& grids, const ScreenTransform
     e.rayInterval = e.rayInterval || cuts(p, all);
   e.method = resolvedIntegration(settings);
   const bool composite = e.blend == BlendMode::Composite;
-  e.shade = composite && gradients && shadingActive(settings);
+  // Isosurfaces are shaded by the field's gradient as the volume is.
+  e.shade = (composite || e.blend == BlendMode::Isosurface) && gradients && shadingActive(settings);
   e.gradientOpacity = composite && gradients && gradientOpacityActive(settings);
   return e;
 }

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "slv/Gradients.h"
 #include "slv/Renderer.h"
 #include "slv/TransferTable.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -145,4 +147,33 @@ TEST(Isosurface, OverlappingCopiesOfTheFieldDrawOneSurface)
   int seen = 0;
   EXPECT_LT(worstError(im, surfaceColour(0.4), seen), 1e-5);
   EXPECT_GT(seen, 300);
+}
+
+TEST(Isosurface, ShadingLightsTheSurfaceByTheFieldsGradient)
+{
+  // The gradient (0, 0, 1) faces the eye and a light behind it: diffuse
+  // (n . l) = 1 and specular (n . h)^p = 1, so the colour c becomes
+  // min(1, c (ka + kd) + ks); the opacity stays the value's.
+  Grid box = linearBox(3);
+  box.gradients = pointGradients(box);
+  RenderSettings rs;
+  rs.blend = BlendMode::Isosurface;
+  rs.isoValues = { 0.3 };
+  rs.shading.enabled = true;
+  rs.shading.ambient = 0.3;
+  rs.shading.diffuse = 0.5;
+  rs.shading.specular = 0.1;
+  rs.shading.specularPower = 20;
+  rs.lights.push_back({ { 0, 0, 1 }, { 1, 1, 1 } });
+  const Image im = slvtest::renderGrids({ &box }, slvtest::orthoCamera(), 40, 40, rampTable(), rs);
+  const double a = 0.6, s = 0.3;
+  const auto lit = [](double c) { return std::min(1.0, c * 0.8 + 0.1); };
+  int seen = 0;
+  EXPECT_LT(worstError(im, { lit(s) * a, lit(1 - s) * a, lit(0.5) * a, a }, seen), 1e-5);
+  EXPECT_GT(seen, 300);
+  // Without gradients on the grid the surface is left unshaded.
+  Grid flat = linearBox(3);
+  const Image unlit =
+    slvtest::renderGrids({ &flat }, slvtest::orthoCamera(), 40, 40, rampTable(), rs);
+  EXPECT_LT(worstError(unlit, surfaceColour(s), seen), 1e-5);
 }

@@ -12,7 +12,8 @@ same surface:
     under 3% of those covered by either (the GPU ray caster samples the
     trilinear field in steps, this renderer crosses it exactly per cell, and
     tetrahedra interpolate linearly);
-and an iso-value outside the data draws nothing.
+with ScanlineShade on, the surface is lit (another image, the same
+outline); and an iso-value outside the data draws nothing.
 """
 import os
 import sys
@@ -94,6 +95,16 @@ want = [int(round(255 * c)) for c in mapped]
 check(colour is not None and max(abs(x - y) for x, y in zip(colour, want)) <= 2,
       "the colour is the colour map's at %g: %s (map %s)" % (ISO, colour, want))
 check(rep.BlendMode == "Isosurface", "stock Volume's own BlendMode kept its value")
+
+# Shade on: the surface is lit by the field's gradient; its outline stays.
+rep.ScanlineShade = 1
+Render(view)
+shaded = u.Image(u.screenshot(view, "scanline_isosurface_shaded.png"))
+a, b = mask(ours), mask(shaded)
+check(sum(1 for x, y in zip(a, b) if x != y) == 0 and shaded.max_difference(ours) > 8,
+      "ScanlineShade lights the surface (%d levels) and keeps its outline"
+      % shaded.max_difference(ours))
+rep.ScanlineShade = 0
 
 rep.ScanlineIsosurfaceValues = [1000.0]
 Render(view)
