@@ -210,15 +210,22 @@ bool FromVolumeMapper(vtkVolumeMapper* m, const vtkScanlineSceneBuilder& scene,
   return ok;
 }
 
-void FromProperty(vtkVolumeProperty* prop, slv::RenderSettings& rs)
+void FromProperty(vtkVolumeProperty* prop, slv::RenderSettings& rs, std::string& warning)
 {
   // The iso-values of ISOSURFACE_BLEND; a value that is not finite is
-  // crossed nowhere.
+  // crossed nowhere, and the caller is told.
+  warning.clear();
   rs.isoValues.clear();
   vtkContourValues* iso = prop->GetIsoSurfaceValues();
+  int dropped = 0;
   for (int i = 0; iso && i < iso->GetNumberOfContours(); ++i)
     if (std::isfinite(iso->GetValue(i)))
       rs.isoValues.push_back(iso->GetValue(i));
+    else
+      ++dropped;
+  if (dropped > 0)
+    warning = "IsoSurfaceValues holds " + std::to_string(dropped) +
+              " value(s) that are NaN or infinite; no surface is drawn for them.";
   if (!prop->GetDisableGradientOpacity(0))
   {
     // VTK's default function is 1 everywhere: then the core finds it

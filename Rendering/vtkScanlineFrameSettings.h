@@ -46,8 +46,9 @@ bool Camera(
 bool FromVolumeMapper(vtkVolumeMapper* mapper, const vtkScanlineSceneBuilder& scene,
   slv::RenderSettings& rs, std::string& error);
 
-/// The property's gradient opacity and shading (component 0) into `rs`.
-void FromProperty(vtkVolumeProperty* property, slv::RenderSettings& rs);
+/// The property's iso-values, gradient opacity and shading (component 0)
+/// into `rs`; `warning` says what was left out (empty when nothing was).
+void FromProperty(vtkVolumeProperty* property, slv::RenderSettings& rs, std::string& warning);
 
 /// Whether `rs` needs the grids' gradients (shading, or a gradient opacity
 /// other than 1 everywhere).

@@ -321,7 +321,11 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.preIntegration = preIntegrated ? d.Transfer.GetPreIntegration() : nullptr;
   if (d.Scene->GetTreeUsable())
     rs.tree = &d.Scene->GetTree().tree;
-  vtkScanlineFrameSettings::FromProperty(prop, rs);
+  std::string propertyWarning;
+  vtkScanlineFrameSettings::FromProperty(prop, rs, propertyWarning);
+  if (!propertyWarning.empty() && propertyWarning != d.WarnedProperty)
+    vtkWarningMacro(<< propertyWarning);
+  d.WarnedProperty = propertyWarning;
   if (vtkScanlineFrameSettings::NeedsGradients(rs))
     d.Scene->UpdateGradients(this);
   const bool surfaces = d.Scene->UpdateSurfaceMaterials(

@@ -19,6 +19,7 @@
 #include "slv/Renderer.h"
 
 #include <array>
+#include <string>
 
 struct vtkScanlineVolumeMapper::Internals
 {
@@ -43,6 +44,7 @@ struct vtkScanlineVolumeMapper::Internals
   bool PreviewWarned = false;
   bool WarnedParallelDepth = false, WarnedParallelPreview = false;
   int WarnedSurfaceBlend = -1; ///< the blend mode last warned about
+  std::string WarnedProperty;  ///< the volume property's last warning, said once
 };
 
 #endif

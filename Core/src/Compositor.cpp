@@ -482,21 +482,23 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
   const BlendMode mode = Settings.blend;
   if (mode == BlendMode::Isosurface)
   {
-    // Under Sum every grid is a separate medium with surfaces of its own;
-    // otherwise the covering field's.
+    // Under Sum every grid is a separate medium with surfaces of its own,
+    // all sorted by depth together; otherwise the covering field's.
+    Crossings.clear();
     if (Settings.overlap == OverlapPolicy::Sum)
       for (std::uint32_t g : Covering)
       {
         double va, vb;
         gridEnds(g, f, ua, ub, va, vb);
-        crossIsoValues(va, vb, ua, ub, std::int32_t(g));
+        gatherIsoCrossings(va, vb, std::int32_t(g));
       }
     else
     {
       double s0 = 0, s1 = 0;
       coveringEnds(f, ua, ub, s0, s1);
-      crossIsoValues(s0, s1, ua, ub, -1);
+      gatherIsoCrossings(s0, s1, -1);
     }
+    compositeIsoCrossings(ua, ub);
     return;
   }
   if (mode == BlendMode::MaximumIntensity || mode == BlendMode::MinimumIntensity)
@@ -554,26 +556,31 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
   }
 }
 
-void Compositor::crossIsoValues(double va, double vb, double ua, double ub, std::int32_t g)
+void Compositor::gatherIsoCrossings(double va, double vb, std::int32_t g)
 {
   // Half-open at the front: where consecutive intervals meet, a value equal
   // to the shared end is crossed once, by the interval in front. A constant
   // field equal to an iso-value crosses nothing (no surface has a side).
-  Crossings.clear();
   if (!(va != vb))
     return;
   for (double v : Settings.isoValues)
     if ((va < v && v <= vb) || (va > v && v >= vb))
-      Crossings.emplace_back((v - va) / (vb - va), v);
-  std::sort(Crossings.begin(), Crossings.end());
-  for (const auto& [t, v] : Crossings)
+      Crossings.push_back({ (v - va) / (vb - va), v, g });
+}
+
+void Compositor::compositeIsoCrossings(double ua, double ub)
+{
+  std::sort(Crossings.begin(), Crossings.end(),
+    [](const IsoCrossing& a, const IsoCrossing& b)
+    { return a.t != b.t ? a.t < b.t : a.grid < b.grid; });
+  for (const IsoCrossing& c : Crossings)
   {
     if (Blend.A >= Settings.earlyTerminationOpacity)
       return;
-    const TransferTable::Entry e = Tf.lookup(v);
+    const TransferTable::Entry e = Tf.lookup(c.value);
     const double w = (1 - Blend.A) * opacityOf(Tf, e);
     // Shading changes the colour only: a surface's opacity is its value's.
-    const TransferTable::Entry lit = Grads ? tintAt(ua + t * (ub - ua), g)(e) : e;
+    const TransferTable::Entry lit = Grads ? tintAt(ua + c.t * (ub - ua), c.grid)(e) : e;
     Blend.C[0] += w * lit.r;
     Blend.C[1] += w * lit.g;
     Blend.C[2] += w * lit.b;

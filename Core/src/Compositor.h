@@ -120,11 +120,18 @@ private:
     double sum = 0, length = 0;
     double C[3] = { 0, 0, 0 }, A = 0; ///< Isosurface: premultiplied, front to back
   };
-  /// Composites, in depth order, the iso-surfaces that a field linear over
-  /// [ua, ub], va at its front and vb at its back, crosses; shaded, when
-  /// shading is on, by the gradient there (of grid g when g >= 0).
-  void crossIsoValues(double va, double vb, double ua, double ub, std::int32_t g);
-  std::vector<std::pair<double, double>> Crossings; ///< (fraction, value), reused
+  /// Appends the iso-surface crossings of a field linear over the current
+  /// interval, va at its front and vb at its back (grid g's when g >= 0).
+  void gatherIsoCrossings(double va, double vb, std::int32_t g);
+  /// Composites the gathered crossings of [ua, ub] in depth order, shaded,
+  /// when shading is on, by their grid's gradient there.
+  void compositeIsoCrossings(double ua, double ub);
+  struct IsoCrossing
+  {
+    double t, value; ///< fraction of the interval, iso-value
+    std::int32_t grid;
+  };
+  std::vector<IsoCrossing> Crossings; ///< reused
   BlendState Blend;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?
   bool outranks(std::uint32_t g, std::uint32_t h) const;

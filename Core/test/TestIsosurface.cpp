@@ -177,3 +177,27 @@ TEST(Isosurface, ShadingLightsTheSurfaceByTheFieldsGradient)
     slvtest::renderGrids({ &flat }, slvtest::orthoCamera(), 40, 40, rampTable(), rs);
   EXPECT_LT(worstError(unlit, surfaceColour(s), seen), 1e-5);
 }
+
+TEST(Isosurface, SumSortsTheSurfacesOfAllGridsByDepth)
+{
+  // Two single-cell grids share one interval: a rises to the front
+  // (s = z + 0.5), b falls (s = 0.5 - z). With values 0.3 and 0.6 the
+  // crossings lie at depths b 0.3, a 0.6, b 0.6, a 0.3 from the front; taken
+  // grid by grid they would be 0.6, 0.3, 0.3, 0.6: another colour.
+  const Grid a = linearBox(2);
+  const Grid b = slvtest::boxGrid(
+    { -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 2, [](const Vec3& p) { return 0.5 - p.z; });
+  RenderSettings rs;
+  rs.blend = BlendMode::Isosurface;
+  rs.isoValues = { 0.3, 0.6 };
+  rs.overlap = OverlapPolicy::Sum;
+  const Image im =
+    slvtest::renderGrids({ &a, &b }, slvtest::orthoCamera(), 40, 40, rampTable(), rs);
+  const auto c3 = surfaceColour(0.3), c6 = surfaceColour(0.6);
+  const auto expected = over(c3, over(c6, over(c6, c3)));
+  const auto gridByGrid = over(c6, over(c3, over(c3, c6)));
+  EXPECT_GT(std::abs(expected[0] - gridByGrid[0]), 0.01);
+  int seen = 0;
+  EXPECT_LT(worstError(im, expected, seen), 1e-5);
+  EXPECT_GT(seen, 300);
+}

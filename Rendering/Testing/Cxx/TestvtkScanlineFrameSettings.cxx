@@ -129,12 +129,13 @@ TEST(FrameSettings, GradientsOnlyWhenShadingOrAGradientOpacityNeedsThem)
 {
   vtkNew<vtkVolumeProperty> prop;
   slv::RenderSettings rs;
-  fs::FromProperty(prop, rs);
+  std::string warning;
+  fs::FromProperty(prop, rs, warning);
   EXPECT_FALSE(fs::NeedsGradients(rs)) << "VTK's default gradient opacity is 1 everywhere";
   prop->ShadeOn();
   prop->SetAmbient(0.3);
   rs = {};
-  fs::FromProperty(prop, rs);
+  fs::FromProperty(prop, rs, warning);
   EXPECT_TRUE(rs.shading.enabled);
   EXPECT_EQ(rs.shading.ambient, 0.3);
   EXPECT_TRUE(fs::NeedsGradients(rs));
@@ -144,11 +145,11 @@ TEST(FrameSettings, GradientsOnlyWhenShadingOrAGradientOpacityNeedsThem)
   go->AddPoint(1, 1);
   prop->SetGradientOpacity(go);
   rs = {};
-  fs::FromProperty(prop, rs);
+  fs::FromProperty(prop, rs, warning);
   EXPECT_TRUE(fs::NeedsGradients(rs));
   prop->DisableGradientOpacityOn();
   rs = {};
-  fs::FromProperty(prop, rs);
+  fs::FromProperty(prop, rs, warning);
   EXPECT_FALSE(fs::NeedsGradients(rs));
 }
 
@@ -156,19 +157,24 @@ TEST(FrameSettings, IsoValuesFromTheVolumeProperty)
 {
   vtkNew<vtkVolumeProperty> prop;
   slv::RenderSettings rs;
+  std::string warning;
   rs.isoValues = { 7.0 }; // a previous frame's: replaced
-  fs::FromProperty(prop, rs);
+  fs::FromProperty(prop, rs, warning);
   EXPECT_EQ(rs.isoValues, std::vector<double>{ 0.0 }) << "VTK's default: one value, 0";
   prop->GetIsoSurfaceValues()->SetNumberOfContours(0);
-  fs::FromProperty(prop, rs);
+  fs::FromProperty(prop, rs, warning);
   EXPECT_TRUE(rs.isoValues.empty());
   prop->GetIsoSurfaceValues()->SetValue(0, 0.25);
   prop->GetIsoSurfaceValues()->SetValue(1, std::numeric_limits<double>::quiet_NaN());
   prop->GetIsoSurfaceValues()->SetValue(2, -3.0);
-  fs::FromProperty(prop, rs);
+  fs::FromProperty(prop, rs, warning);
   ASSERT_EQ(rs.isoValues.size(), 2u) << "a NaN value is crossed nowhere";
   EXPECT_EQ(rs.isoValues[0], 0.25);
   EXPECT_EQ(rs.isoValues[1], -3.0);
+  EXPECT_NE(warning.find("1 value(s) that are NaN or infinite"), std::string::npos) << warning;
+  prop->GetIsoSurfaceValues()->SetValue(1, 2.0);
+  fs::FromProperty(prop, rs, warning);
+  EXPECT_TRUE(warning.empty()) << warning;
 }
 
 TEST(FrameSettings, NoLightsMeansAHeadlightAndNoWindowMeansNoDepth)

@@ -595,6 +595,22 @@ TEST(vtkScanlineVolumeMapper, IsosurfaceBlendShowsTheTransferFunctionsAtEachValu
     EXPECT_GT(inside, 80);
     EXPECT_LT(worst, 1e-5) << data->GetClassName();
   }
+  // A NaN value draws nothing and is said once; the finite values still draw.
+  Render clean, nan;
+  for (Render* r : { &clean, &nan })
+  {
+    r->mapper->SetBlendModeToIsoSurface();
+    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
+    orthoCamera(r->renderer->GetActiveCamera(), dir, up, 1.0, focal);
+  }
+  const std::vector<float> finite = clean.run(im, prop, 24, 24);
+  vtkNew<MessageCounter> messages;
+  nan.mapper->AddObserver(vtkCommand::WarningEvent, messages);
+  prop->GetIsoSurfaceValues()->SetValue(2, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(nan.run(im, prop, 24, 24), finite);
+  nan.run(im, prop, 24, 24);
+  EXPECT_EQ(messages->warnings, 1) << messages->text;
+  EXPECT_NE(messages->text.find("NaN or infinite"), std::string::npos) << messages->text;
 }
 
 // Volume shading through vtkVolumeProperty. Neutral shading (ambient 1,
