@@ -15,8 +15,8 @@ scanline_configure_with_settings(ScanlineVolumeRepresentation.xml.in
 #                    [STOCK_NAMES <name>...]): the extension offering Scan-line
 # Volume in <representation>, made from the one template. Its XML lands in
 # scanline_extension_xmls. STOCK_NAMES are this representation's own
-# properties that the plugin also has (BlendMode, Shade, IsosurfaceValues of
-# image data's Volume): exposing ours under the same name would replace ParaView's, so
+# properties that the plugin also has (BlendMode, Shade, IsosurfaceValues and
+# SliceFunction of image data's Volume): exposing ours under the same name would replace ParaView's, so
 # they are exposed as Scanline<name>, and not shared, which leaves stock
 # Volume exactly as it is without the plugin.
 set(scanline_extension_xmls "")
@@ -46,6 +46,12 @@ function(scanline_extension extended data shared note)
     list(APPEND exceptions IsosurfaceValues)
     set(SCANLINE_ISO_PROPERTY
       "<Property name=\"IsosurfaceValues\" exposed_name=\"ScanlineIsosurfaceValues\" />")
+  endif()
+  set(SCANLINE_SLICE_PROPERTY "<Property name=\"SliceFunction\" />")
+  if("SliceFunction" IN_LIST arg_STOCK_NAMES)
+    list(APPEND exceptions SliceFunction)
+    set(SCANLINE_SLICE_PROPERTY
+      "<Property name=\"SliceFunction\" exposed_name=\"ScanlineSliceFunction\" />")
   endif()
   set(sources ${shared})
   if(NOT shared STREQUAL "SurfaceRepresentation")
@@ -90,14 +96,14 @@ scanline_extension(StructuredGridRepresentation
 if(SCANLINE_PARAVIEW_HAS_RECTILINEAR_REPRESENTATION)
   scanline_extension(UniformGridRepresentation
     "image data (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
-    STOCK_NAMES BlendMode Shade IsosurfaceValues)
+    STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction)
   scanline_extension(RectilinearGridRepresentation
     "rectilinear grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
-    STOCK_NAMES BlendMode Shade IsosurfaceValues)
+    STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction)
 else()
   scanline_extension(UniformGridRepresentation
     "image data and rectilinear grids (single or in multiblocks)" VolumeRepresentation
-    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade IsosurfaceValues)
+    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction)
 endif()
 
 paraview_add_plugin(ScanlineVolume

@@ -3,6 +3,7 @@
 #include "vtkActor2D.h"
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
+#include "vtkImplicitFunction.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
@@ -197,17 +198,44 @@ bool FromVolumeMapper(vtkVolumeMapper* m, const vtkScanlineSceneBuilder& scene,
   rs.averageRange[1] = average[1];
   bool ok = !m->GetCropping() || crop(m, scene, rs, why);
   const int blend = m->GetBlendMode();
-  if (ok && (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::ISOSURFACE_BLEND))
+  if (ok && (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::SLICE_BLEND))
   {
     why << "BlendMode " << blend
-        << " is not supported (composite, maximum, minimum, average intensity, additive and "
-           "isosurface are); nothing rendered.";
+        << " is not supported (composite, maximum, minimum, average intensity, additive, "
+           "isosurface and slice are); nothing rendered.";
     ok = false;
   }
   rs.blend = static_cast<slv::BlendMode>(blend);
   ok = ok && clipPlanes(m->GetClippingPlanes(), rs, why);
   error = why.str();
   return ok;
+}
+
+bool SlicePlane(vtkVolumeProperty* prop, slv::RenderSettings& rs, std::string& error)
+{
+  // VTK's ray casters slice only by a plane, given in world coordinates.
+  vtkPlane* plane = vtkPlane::SafeDownCast(prop->GetSliceFunction());
+  if (!plane)
+  {
+    error =
+      prop->GetSliceFunction()
+        ? std::string("SLICE_BLEND slices by a vtkPlane only; the volume property's SliceFunction "
+                      "is a ") +
+            prop->GetSliceFunction()->GetClassName() + "; nothing rendered."
+        : std::string("SLICE_BLEND needs a vtkPlane as the volume property's SliceFunction; it "
+                      "has none; nothing rendered.");
+    return false;
+  }
+  const double* o = plane->GetOrigin();
+  const double* n = plane->GetNormal();
+  if (!std::isfinite(o[0] + o[1] + o[2]) || !std::isfinite(n[0] + n[1] + n[2]) ||
+      !(n[0] * n[0] + n[1] * n[1] + n[2] * n[2] > 0))
+  {
+    error = "The slice plane has no finite origin and non-zero normal; nothing rendered.";
+    return false;
+  }
+  rs.slicePlane = { { o[0], o[1], o[2] }, { n[0], n[1], n[2] } };
+  return true;
 }
 
 void FromProperty(vtkVolumeProperty* prop, slv::RenderSettings& rs, std::string& warning)

@@ -46,6 +46,10 @@ bool Camera(
 bool FromVolumeMapper(vtkVolumeMapper* mapper, const vtkScanlineSceneBuilder& scene,
   slv::RenderSettings& rs, std::string& error);
 
+/// The property's SliceFunction as the plane of BlendMode::Slice; false, with
+/// `error`, when it is not a vtkPlane with a finite origin and a normal.
+bool SlicePlane(vtkVolumeProperty* property, slv::RenderSettings& rs, std::string& error);
+
 /// The property's iso-values, gradient opacity and shading (component 0)
 /// into `rs`; `warning` says what was left out (empty when nothing was).
 void FromProperty(vtkVolumeProperty* property, slv::RenderSettings& rs, std::string& warning);

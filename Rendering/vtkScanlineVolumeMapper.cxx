@@ -313,7 +313,8 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.subdivisions = this->Subdivisions;
   rs.genericKernel = this->ForceGenericKernel != 0;
   std::string error;
-  if (!vtkScanlineFrameSettings::FromVolumeMapper(this, scene, rs, error))
+  if (!vtkScanlineFrameSettings::FromVolumeMapper(this, scene, rs, error) ||
+      (this->BlendMode == SLICE_BLEND && !vtkScanlineFrameSettings::SlicePlane(prop, rs, error)))
   {
     vtkErrorMacro(<< error);
     return fail();

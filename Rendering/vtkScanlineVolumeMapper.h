@@ -17,7 +17,9 @@
  * It honours vtkVolumeMapper's blend modes (composite, maximum, minimum,
  * average intensity, additive, isosurface: the volume property's
  * IsoSurfaceValues, each surface of the colour and opacity the transfer
- * functions give its value, lit when Shade is on, front to back), cropping (VTK_CROP_SUBVOLUME: the
+ * functions give its value, lit when Shade is on, front to back; slice: the
+ * field where each ray meets the volume property's SliceFunction, a vtkPlane
+ * in world coordinates, one sample of its colour and opacity), cropping (VTK_CROP_SUBVOLUME: the
  * restrict box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume property's
  * colour, scalar opacity (unit distance), shading and gradient opacity, opaque geometry drawn
  * before it, and the camera's near plane. Multi-component scalars render component 0, their

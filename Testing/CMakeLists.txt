@@ -161,6 +161,12 @@ add_test(NAME scanline-render.BlendMax
 set_tests_properties(scanline-render.BlendMax PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":1.*\"kernel\":\"maximum intensity\""
   FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+add_test(NAME scanline-render.BlendSlice
+  COMMAND $<TARGET_FILE:scanline-render> --blend slice --slice-plane 0,0,0,0.3,0.2,1
+    --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/blend_slice.png)
+set_tests_properties(scanline-render.BlendSlice PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":6.*\"kernel\":\"generic\""
+  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 add_test(NAME scanline-render.ClipPlane
   COMMAND $<TARGET_FILE:scanline-render> --clip-plane 0,0,0,1,0.2,0 --size 64x48 --stats
     -o ${CMAKE_CURRENT_BINARY_DIR}/clip_plane.png)
@@ -170,8 +176,9 @@ set_tests_properties(scanline-render.ClipPlane PROPERTIES
 
 # Bad usage: a clear message and exit status 2, never a crash.
 foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median"
-    "--blend;slice" "--iso-values;0.5" "--blend;isosurface;--iso-values;1,nan"
-    "--clip-plane;0,0,0,0,0,0")
+    "--blend;planar" "--iso-values;0.5" "--blend;isosurface;--iso-values;1,nan"
+    "--clip-plane;0,0,0,0,0,0" "--slice-plane;0,0,0,0,0,1"
+    "--blend;slice;--slice-plane;0,0,0,0,0,0" "--blend;slice;--slice-plane;0,0,0,1")
   string(MAKE_C_IDENTIFIER "${bad}" bad_name)
   add_test(NAME scanline-render.Rejects${bad_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${bad}"

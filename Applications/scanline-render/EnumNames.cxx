@@ -33,7 +33,8 @@ const EnumNames& BlendNames()
     { "min", vtkVolumeMapper::MINIMUM_INTENSITY_BLEND },
     { "average", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND },
     { "additive", vtkVolumeMapper::ADDITIVE_BLEND },
-    { "isosurface", vtkVolumeMapper::ISOSURFACE_BLEND } };
+    { "isosurface", vtkVolumeMapper::ISOSURFACE_BLEND },
+    { "slice", vtkVolumeMapper::SLICE_BLEND } };
   return names;
 }
 

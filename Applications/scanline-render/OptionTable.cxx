@@ -337,6 +337,18 @@ std::vector<OptionGroup> MakeTable()
             s.opt.isoValues.push_back(v);
           }
         } },
+      { { "--slice-plane" }, "ox,oy,oz,nx,ny,nz",
+        "with --blend slice: the plane sampled (world coordinates; default through the data's "
+        "centre, normal +z)",
+        [](ParseState& s, const std::string& option, const std::string& value)
+        {
+          const std::vector<double> v = ParseNumbers(option, value, 6, "ox,oy,oz,nx,ny,nz");
+          if (v[3] == 0 && v[4] == 0 && v[5] == 0)
+          {
+            throw UsageError(option + ": the normal must not be zero, got '" + value + "'");
+          }
+          s.opt.slicePlane = std::array<double, 6>{ v[0], v[1], v[2], v[3], v[4], v[5] };
+        } },
       { { "--clip-plane" }, "ox,oy,oz,nx,ny,nz", "keep the side the normal points to (repeatable)",
         [](ParseState& s, const std::string& option, const std::string& value)
         {

@@ -120,6 +120,10 @@ Options ParseOptions(int argc, char* argv[])
   {
     throw UsageError("--iso-values applies with --blend isosurface only");
   }
+  if (s.opt.slicePlane && s.opt.blend != vtkVolumeMapper::SLICE_BLEND)
+  {
+    throw UsageError("--slice-plane applies with --blend slice only");
+  }
   if (s.presetNameGiven && s.opt.presetFile.empty())
   {
     throw UsageError("--preset-name needs --preset FILE");

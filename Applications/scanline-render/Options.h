@@ -78,6 +78,7 @@ struct Options
   int blend = slv::settings::blendMode.byDefault;       ///< vtkVolumeMapper::BlendModes
   std::vector<std::array<double, 6>> clipPlanes;        ///< origin, normal
   std::vector<double> isoValues;                        ///< --iso-values, with --blend isosurface
+  std::optional<std::array<double, 6>> slicePlane;      ///< --slice-plane, with --blend slice
   int vectorMode = slv::settings::vectorMode.byDefault; ///< VectorModeType
   int vectorComponent = slv::settings::vectorComponent.byDefault; ///< with component:N
 

@@ -303,6 +303,22 @@ void SetupVolume(
     for (std::size_t i = 0; i < options.isoValues.size(); ++i)
       property->GetIsoSurfaceValues()->SetValue(int(i), options.isoValues[i]);
   }
+  if (options.blend == vtkVolumeMapper::SLICE_BLEND)
+  {
+    // The default plane: through the data's centre, facing +z.
+    vtkNew<vtkPlane> plane;
+    if (options.slicePlane)
+    {
+      const auto& p = *options.slicePlane;
+      plane->SetOrigin(p[0], p[1], p[2]);
+      plane->SetNormal(p[3], p[4], p[5]);
+    }
+    else
+    {
+      plane->SetOrigin(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+    }
+    property->SetSliceFunction(plane);
+  }
 
   scene.volume->SetMapper(mapper);
   scene.volume->SetProperty(property);

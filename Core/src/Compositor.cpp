@@ -266,7 +266,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   if (n == 0)
     return 0;
   const bool compositing = Settings.blend == BlendMode::Composite;
-  const bool shadedSurfaces = Settings.blend == BlendMode::Isosurface && ShadeOn;
+  const bool shadedSurfaces =
+    (Settings.blend == BlendMode::Isosurface || Settings.blend == BlendMode::Slice) && ShadeOn;
   Grads = compositing || shadedSurfaces ? attributes.gradients : nullptr;
   const Rgba* colours = compositing ? attributes.colours : nullptr;
   if (Grads)
@@ -287,6 +288,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   const double factor = Xf.rayFactor(px, py);
   for (std::size_t k = 0; k < n; ++k)
     U[k] = factor * Xf.viewDistance(f[0].z, f[k].z);
+  if (Settings.blend == BlendMode::Slice)
+    SliceU = sliceDistance(px, py, f[0].z, factor);
   const double inf = std::numeric_limits<double>::infinity();
   double uLimit = inf;
   if (zEnd < inf)
@@ -501,6 +504,30 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
     compositeIsoCrossings(ua, ub);
     return;
   }
+  if (mode == BlendMode::Slice)
+  {
+    // One sample, where the ray meets the plane; a plane on the face between
+    // two intervals is sampled by the front one.
+    if (Blend.any || !(ua <= SliceU && SliceU <= ub))
+      return;
+    Blend.any = true;
+    TransferTable::Entry e;
+    if (Settings.overlap == OverlapPolicy::Sum)
+      e = sumAt(f, ua, ub, ub > ua ? (SliceU - ua) / (ub - ua) : 0.0);
+    else
+    {
+      double s0 = 0, s1 = 0;
+      coveringEnds(f, SliceU, SliceU, s0, s1);
+      e = Tf.lookup(s0);
+    }
+    const double a = opacityOf(Tf, e);
+    const TransferTable::Entry lit = Grads ? tintAt(SliceU, -1)(e) : e;
+    Blend.C[0] = a * lit.r;
+    Blend.C[1] = a * lit.g;
+    Blend.C[2] = a * lit.b;
+    Blend.A = a;
+    return;
+  }
   if (mode == BlendMode::MaximumIntensity || mode == BlendMode::MinimumIntensity)
   {
     // Each covering grid's field is linear over [ua, ub]: its extremum is at an end.
@@ -556,6 +583,24 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
   }
 }
 
+double Compositor::sliceDistance(double px, double py, double zFirst, double factor) const
+{
+  // The view depth t where o + t d meets the plane, as RayInterval cuts rays
+  // at clipping planes; then the ray distance from the first crossing.
+  Vec3 o, d;
+  Xf.pixelRay(px, py, o, d);
+  const Plane& p = Settings.slicePlane;
+  const double dn = dot(d, p.normal);
+  const double none = -1;
+  if (dn == 0 || !std::isfinite(dn))
+    return none;
+  const double t = -dot(o - p.origin, p.normal) / dn;
+  if (!(t > Xf.nearLimit()) || !std::isfinite(t))
+    return none;
+  const double z = Xf.screenDepthOfViewDepth(t);
+  return z < zFirst ? none : factor * Xf.viewDistance(zFirst, z);
+}
+
 void Compositor::gatherIsoCrossings(double va, double vb, std::int32_t g)
 {
   // Half-open at the front: where consecutive intervals meet, a value equal
@@ -591,7 +636,7 @@ void Compositor::compositeIsoCrossings(double ua, double ub)
 void Compositor::finishBlend(float rgba[4]) const
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
-  if (Settings.blend == BlendMode::Isosurface)
+  if (Settings.blend == BlendMode::Isosurface || Settings.blend == BlendMode::Slice)
   {
     for (int c = 0; c < 3; ++c)
       rgba[c] = float(Blend.C[c]);

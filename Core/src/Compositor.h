@@ -132,6 +132,11 @@ private:
     std::int32_t grid;
   };
   std::vector<IsoCrossing> Crossings; ///< reused
+  /// Under BlendMode::Slice: the ray distance from the crossing at screen
+  /// depth zFirst to the slice plane, or -1 where the ray does not meet it
+  /// in front of that crossing's far side.
+  double sliceDistance(double px, double py, double zFirst, double factor) const;
+  double SliceU = -1; ///< this pixel's sliceDistance
   BlendState Blend;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?
   bool outranks(std::uint32_t g, std::uint32_t h) const;

@@ -59,8 +59,9 @@ Effects Effects::of(const std::vector<GridSummary>& grids, const ScreenTransform
     e.rayInterval = e.rayInterval || cuts(p, all);
   e.method = resolvedIntegration(settings);
   const bool composite = e.blend == BlendMode::Composite;
-  // Isosurfaces are shaded by the field's gradient as the volume is.
-  e.shade = (composite || e.blend == BlendMode::Isosurface) && gradients && shadingActive(settings);
+  // Isosurfaces and slices are shaded by the field's gradient as the volume is.
+  const bool surfaceLike = e.blend == BlendMode::Isosurface || e.blend == BlendMode::Slice;
+  e.shade = (composite || surfaceLike) && gradients && shadingActive(settings);
   e.gradientOpacity = composite && gradients && gradientOpacityActive(settings);
   return e;
 }

@@ -16,6 +16,7 @@ add_executable(CoreTests
   TestKernels.cpp
   TestShading.cpp
   TestIsosurface.cpp
+  TestSlice.cpp
   TestSurfaces.cpp
   TestPieceBatch.cpp)
 target_include_directories(CoreTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

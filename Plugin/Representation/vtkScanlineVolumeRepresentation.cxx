@@ -683,6 +683,11 @@ void vtkScanlineVolumeRepresentation::SetIsosurfaceValue(int i, double value)
     this->Property->GetIsoSurfaceValues()->SetValue(i, value);
 }
 
+void vtkScanlineVolumeRepresentation::SetSliceFunction(vtkImplicitFunction* function)
+{
+  this->Property->SetSliceFunction(function);
+}
+
 void vtkScanlineVolumeRepresentation::SetShade(int shade)
 {
   this->Property->SetShade(shade ? 1 : 0);

@@ -33,6 +33,7 @@
 
 class vtkColorTransferFunction;
 class vtkCompositeDataDisplayAttributes;
+class vtkImplicitFunction;
 class vtkScanlineBlockSelection;
 class vtkPiecewiseFunction;
 class vtkRenderer;
@@ -148,7 +149,8 @@ public:
   /**
    * How samples along a ray combine (vtkVolumeMapper's blend modes):
    * 0 Composite (default), 1 Maximum intensity, 2 Minimum intensity,
-   * 3 Average intensity, 4 Additive, 5 Isosurface; clamped to 0..5.
+   * 3 Average intensity, 4 Additive, 5 Isosurface, 6 Slice; clamped to
+   * 0..6.
    */
   vtkSetClampMacro(BlendMode, int, slv::settings::blendMode.lo, slv::settings::blendMode.hi);
   vtkGetMacro(BlendMode, int);
@@ -163,6 +165,13 @@ public:
   void SetNumberOfIsosurfaces(int n);
   void SetIsosurfaceValue(int i, double value);
   ///@}
+
+  /**
+   * The plane BlendMode Slice samples (the volume property's SliceFunction;
+   * ParaView's SliceFunction, a Plane). None until set: then Slice draws
+   * nothing, with an error.
+   */
+  void SetSliceFunction(vtkImplicitFunction* function);
 
   ///@{
   /**

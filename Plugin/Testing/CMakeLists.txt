@@ -13,6 +13,7 @@
 #   ScanlineVolumePlugin.UnitDistance    a refused unit distance goes back in the property and the state
 #   ScanlineVolumePlugin.Panel           the panel hides the surface controls for Scan-line Volume only
 #   ScanlineVolumePlugin.Isosurface      the Isosurface blend mode against stock Volume's on image data
+#   ScanlineVolumePlugin.Slice           the Slice blend mode against stock Volume's on image data
 #   ScanlineVolumePlugin.PickArray       block or solid colour switched to Scan-line Volume picks a point array
 #   ScanlineVolumePlugin.BlockVisibility hidden blocks (Multiblock Inspector) against ExtractBlock
 #   ScanlineVolumePlugin.PolyData        polygonal data: nothing drawn, one warning saying why
@@ -88,6 +89,7 @@ scanline_plugin_test(TiledScreenshot TestScanlineVolumeTiledScreenshot.py)
 scanline_plugin_test(StockVolume TestScanlineVolumeStockVolume.py
   ENV "SCANLINE_PVPYTHON=${scanline_pvpython}")
 scanline_plugin_test(Isosurface TestScanlineVolumeIsosurface.py)
+scanline_plugin_test(Slice TestScanlineVolumeSlice.py)
 scanline_plugin_test(Panel TestScanlineVolumePanel.py
   ENV "SCANLINE_PVPYTHON=${scanline_pvpython}")
 if(scanline_pvserver)

@@ -96,6 +96,9 @@ struct RenderSettings
   /// The iso-values of BlendMode::Isosurface (VTK's vtkVolumeProperty
   /// IsoSurfaceValues); with none, nothing is drawn.
   std::vector<double> isoValues;
+  /// The plane of BlendMode::Slice (VTK's vtkVolumeProperty SliceFunction);
+  /// a ray parallel to it, or meeting it behind the eye, draws nothing.
+  Plane slicePlane{ { 0, 0, 0 }, { 0, 0, 1 } };
   /// Use the generic kernel, with run-time checks for every effect, even
   /// where a specialised one applies (Kernels.h): for tests and benchmarks.
   bool genericKernel = false;

@@ -52,8 +52,8 @@ inline constexpr Setting<int> preIntegrationTableSize{ "PreIntegrationTableSize"
 /// Triangles per quadrilateral face: 2 or 4 (a value below 3 means 2).
 inline constexpr Setting<int> quadSplit{ "QuadSplit", 2, 4, 2 };
 /// slv::BlendMode: Composite, Maximum, Minimum, Average intensity, Additive,
-/// Isosurface.
-inline constexpr Setting<int> blendMode{ "BlendMode", 0, 5, 0 };
+/// Isosurface, Slice.
+inline constexpr Setting<int> blendMode{ "BlendMode", 0, 6, 0 };
 /// Use an attached k-d tree (culling, previews).
 inline constexpr Setting<int> useKdTree{ "UseKdTree", 0, 1, 1 };
 /// -1 renders the cells; 0..64 draws the k-d tree's preview at that depth.

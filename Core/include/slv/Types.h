@@ -90,7 +90,10 @@ enum class BlendMode : int
   /// Surfaces where the field crosses RenderSettings::isoValues, each of the
   /// colour and opacity the transfer function gives its value, composited
   /// front to back (VTK's ISOSURFACE_BLEND).
-  Isosurface = 5
+  Isosurface = 5,
+  /// The field where each ray meets RenderSettings::slicePlane, through the
+  /// transfer functions: one sample, no integration (VTK's SLICE_BLEND).
+  Slice = 6
 };
 
 /// A clipping plane: the half-space dot(p - origin, normal) >= 0 is kept

@@ -145,7 +145,7 @@ u.log("BlendMode: clamped, and each mode renders its own image")
 composite = u.check_volume_image(u.screenshot(view, "blend_before.png"), "before BlendMode")
 rep.BlendMode = 9
 Render(view)
-check(info(rep, "BlendModeInfo") == 5, "BlendMode 9 clamped to 5 (Isosurface)")
+check(info(rep, "BlendModeInfo") == 6, "BlendMode 9 clamped to 6 (Slice)")
 for mode in (1, 2, 3, 4):
     rep.BlendMode = mode
     Render(view)

@@ -96,10 +96,14 @@ TEST(FrameSettings, VolumeMapperSettingsAndTheirErrors)
   EXPECT_NE(error.find("not a box"), std::string::npos) << error;
   m->CroppingOff();
 
-  m->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
+  m->SetBlendMode(vtkVolumeMapper::SLICE_BLEND + 1);
   rs = {};
   EXPECT_FALSE(fs::FromVolumeMapper(m, *scene, rs, error));
-  EXPECT_NE(error.find("BlendMode 6"), std::string::npos) << error;
+  EXPECT_NE(error.find("BlendMode 7"), std::string::npos) << error;
+  m->SetBlendModeToSlice();
+  rs = {};
+  ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
+  EXPECT_EQ(rs.blend, slv::BlendMode::Slice);
   m->SetBlendModeToIsoSurface();
   rs = {};
   ASSERT_TRUE(fs::FromVolumeMapper(m, *scene, rs, error)) << error;
@@ -151,6 +155,24 @@ TEST(FrameSettings, GradientsOnlyWhenShadingOrAGradientOpacityNeedsThem)
   rs = {};
   fs::FromProperty(prop, rs, warning);
   EXPECT_FALSE(fs::NeedsGradients(rs));
+}
+
+TEST(FrameSettings, SlicePlaneFromTheVolumeProperty)
+{
+  vtkNew<vtkVolumeProperty> prop;
+  slv::RenderSettings rs;
+  std::string error;
+  EXPECT_FALSE(fs::SlicePlane(prop, rs, error)) << "VTK's default: no slice function";
+  EXPECT_NE(error.find("has none"), std::string::npos) << error;
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(1, 2, 3);
+  plane->SetNormal(0, 0.6, 0.8);
+  prop->SetSliceFunction(plane);
+  ASSERT_TRUE(fs::SlicePlane(prop, rs, error)) << error;
+  EXPECT_EQ(rs.slicePlane.origin.y, 2.0);
+  EXPECT_EQ(rs.slicePlane.normal.z, 0.8);
+  plane->SetOrigin(std::numeric_limits<double>::infinity(), 0, 0);
+  EXPECT_FALSE(fs::SlicePlane(prop, rs, error));
 }
 
 TEST(FrameSettings, IsoValuesFromTheVolumeProperty)

@@ -20,6 +20,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkSphere.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkTransformFilter.h>
@@ -522,26 +523,88 @@ TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
 {
   const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
   auto im = box(lo, hi, 3);
-  auto prop = constantProperty(0.5);
-  for (int which = 0; which < 2; ++which)
+  const char* expected[] = { "BlendMode 7", "Clipping plane", "has none", "vtkSphere",
+    "slice plane has no finite origin" };
+  for (int which = 0; which < 5; ++which)
   {
+    auto prop = constantProperty(0.5);
     Render r;
     vtkNew<MessageCounter> messages;
     r.mapper->AddObserver(vtkCommand::ErrorEvent, messages);
     r.mapper->AddObserver(vtkCommand::WarningEvent, messages);
     vtkNew<vtkPlane> bad;
+    vtkNew<vtkSphere> sphere;
     if (which == 0)
-      r.mapper->SetBlendModeToSlice();
-    else
+      r.mapper->SetBlendMode(7);
+    else if (which == 1)
     {
       bad->SetNormal(0, 0, 0);
       r.mapper->AddClippingPlane(bad);
     }
+    else
+    {
+      r.mapper->SetBlendModeToSlice();
+      bad->SetNormal(0, 0, 0);
+      if (which == 3)
+        prop->SetSliceFunction(sphere);
+      else if (which == 4)
+        prop->SetSliceFunction(bad);
+    }
     r.renderer->GetActiveCamera()->SetPosition(1, 2, 3);
-    EXPECT_TRUE(r.run(im, prop, 8, 8).empty());
+    EXPECT_TRUE(r.run(im, prop, 8, 8).empty()) << which;
     EXPECT_GE(messages->errors, 1);
-    EXPECT_NE(messages->text.find(which == 0 ? "BlendMode" : "Clipping plane"), std::string::npos)
-      << messages->text;
+    EXPECT_NE(messages->text.find(expected[which]), std::string::npos) << messages->text;
+  }
+}
+
+// SLICE_BLEND through vtkVolumeProperty's SliceFunction: with a linear
+// field each pixel shows the transfer functions at the field's value where
+// its ray meets the plane (closed form), on image data and on the same box
+// as tetrahedra, for an oblique plane.
+TEST(vtkScanlineVolumeMapper, SliceBlendShowsTheFieldOnThePlane)
+{
+  const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
+  const auto field = [](double x, double y, double z)
+  { return 0.5 + 0.5 * z + 0.25 * x - 0.2 * y; };
+  auto im = box(lo, hi, 4, field);
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(im);
+  tets->Update();
+  auto prop = constantProperty(0.6, 0, 1);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(0, 0, 1, 0.5);
+  colour->AddRGBPoint(1, 1, 0, 0.5);
+  prop->SetColor(colour);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0.05, 0, 0.1);
+  plane->SetNormal(0.4, 0.1, 1);
+  prop->SetSliceFunction(plane);
+  for (vtkDataObject* data : { static_cast<vtkDataObject*>(im), tets->GetOutputDataObject(0) })
+  {
+    Render r;
+    r.mapper->SetBlendModeToSlice();
+    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
+    orthoCamera(r.renderer->GetActiveCamera(), dir, up, 1.0, focal);
+    const std::vector<float>& img = r.run(data, prop, 24, 24);
+    ASSERT_EQ(img.size(), 24u * 24u * 4u);
+    double worst = 0;
+    int inside = 0;
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 24; ++i)
+      {
+        // The pixel's ray is the line (x, y); the plane gives its z.
+        const double x = -1 + 2.0 * (i + 0.5) / 24, y = -1 + 2.0 * (j + 0.5) / 24;
+        const double z = 0.1 - (0.4 * (x - 0.05) + 0.1 * y);
+        if (std::max({ std::abs(x), std::abs(y), std::abs(z) }) > 0.45)
+          continue;
+        ++inside;
+        const double s = field(x, y, z);
+        const double want[4] = { 0.6 * s, 0.6 * (1 - s), 0.3, 0.6 };
+        for (int c = 0; c < 4; ++c)
+          worst = std::max(worst, std::abs(img[4 * (j * 24 + i) + c] - want[c]));
+      }
+    EXPECT_GT(inside, 80);
+    EXPECT_LT(worst, 1e-5) << data->GetClassName();
   }
 }
 
