@@ -21,6 +21,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkImageData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -216,6 +217,7 @@ int vtkScanlineVolumeRepresentation::RequestData(
       box.GetBounds(this->DataBounds);
     }
     this->DataSize = cache->GetActualMemorySize();
+    this->TellWhereStockVolumeIsFaster(cache);
   }
   else
   {
@@ -225,6 +227,37 @@ int vtkScanlineVolumeRepresentation::RequestData(
   }
   this->LastArrayMessageKey.clear();
   return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::TellWhereStockVolumeIsFaster(vtkDataObject* data)
+{
+  // Image data is what ParaView's Volume ray casts on the GPU, and a scan-line
+  // pass over its voxel faces is the slower way to draw it; said once per
+  // representation, only where nothing else (curvilinear, unstructured,
+  // overlapping grids: this renderer's reason to exist) is volume-rendered.
+  if (this->ToldImageData)
+  {
+    return;
+  }
+  vtkIdType images = 0, others = 0;
+  forEachDataSet(data,
+    [&](vtkDataSet* ds)
+    {
+      if (ds->GetNumberOfCells() == 0 || vtkPolyData::SafeDownCast(ds))
+      {
+        return; // empty, or a surface embedded in the volume
+      }
+      ++(vtkImageData::SafeDownCast(ds) ? images : others);
+    });
+  if (images > 0 && others == 0)
+  {
+    this->ToldImageData = true;
+    vtkWarningMacro("Scan-line Volume: the input is image data only ("
+      << images << " block(s)). ParaView's 'Volume' representation ray casts image data on "
+                   "the GPU and is usually the faster choice for it; Scan-line Volume is made "
+                   "for curvilinear, unstructured and overlapping grids. Said once.");
+  }
 }
 
 //----------------------------------------------------------------------------

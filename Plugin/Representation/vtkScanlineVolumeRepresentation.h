@@ -405,6 +405,10 @@ private:
 
   // One message per distinct problem, not one per frame.
   std::string LastArrayMessageKey;
+  /// Warns, once, when `data` volume-renders image data only, which
+  /// ParaView's Volume draws faster.
+  void TellWhereStockVolumeIsFaster(vtkDataObject* data);
+  bool ToldImageData = false;
 };
 
 #endif

@@ -14,6 +14,7 @@
 #   ScanlineVolumePlugin.Panel           the panel hides the surface controls for Scan-line Volume only
 #   ScanlineVolumePlugin.Isosurface      the Isosurface blend mode against stock Volume's on image data
 #   ScanlineVolumePlugin.Slice           the Slice blend mode against stock Volume's on image data
+#   ScanlineVolumePlugin.ImageDataHint   image data only: one warning that stock Volume is faster there
 #   ScanlineVolumePlugin.PickArray       block or solid colour switched to Scan-line Volume picks a point array
 #   ScanlineVolumePlugin.BlockVisibility hidden blocks (Multiblock Inspector) against ExtractBlock
 #   ScanlineVolumePlugin.PolyData        polygonal data: nothing drawn, one warning saying why
@@ -90,6 +91,7 @@ scanline_plugin_test(StockVolume TestScanlineVolumeStockVolume.py
   ENV "SCANLINE_PVPYTHON=${scanline_pvpython}")
 scanline_plugin_test(Isosurface TestScanlineVolumeIsosurface.py)
 scanline_plugin_test(Slice TestScanlineVolumeSlice.py)
+scanline_plugin_test(ImageDataHint TestScanlineVolumeImageDataHint.py)
 scanline_plugin_test(Panel TestScanlineVolumePanel.py
   ENV "SCANLINE_PVPYTHON=${scanline_pvpython}")
 if(scanline_pvserver)
