@@ -15,8 +15,8 @@ scanline_configure_with_settings(ScanlineVolumeRepresentation.xml.in
 #                    [STOCK_NAMES <name>...]): the extension offering Scan-line
 # Volume in <representation>, made from the one template. Its XML lands in
 # scanline_extension_xmls. STOCK_NAMES are this representation's own
-# properties that the plugin also has (BlendMode, Shade, IsosurfaceValues and
-# SliceFunction of image data's Volume): exposing ours under the same name would replace ParaView's, so
+# properties that the plugin also has (BlendMode, Shade, IsosurfaceValues,
+# SliceFunction and the cropping properties of image data's Volume): exposing ours under the same name would replace ParaView's, so
 # they are exposed as Scanline<name>, and not shared, which leaves stock
 # Volume exactly as it is without the plugin.
 set(scanline_extension_xmls "")
@@ -47,11 +47,23 @@ function(scanline_extension extended data shared note)
     set(SCANLINE_ISO_PROPERTY
       "<Property name=\"IsosurfaceValues\" exposed_name=\"ScanlineIsosurfaceValues\" />")
   endif()
-  set(SCANLINE_SLICE_PROPERTY "<Property name=\"SliceFunction\" />")
-  if("SliceFunction" IN_LIST arg_STOCK_NAMES)
-    list(APPEND exceptions SliceFunction)
-    set(SCANLINE_SLICE_PROPERTY
-      "<Property name=\"SliceFunction\" exposed_name=\"ScanlineSliceFunction\" />")
+  # <Property name="X" .../>, exposed as ScanlineX where X is a stock name.
+  macro(scanline_exposed var name attributes)
+    if("${name}" IN_LIST arg_STOCK_NAMES)
+      list(APPEND exceptions ${name})
+      set(${var} "<Property ${attributes} name=\"${name}\" exposed_name=\"Scanline${name}\" />")
+    else()
+      set(${var} "<Property ${attributes} name=\"${name}\" />")
+    endif()
+  endmacro()
+  scanline_exposed(SCANLINE_SLICE_PROPERTY SliceFunction "")
+  scanline_exposed(SCANLINE_USE_CROPPING UseCropping "")
+  scanline_exposed(SCANLINE_CROPPING_ORIGIN CroppingOrigin "function=\"Position\"")
+  scanline_exposed(SCANLINE_CROPPING_SCALE CroppingScale "function=\"Scale\"")
+  scanline_exposed(SCANLINE_CROPPING_INPUT DummyInput "function=\"Input\"")
+  set(SCANLINE_USE_CROPPING_NAME UseCropping)
+  if("UseCropping" IN_LIST arg_STOCK_NAMES)
+    set(SCANLINE_USE_CROPPING_NAME ScanlineUseCropping)
   endif()
   set(sources ${shared})
   if(NOT shared STREQUAL "SurfaceRepresentation")
@@ -96,14 +108,17 @@ scanline_extension(StructuredGridRepresentation
 if(SCANLINE_PARAVIEW_HAS_RECTILINEAR_REPRESENTATION)
   scanline_extension(UniformGridRepresentation
     "image data (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
-    STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction)
+    STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction
+    UseCropping CroppingOrigin CroppingScale DummyInput)
   scanline_extension(RectilinearGridRepresentation
     "rectilinear grids (single or in multiblocks)" VolumeRepresentation "${scanline_volume_note}"
-    STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction)
+    STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction
+    UseCropping CroppingOrigin CroppingScale DummyInput)
 else()
   scanline_extension(UniformGridRepresentation
     "image data and rectilinear grids (single or in multiblocks)" VolumeRepresentation
-    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction)
+    "${scanline_volume_note}" STOCK_NAMES BlendMode Shade IsosurfaceValues SliceFunction
+    UseCropping CroppingOrigin CroppingScale DummyInput)
 endif()
 
 paraview_add_plugin(ScanlineVolume

@@ -81,8 +81,7 @@ double worstError(const Image& im, const Camera& cam, const Plane& plane, int& i
         continue;
       inside += in ? 1 : 0;
       for (int c = 0; c < 4; ++c)
-        worst = std::max(
-          worst, std::abs(im.rgba[4 * (std::size_t(j) * n + i) + c] - want[c]));
+        worst = std::max(worst, std::abs(im.rgba[4 * (std::size_t(j) * n + i) + c] - want[c]));
     }
   return worst;
 }
@@ -106,12 +105,12 @@ TEST(Slice, ShowsTheFieldWhereEachRayMeetsThePlane)
   for (const Camera& cam : { slvtest::orthoCamera(), perspectiveCamera() })
     for (const Plane& plane : planes)
     {
-      const Image im = slvtest::renderGrids({ &box }, cam, 40, 40, rampTable(),
-        sliceSettings(plane.origin, plane.normal));
+      const Image im = slvtest::renderGrids(
+        { &box }, cam, 40, 40, rampTable(), sliceSettings(plane.origin, plane.normal));
       int inside = 0;
       EXPECT_LT(worstError(im, cam, plane, inside), 1e-5)
-        << (cam.parallel ? "parallel " : "perspective ") << plane.normal.x << " "
-        << plane.normal.y << " " << plane.normal.z;
+        << (cam.parallel ? "parallel " : "perspective ") << plane.normal.x << " " << plane.normal.y
+        << " " << plane.normal.z;
       EXPECT_GT(inside, 50);
     }
 }
@@ -122,8 +121,8 @@ TEST(Slice, APlaneOutsideTheGridOrAlongTheRaysDrawsNothing)
   for (const Plane& plane :
     { Plane{ { 0, 0, 0.7 }, { 0, 0, 1 } }, Plane{ { 0, 0, 0 }, { 1, 0, 0 } } })
   {
-    const Image im = slvtest::renderGrids({ &box }, slvtest::orthoCamera(), 24, 24,
-      rampTable(), sliceSettings(plane.origin, plane.normal));
+    const Image im = slvtest::renderGrids({ &box }, slvtest::orthoCamera(), 24, 24, rampTable(),
+      sliceSettings(plane.origin, plane.normal));
     EXPECT_EQ(*std::max_element(im.rgba.begin(), im.rgba.end()), 0.0f);
   }
 }

@@ -12,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -21,7 +22,6 @@
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkImageData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -230,6 +230,61 @@ int vtkScanlineVolumeRepresentation::RequestData(
 }
 
 //----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::UpdateCropping()
+{
+  // Both boxes are the mapper's cropping with one sub-volume (the restrict
+  // box of thesis 3.1.5). Stock Volume crops to CroppingOrigin + DataBounds
+  // * CroppingScale; in parallel its bounds are each process's own, here
+  // they are all processes' (shared by the mapper), so the box is the same
+  // on every process.
+  double lo[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double hi[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  const auto intersect = [&](int i, double a, double b)
+  {
+    lo[i] = std::max(lo[i], std::min(a, b));
+    hi[i] = std::min(hi[i], std::max(a, b));
+  };
+  if (this->UseRestrictBox)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      intersect(
+        i, this->RestrictBoxPosition[i], this->RestrictBoxPosition[i] + this->RestrictBoxScale[i]);
+    }
+  }
+  const double* bounds = this->DataBounds;
+  vtkMultiProcessController* controller = this->Mapper->GetController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    bounds = this->Mapper->GetBounds(); // uninitialized before the first sharing
+  }
+  const bool haveBounds = vtkMath::AreBoundsInitialized(bounds);
+  if (this->UseCropping && haveBounds)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      intersect(i, this->CroppingOrigin[i] + bounds[2 * i] * this->CroppingScale[i],
+        this->CroppingOrigin[i] + bounds[2 * i + 1] * this->CroppingScale[i]);
+    }
+  }
+  if (!this->UseRestrictBox && !(this->UseCropping && haveBounds))
+  {
+    this->Mapper->CroppingOff();
+    return;
+  }
+  double planes[6];
+  for (int i = 0; i < 3; ++i)
+  {
+    // Boxes that do not meet leave an empty box: nothing is drawn.
+    planes[2 * i] = lo[i];
+    planes[2 * i + 1] = std::max(lo[i], hi[i]);
+  }
+  this->Mapper->SetCroppingRegionPlanes(planes);
+  this->Mapper->SetCroppingRegionFlagsToSubVolume();
+  this->Mapper->CroppingOn();
+}
+
+//----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::TellWhereStockVolumeIsFaster(vtkDataObject* data)
 {
   // Image data is what ParaView's Volume ray casts on the GPU, and a scan-line
@@ -254,9 +309,10 @@ void vtkScanlineVolumeRepresentation::TellWhereStockVolumeIsFaster(vtkDataObject
   {
     this->ToldImageData = true;
     vtkWarningMacro("Scan-line Volume: the input is image data only ("
-      << images << " block(s)). ParaView's 'Volume' representation ray casts image data on "
-                   "the GPU and is usually the faster choice for it; Scan-line Volume is made "
-                   "for curvilinear, unstructured and overlapping grids. Said once.");
+                    << images
+                    << " block(s)). ParaView's 'Volume' representation ray casts image data on "
+                       "the GPU and is usually the faster choice for it; Scan-line Volume is made "
+                       "for curvilinear, unstructured and overlapping grids. Said once.");
   }
 }
 
@@ -316,6 +372,7 @@ int vtkScanlineVolumeRepresentation::ProcessViewRequest(
       if (this->Volume->GetVisibility())
       {
         this->Mapper->SynchronizeParallelBounds();
+        this->UpdateCropping(); // of the bounds of all processes' blocks
       }
     }
     this->UpdateRendererObservers();
@@ -369,25 +426,7 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
                                 : vtkScanlineVolumeMapper::COMPONENT);
   this->Mapper->SetVectorComponent(lut->GetVectorComponent());
 
-  // The restrict box: the mapper's cropping with one sub-volume.
-  if (this->UseRestrictBox)
-  {
-    double planes[6];
-    for (int i = 0; i < 3; ++i)
-    {
-      const double a = this->RestrictBoxPosition[i];
-      const double b = a + this->RestrictBoxScale[i];
-      planes[2 * i] = std::min(a, b);
-      planes[2 * i + 1] = std::max(a, b);
-    }
-    this->Mapper->SetCroppingRegionPlanes(planes);
-    this->Mapper->SetCroppingRegionFlagsToSubVolume();
-    this->Mapper->CroppingOn();
-  }
-  else
-  {
-    this->Mapper->CroppingOff();
-  }
+  this->UpdateCropping();
 
   // The colour array (ColorArrayName -> SetInputArrayToProcess).
   std::string name;
@@ -898,6 +937,18 @@ void vtkScanlineVolumeRepresentation::SetRestrictBoxScale(const double val[3])
 }
 
 //----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetCroppingOrigin(const double val[3])
+{
+  this->SetClamped3(this->CroppingOrigin, val, slv::settings::croppingOrigin);
+}
+
+//----------------------------------------------------------------------------
+void vtkScanlineVolumeRepresentation::SetCroppingScale(const double val[3])
+{
+  this->SetClamped3(this->CroppingScale, val, slv::settings::croppingScale);
+}
+
+//----------------------------------------------------------------------------
 void vtkScanlineVolumeRepresentation::SetPreviewTolerance(double val)
 {
   this->SetClamped(this->PreviewTolerance, val, slv::settings::previewTolerance);
@@ -1039,6 +1090,11 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
      << this->RestrictBoxPosition[1] << ", " << this->RestrictBoxPosition[2] << ")\n";
   os << indent << "RestrictBoxScale: (" << this->RestrictBoxScale[0] << ", "
      << this->RestrictBoxScale[1] << ", " << this->RestrictBoxScale[2] << ")\n";
+  os << indent << "UseCropping: " << this->UseCropping << "\n";
+  os << indent << "CroppingOrigin: (" << this->CroppingOrigin[0] << ", " << this->CroppingOrigin[1]
+     << ", " << this->CroppingOrigin[2] << ")\n";
+  os << indent << "CroppingScale: (" << this->CroppingScale[0] << ", " << this->CroppingScale[1]
+     << ", " << this->CroppingScale[2] << ")\n";
   os << indent << "UseKdTree: " << this->UseKdTree << "\n";
   os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
   os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";

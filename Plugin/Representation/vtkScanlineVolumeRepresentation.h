@@ -228,6 +228,24 @@ public:
 
   ///@{
   /**
+   * ParaView Volume's cropping: with UseCropping on (default off), only the
+   * box CroppingOrigin + DataBounds * CroppingScale per axis is rendered,
+   * DataBounds being the bounds of all blocks (of every process in
+   * parallel), as stock Volume's formula with its box widget. CroppingOrigin
+   * defaults to (0, 0, 0) and CroppingScale to (1, 1, 1): the whole data.
+   * Components are clamped to -1e30..1e30, NaN is refused with an error.
+   * With the restrict box on too, their intersection is rendered.
+   */
+  vtkSetClampMacro(UseCropping, int, slv::settings::useCropping.lo, slv::settings::useCropping.hi);
+  vtkGetMacro(UseCropping, int);
+  void SetCroppingOrigin(const double val[3]);
+  vtkGetVector3Macro(CroppingOrigin, double);
+  void SetCroppingScale(const double val[3]);
+  vtkGetVector3Macro(CroppingScale, double);
+  ///@}
+
+  ///@{
+  /**
    * k-d tree settings (see vtkScanlineVolumeMapper; the tree comes from
    * vtkScanlineKdTreeFilter upstream). UseKdTree 0..1 (default 1): use an
    * attached tree for culling and previews. PreviewDepth -1..64 (default
@@ -347,6 +365,10 @@ protected:
    * is nothing to draw (no colour array, or none the data has).
    */
   bool UpdateMapperParameters(vtkInformation* inInfo, vtkDataObject* delivered);
+  /// The mapper's cropping box: the restrict box, ParaView's cropping of
+  /// the data bounds (all processes', once the mapper has shared them), or
+  /// both intersected.
+  void UpdateCropping();
 
   int OverlapPolicy = slv::settings::overlapPolicy.byDefault;
   int PriorityRule = slv::settings::priorityRule.byDefault;
@@ -364,6 +386,11 @@ protected:
     slv::settings::restrictBoxPosition.byDefault, slv::settings::restrictBoxPosition.byDefault };
   double RestrictBoxScale[3] = { slv::settings::restrictBoxScale.byDefault,
     slv::settings::restrictBoxScale.byDefault, slv::settings::restrictBoxScale.byDefault };
+  int UseCropping = slv::settings::useCropping.byDefault;
+  double CroppingOrigin[3] = { slv::settings::croppingOrigin.byDefault,
+    slv::settings::croppingOrigin.byDefault, slv::settings::croppingOrigin.byDefault };
+  double CroppingScale[3] = { slv::settings::croppingScale.byDefault,
+    slv::settings::croppingScale.byDefault, slv::settings::croppingScale.byDefault };
   int UseKdTree = slv::settings::useKdTree.byDefault;
   int PreviewDepth = slv::settings::previewDepth.byDefault;
   double PreviewTolerance = slv::settings::previewTolerance.byDefault;

@@ -76,6 +76,10 @@ inline constexpr Setting<int> surfaceScalarVisibility{ "SurfaceScalarVisibility"
 inline constexpr Setting<int> useRestrictBox{ "UseRestrictBox", 0, 1, 0 };
 inline constexpr Setting<double> restrictBoxPosition{ "RestrictBoxPosition", -1e30, 1e30, 0.0 };
 inline constexpr Setting<double> restrictBoxScale{ "RestrictBoxScale", -1e30, 1e30, 1.0 };
+/// ParaView's Volume cropping: the box CroppingOrigin + DataBounds * CroppingScale.
+inline constexpr Setting<int> useCropping{ "UseCropping", 0, 1, 0 };
+inline constexpr Setting<double> croppingOrigin{ "CroppingOrigin", -1e30, 1e30, 0.0 };
+inline constexpr Setting<double> croppingScale{ "CroppingScale", -1e30, 1e30, 1.0 };
 // clang-format on
 
 /// QuadSplit takes 2 or 4: a value below 3 means 2, any other 4.

@@ -17,7 +17,7 @@ from paraview.simple import (GroupDatasets, Hide, Render, Show, Tetrahedralize, 
 u.hold_x_display()
 u.load_plugin(globals())
 check = u.check
-HINT = "ParaView's 'Volume' representation ray casts image data"
+HINT = u.IMAGE_DATA_HINT
 
 view = u.make_view((160, 160))
 src = Wavelet()

@@ -40,13 +40,6 @@ PREVIEW_MEAN_MAX = 6.0  # "close": about twice the 3.3 seen at depth 3
 PREVIEW_DIFFERENT = 10  # "different": some pixel off by more than this (102 seen)
 
 
-def info3(proxy, name):
-    """The three values of an information-only property."""
-    proxy.SMProxy.UpdatePropertyInformation()
-    prop = proxy.SMProxy.GetProperty(name)
-    return [prop.GetElement(i) for i in range(3)]
-
-
 def filter_info(proxy, name):
     proxy.SMProxy.UpdatePropertyInformation()
     return proxy.SMProxy.GetProperty(name).GetElement(0)
@@ -331,16 +324,16 @@ with u.CapturedMessages() as m:
     rep.RestrictBoxPosition = [float("nan"), 0.0, 0.0]
     Render(view)
 check("RestrictBoxPosition cannot be NaN" in m.text, "NaN RestrictBoxPosition gives an error")
-check(info3(rep, "RestrictBoxPositionInfo") == [0.0, 0.0, 0.0], "NaN RestrictBoxPosition kept 0 0 0")
+check(u.info3(rep, "RestrictBoxPositionInfo") == [0.0, 0.0, 0.0], "NaN RestrictBoxPosition kept 0 0 0")
 with u.CapturedMessages() as m:
     rep.RestrictBoxScale = [1.0, float("nan"), 1.0]
     Render(view)
 check("RestrictBoxScale cannot be NaN" in m.text, "NaN RestrictBoxScale gives an error")
-check(info3(rep, "RestrictBoxScaleInfo") == [1.0, 1.0, 1.0], "NaN RestrictBoxScale kept 1 1 1")
+check(u.info3(rep, "RestrictBoxScaleInfo") == [1.0, 1.0, 1.0], "NaN RestrictBoxScale kept 1 1 1")
 rep.RestrictBoxPosition = [-float("inf"), -1.0, -1.0]
 rep.RestrictBoxScale = [float("inf"), 2.0, 2.0]
-check(info3(rep, "RestrictBoxPositionInfo") == [-1e30, -1.0, -1.0] and
-      info3(rep, "RestrictBoxScaleInfo") == [1e30, 2.0, 2.0], "infinite box components clamped to 1e30")
+check(u.info3(rep, "RestrictBoxPositionInfo") == [-1e30, -1.0, -1.0] and
+      u.info3(rep, "RestrictBoxScaleInfo") == [1e30, 2.0, 2.0], "infinite box components clamped to 1e30")
 rep.UseRestrictBox = 1
 with u.CapturedMessages() as m:
     Render(view)

@@ -32,8 +32,8 @@ CONFIGS = [  # (name, BlendMode, Shade)
 
 def problems(text):
     """The warning and error lines of captured output (pvpython also routes
-    print() through VTK's output window)."""
-    return [line for line in text.splitlines()
+    print() through VTK's output window), but for the image-data hint."""
+    return [line for line in u.without_hint(text).splitlines()
             if any(w in line.lower() for w in ("warn", "error", "err|"))]
 
 
@@ -151,8 +151,10 @@ def parent():
     check(problems(plugin["messages"]) == [],
           "loading the plugin and showing image data prints no warning or error")
     check("already exists" not in plugin_out, "no exposed property is replaced")
-    check("WARN|" not in plugin_out and "ERR|" not in plugin_out,
-          "nothing logged as a warning or error with the plugin")
+    check("WARN|" not in u.without_hint(plugin_out) and "ERR|" not in plugin_out,
+          "nothing logged as a warning or error with the plugin but the image-data hint")
+    check(plugin["state_messages"].count(u.IMAGE_DATA_HINT) == 1,
+          "Scan-line Volume on image data gives its hint once")
     check("Scan-line Volume" not in str(stock["properties"]), "baseline has no plugin")
     check(plugin["blend_modes"] == stock["blend_modes"],
           "stock Volume offers the same blend modes with the plugin: %s" % plugin["blend_modes"])

@@ -87,8 +87,8 @@ sl_change = sl_vmag.mean_difference(sl_vz)
 check(sl_mag.mean_difference(sl_z) > 2.0 and sl_change > 2.0,
       "Scan-line Volume: Magnitude and Z are different images (mean difference %.2f of 255)"
       % sl_change)
-check(not any(w in messages.text for w in ("Warning", "WARN", "ERROR", "ERR|")),
-      "no warning or error for the vector array")
+check(not any(w in u.without_hint(messages.text) for w in ("Warning", "WARN", "ERROR", "ERR|")),
+      "no warning or error for the vector array (but the image-data hint)")
 
 # ParaView's stock Volume, the same modes on the same image data.
 if "Volume" in list(rep.Representation.Available):

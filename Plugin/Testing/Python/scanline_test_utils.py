@@ -154,6 +154,13 @@ def info(rep, name):
     return prop.GetElement(0)
 
 
+def info3(rep, name):
+    """The three values of an information-only property."""
+    rep.SMProxy.UpdatePropertyInformation()
+    prop = rep.SMProxy.GetProperty(name)
+    return [prop.GetElement(i) for i in range(3)]
+
+
 def paraview_version():
     """(major, minor) of the ParaView running this script."""
     from paraview import servermanager
@@ -321,6 +328,24 @@ def check_volume_image(path, what, min_fraction=0.10, min_colours=50, min_std=4.
     check(s["luminance_std"] >= min_std,
           "%s: pixel values vary (luminance std %.1f >= %.1f)" % (what, s["luminance_std"], min_std))
     return img
+
+
+# Scan-line Volume's own, expected once where it shows image data only.
+IMAGE_DATA_HINT = "ParaView's 'Volume' representation ray casts image data"
+
+
+def without_hint(text):
+    """text without the image-data hint: its message line, and the
+    'Warning: In <file>, line N' line VTK's output window puts before it."""
+    lines = text.splitlines()
+    keep = []
+    for i, line in enumerate(lines):
+        if IMAGE_DATA_HINT in line:
+            continue
+        if i + 1 < len(lines) and IMAGE_DATA_HINT in lines[i + 1] and line.startswith("Warning: In"):
+            continue
+        keep.append(line)
+    return "\n".join(keep)
 
 
 class CapturedMessages:
