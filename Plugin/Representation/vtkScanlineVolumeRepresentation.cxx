@@ -428,6 +428,14 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
 
   this->UpdateCropping();
 
+  // Gradient opacity: no points is 1 everywhere, which the mapper skips.
+  const bool gradientOpacity = this->UseGradientOpacity && this->GradientOpacity->GetSize() > 0;
+  this->Property->SetDisableGradientOpacity(gradientOpacity ? 0 : 1);
+  if (gradientOpacity)
+  {
+    this->Property->SetGradientOpacity(this->GradientOpacity);
+  }
+
   // The colour array (ColorArrayName -> SetInputArrayToProcess).
   std::string name;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
@@ -758,6 +766,23 @@ void vtkScanlineVolumeRepresentation::SetIsosurfaceValue(int i, double value)
 void vtkScanlineVolumeRepresentation::SetSliceFunction(vtkImplicitFunction* function)
 {
   this->Property->SetSliceFunction(function);
+}
+
+void vtkScanlineVolumeRepresentation::AddGradientOpacityPoint(double magnitude, double factor)
+{
+  if (!finiteValue(this, "GradientOpacityPoints", magnitude) ||
+      !finiteValue(this, "GradientOpacityPoints", factor))
+  {
+    return;
+  }
+  this->GradientOpacity->AddPoint(std::clamp(magnitude, 0.0, 1e30), std::clamp(factor, 0.0, 1.0));
+  this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::RemoveAllGradientOpacityPoints()
+{
+  this->GradientOpacity->RemoveAllPoints();
+  this->Modified();
 }
 
 void vtkScanlineVolumeRepresentation::SetShade(int shade)
@@ -1091,6 +1116,8 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RestrictBoxScale: (" << this->RestrictBoxScale[0] << ", "
      << this->RestrictBoxScale[1] << ", " << this->RestrictBoxScale[2] << ")\n";
   os << indent << "UseCropping: " << this->UseCropping << "\n";
+  os << indent << "UseGradientOpacity: " << this->UseGradientOpacity << " ("
+     << this->GradientOpacity->GetSize() << " points)\n";
   os << indent << "CroppingOrigin: (" << this->CroppingOrigin[0] << ", " << this->CroppingOrigin[1]
      << ", " << this->CroppingOrigin[2] << ")\n";
   os << indent << "CroppingScale: (" << this->CroppingScale[0] << ", " << this->CroppingScale[1]

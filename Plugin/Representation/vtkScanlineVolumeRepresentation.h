@@ -175,6 +175,22 @@ public:
 
   ///@{
   /**
+   * Gradient opacity (the volume property's GradientOpacity): with
+   * UseGradientOpacity on (default off), each sample's opacity is scaled by
+   * a piecewise-linear function of the field's gradient magnitude, given as
+   * points (magnitude, factor) added in order of magnitude; none means 1
+   * everywhere. Magnitudes are clamped to 0..1e30 and factors to 0..1; a
+   * point that is not finite is refused with an error.
+   */
+  vtkSetClampMacro(UseGradientOpacity, int, slv::settings::useGradientOpacity.lo,
+    slv::settings::useGradientOpacity.hi);
+  vtkGetMacro(UseGradientOpacity, int);
+  void AddGradientOpacityPoint(double magnitude, double factor);
+  void RemoveAllGradientOpacityPoints();
+  ///@}
+
+  ///@{
+  /**
    * Triangles per quadrilateral face (see vtkScanlineVolumeMapper): 2
    * (default) or 4; below 3 means 2, above means 4.
    */
@@ -387,6 +403,8 @@ protected:
   double RestrictBoxScale[3] = { slv::settings::restrictBoxScale.byDefault,
     slv::settings::restrictBoxScale.byDefault, slv::settings::restrictBoxScale.byDefault };
   int UseCropping = slv::settings::useCropping.byDefault;
+  int UseGradientOpacity = slv::settings::useGradientOpacity.byDefault;
+  vtkNew<vtkPiecewiseFunction> GradientOpacity;
   double CroppingOrigin[3] = { slv::settings::croppingOrigin.byDefault,
     slv::settings::croppingOrigin.byDefault, slv::settings::croppingOrigin.byDefault };
   double CroppingScale[3] = { slv::settings::croppingScale.byDefault,

@@ -76,6 +76,9 @@ inline constexpr Setting<int> surfaceScalarVisibility{ "SurfaceScalarVisibility"
 inline constexpr Setting<int> useRestrictBox{ "UseRestrictBox", 0, 1, 0 };
 inline constexpr Setting<double> restrictBoxPosition{ "RestrictBoxPosition", -1e30, 1e30, 0.0 };
 inline constexpr Setting<double> restrictBoxScale{ "RestrictBoxScale", -1e30, 1e30, 1.0 };
+/// Scale the opacity by a function of the gradient magnitude (the volume
+/// property's GradientOpacity).
+inline constexpr Setting<int> useGradientOpacity{ "UseGradientOpacity", 0, 1, 0 };
 /// ParaView's Volume cropping: the box CroppingOrigin + DataBounds * CroppingScale.
 inline constexpr Setting<int> useCropping{ "UseCropping", 0, 1, 0 };
 inline constexpr Setting<double> croppingOrigin{ "CroppingOrigin", -1e30, 1e30, 0.0 };
