@@ -2,7 +2,8 @@
 under Xvfb: load the plugin in the GUI's session, show the demo source as
 'Scan-line Volume' in the GUI's render view, render, check the screenshot;
 then the Scan-line K-d Tree filter with a restrict box, and the box widget the
-properties panel made for it; quit with the result as exit status (os._exit:
+properties panel made for it; the cropping box's widget and the slice
+plane's; quit with the result as exit status (os._exit:
 the GUI would keep running).
 """
 import os
@@ -79,6 +80,34 @@ try:
         want = [-1.0, 0.0, -1.0, 1.0, -1.0, 0.5]
         check(max(abs(a - b) for a, b in zip(bounds, want)) < 1e-9,
               "GUI: the widget's box %s is [Position, Position + Scale] %s" % (bounds, want))
+    # The cropping group's box widget and the slice plane's widget, which the
+    # panel makes from the groups' panel_widget and the Plane proxy.
+    krep.UseRestrictBox = 0
+    krep.UseCropping = 1
+    krep.CroppingOrigin = [0.25, 0.0, 0.0]
+    krep.CroppingScale = [0.5, 1.0, 1.0]
+    Render(view)
+    boxes = [w for w in view.GetProperty("HiddenRepresentations")
+             if w.GetXMLName() == "BoxWidgetRepresentation" and
+             list(w.Position) == [0.25, 0.0, 0.0] and list(w.Scale) == [0.5, 1.0, 1.0]]
+    check(len(boxes) == 1, "GUI: a box widget follows CroppingOrigin and CroppingScale")
+    path = u.output_path("gui_cropping.png")
+    SaveScreenshot(path, view, ImageResolution=[400, 400], TransparentBackground=0)
+    u.check_volume_image(path, "GUI cropping", min_fraction=0.05)
+    krep.UseCropping = 0
+    krep.BlendMode = "Slice"
+    krep.SliceFunction.Origin = [0.2, 0.0, 0.0]
+    krep.SliceFunction.Normal = [1.0, 0.0, 0.2]
+    Render(view)
+    planes = [w for w in view.GetProperty("HiddenRepresentations")
+              if w.GetXMLName().endswith("ImplicitPlaneWidgetRepresentation") and
+              list(w.Origin) == [0.2, 0.0, 0.0]]
+    check(len(planes) == 1, "GUI: a plane widget follows SliceFunction (%s)"
+          % sorted(set(w.GetXMLName() for w in view.GetProperty("HiddenRepresentations"))))
+    check(u.info(krep, "BlendModeInfo") == 6, "GUI: BlendMode Slice in effect")
+    path = u.output_path("gui_slice.png")
+    SaveScreenshot(path, view, ImageResolution=[400, 400], TransparentBackground=0)
+    u.check_volume_image(path, "GUI slice", min_fraction=0.05, min_colours=10)
     code = u.finish("CheckScanlineVolumeGUI")
 except BaseException as e:  # SystemExit too: the GUI must not keep running
     traceback.print_exc()
