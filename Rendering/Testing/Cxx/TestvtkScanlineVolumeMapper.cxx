@@ -519,6 +519,41 @@ TEST(vtkScanlineVolumeMapper, KernelFollowsBlendModeClippingAndOpaqueProps)
   EXPECT_STREQ(s.mapper->GetLastKernel(), "minimal, perspective, pre-integrated");
 }
 
+namespace
+{
+// Looking down -z at [-1, 1]^2 (orthographic): the largest difference of an
+// n x n image from want(x, y) over the pixels it gives a value for, and how
+// many those are.
+struct ClosedFormError
+{
+  double worst = 0;
+  int inside = 0;
+};
+template<typename Want>
+ClosedFormError closedFormError(const std::vector<float>& img, int n, Want want)
+{
+  ClosedFormError e;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -1 + 2.0 * (i + 0.5) / n, y = -1 + 2.0 * (j + 0.5) / n;
+      std::array<double, 4> rgba;
+      if (!want(x, y, rgba))
+        continue;
+      ++e.inside;
+      for (int c = 0; c < 4; ++c)
+        e.worst = std::max(e.worst, std::abs(img[4 * (j * n + i) + c] - rgba[c]));
+    }
+  return e;
+}
+
+void lookDown(Render& r)
+{
+  const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
+  orthoCamera(r.renderer->GetActiveCamera(), dir, up, 1.0, focal);
+}
+} // namespace
+
 TEST(vtkScanlineVolumeMapper, UnsupportedBlendModeAndBadPlanesAreRefused)
 {
   const double lo[3] = { -0.5, -0.5, -0.5 }, hi[3] = { 0.5, 0.5, 0.5 };
@@ -583,28 +618,20 @@ TEST(vtkScanlineVolumeMapper, SliceBlendShowsTheFieldOnThePlane)
   {
     Render r;
     r.mapper->SetBlendModeToSlice();
-    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
-    orthoCamera(r.renderer->GetActiveCamera(), dir, up, 1.0, focal);
+    lookDown(r);
     const std::vector<float>& img = r.run(data, prop, 24, 24);
     ASSERT_EQ(img.size(), 24u * 24u * 4u);
-    double worst = 0;
-    int inside = 0;
-    for (int j = 0; j < 24; ++j)
-      for (int i = 0; i < 24; ++i)
+    const ClosedFormError e = closedFormError(img, 24,
+      [&](double x, double y, std::array<double, 4>& rgba)
       {
         // The pixel's ray is the line (x, y); the plane gives its z.
-        const double x = -1 + 2.0 * (i + 0.5) / 24, y = -1 + 2.0 * (j + 0.5) / 24;
         const double z = 0.1 - (0.4 * (x - 0.05) + 0.1 * y);
-        if (std::max({ std::abs(x), std::abs(y), std::abs(z) }) > 0.45)
-          continue;
-        ++inside;
         const double s = field(x, y, z);
-        const double want[4] = { 0.6 * s, 0.6 * (1 - s), 0.3, 0.6 };
-        for (int c = 0; c < 4; ++c)
-          worst = std::max(worst, std::abs(img[4 * (j * 24 + i) + c] - want[c]));
-      }
-    EXPECT_GT(inside, 80);
-    EXPECT_LT(worst, 1e-5) << data->GetClassName();
+        rgba = { 0.6 * s, 0.6 * (1 - s), 0.3, 0.6 };
+        return std::max({ std::abs(x), std::abs(y), std::abs(z) }) <= 0.45;
+      });
+    EXPECT_GT(e.inside, 80);
+    EXPECT_LT(e.worst, 1e-5) << data->GetClassName();
   }
 }
 
@@ -639,32 +666,24 @@ TEST(vtkScanlineVolumeMapper, IsosurfaceBlendShowsTheTransferFunctionsAtEachValu
   {
     Render r;
     r.mapper->SetBlendModeToIsoSurface();
-    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
-    orthoCamera(r.renderer->GetActiveCamera(), dir, up, 1.0, focal);
+    lookDown(r);
     const std::vector<float>& img = r.run(data, prop, 24, 24);
     ASSERT_EQ(img.size(), 24u * 24u * 4u);
-    double worst = 0;
-    int inside = 0;
-    for (int j = 0; j < 24; ++j)
-      for (int i = 0; i < 24; ++i)
+    const ClosedFormError e = closedFormError(img, 24,
+      [&](double x, double y, std::array<double, 4>& rgba)
       {
-        const double x = -1 + 2.0 * (i + 0.5) / 24, y = -1 + 2.0 * (j + 0.5) / 24;
-        if (std::abs(x) > 0.45 || std::abs(y) > 0.45)
-          continue;
-        ++inside;
-        for (int c = 0; c < 4; ++c)
-          worst = std::max(worst, std::abs(img[4 * (j * 24 + i) + c] - want[c]));
-      }
-    EXPECT_GT(inside, 80);
-    EXPECT_LT(worst, 1e-5) << data->GetClassName();
+        rgba = want;
+        return std::abs(x) <= 0.45 && std::abs(y) <= 0.45;
+      });
+    EXPECT_GT(e.inside, 80);
+    EXPECT_LT(e.worst, 1e-5) << data->GetClassName();
   }
   // A NaN value draws nothing and is said once; the finite values still draw.
   Render clean, nan;
   for (Render* r : { &clean, &nan })
   {
     r->mapper->SetBlendModeToIsoSurface();
-    const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
-    orthoCamera(r->renderer->GetActiveCamera(), dir, up, 1.0, focal);
+    lookDown(*r);
   }
   const std::vector<float> finite = clean.run(im, prop, 24, 24);
   vtkNew<MessageCounter> messages;
