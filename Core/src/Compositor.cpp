@@ -344,10 +344,7 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
     if (Covering.empty() || !(ub - ua > 0))
       return false;
     if (Settings.blend != BlendMode::Composite)
-    {
-      accumulate(f, ua, ub);
-      return false;
-    }
+      return accumulate(f, ua, ub);
     if (!batching)
       return integrate(f, ua, ub, C, A);
     double s0 = 0, s1 = 0;
@@ -480,7 +477,7 @@ bool Compositor::compositeSurface(const Rgba& c, double C[3], double& A) const
   return A >= Settings.earlyTerminationOpacity;
 }
 
-void Compositor::accumulate(const Fragment* f, double ua, double ub)
+bool Compositor::accumulate(const Fragment* f, double ua, double ub)
 {
   const BlendMode mode = Settings.blend;
   if (mode == BlendMode::Isosurface)
@@ -502,18 +499,17 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
       gatherIsoCrossings(s0, s1, -1);
     }
     compositeIsoCrossings(ua, ub);
-    return;
+    return Blend.A >= Settings.earlyTerminationOpacity;
   }
   if (mode == BlendMode::Slice)
   {
     // One sample, where the ray meets the plane; a plane on the face between
     // two intervals is sampled by the front one.
-    if (Blend.any || !(ua <= SliceU && SliceU <= ub))
-      return;
-    Blend.any = true;
+    if (!(ua <= SliceU && SliceU <= ub))
+      return false;
     TransferTable::Entry e;
     if (Settings.overlap == OverlapPolicy::Sum)
-      e = sumAt(f, ua, ub, ub > ua ? (SliceU - ua) / (ub - ua) : 0.0);
+      e = sumAt(f, ua, ub, (SliceU - ua) / (ub - ua)); // composite() passes ub > ua only
     else
     {
       double s0 = 0, s1 = 0;
@@ -526,7 +522,7 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
     Blend.C[1] = a * lit.g;
     Blend.C[2] = a * lit.b;
     Blend.A = a;
-    return;
+    return true; // the one sample: the rest of the ray adds nothing
   }
   if (mode == BlendMode::MaximumIntensity || mode == BlendMode::MinimumIntensity)
   {
@@ -543,7 +539,7 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
           Blend.any = true;
         }
     }
-    return;
+    return false;
   }
   // Additive and AverageIntensity: the integral of s * opacity(s) over the
   // interval, by the midpoint rule on `subdivisions` steps; Sum adds the
@@ -581,6 +577,7 @@ void Compositor::accumulate(const Fragment* f, double ua, double ub)
     if (counted)
       Blend.length += dl;
   }
+  return false;
 }
 
 double Compositor::sliceDistance(double px, double py, double zFirst, double factor) const

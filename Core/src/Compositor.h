@@ -110,8 +110,9 @@ private:
   /// to back; true once the ray is opaque enough to stop.
   bool compositeSurface(const Rgba& c, double C[3], double& A) const;
   /// The blend modes other than Composite: accumulate [ua, ub], then write
-  /// the pixel.
-  void accumulate(const Fragment* f, double ua, double ub);
+  /// the pixel; true once the rest of the ray can change nothing (the slice
+  /// sampled, the isosurfaces opaque enough).
+  bool accumulate(const Fragment* f, double ua, double ub);
   void finishBlend(float rgba[4]) const;
   struct BlendState
   {

@@ -1116,12 +1116,12 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RestrictBoxScale: (" << this->RestrictBoxScale[0] << ", "
      << this->RestrictBoxScale[1] << ", " << this->RestrictBoxScale[2] << ")\n";
   os << indent << "UseCropping: " << this->UseCropping << "\n";
-  os << indent << "UseGradientOpacity: " << this->UseGradientOpacity << " ("
-     << this->GradientOpacity->GetSize() << " points)\n";
   os << indent << "CroppingOrigin: (" << this->CroppingOrigin[0] << ", " << this->CroppingOrigin[1]
      << ", " << this->CroppingOrigin[2] << ")\n";
   os << indent << "CroppingScale: (" << this->CroppingScale[0] << ", " << this->CroppingScale[1]
      << ", " << this->CroppingScale[2] << ")\n";
+  os << indent << "UseGradientOpacity: " << this->UseGradientOpacity << " ("
+     << this->GradientOpacity->GetSize() << " points)\n";
   os << indent << "UseKdTree: " << this->UseKdTree << "\n";
   os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
   os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";

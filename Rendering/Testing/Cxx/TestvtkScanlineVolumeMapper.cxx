@@ -547,6 +547,18 @@ ClosedFormError closedFormError(const std::vector<float>& img, int n, Want want)
   return e;
 }
 
+// Opacity 0.6 and colour (s, 1 - s, 0.5) on [0, 1]: the closed forms'
+// transfer functions.
+vtkSmartPointer<vtkVolumeProperty> rampColourProperty()
+{
+  auto prop = constantProperty(0.6, 0, 1);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(0, 0, 1, 0.5);
+  colour->AddRGBPoint(1, 1, 0, 0.5);
+  prop->SetColor(colour);
+  return prop;
+}
+
 void lookDown(Render& r)
 {
   const double dir[3] = { 0, 0, -1 }, up[3] = { 0, 1, 0 }, focal[3] = { 0, 0, 0 };
@@ -605,11 +617,7 @@ TEST(vtkScanlineVolumeMapper, SliceBlendShowsTheFieldOnThePlane)
   vtkNew<vtkDataSetTriangleFilter> tets;
   tets->SetInputData(im);
   tets->Update();
-  auto prop = constantProperty(0.6, 0, 1);
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(0, 0, 1, 0.5);
-  colour->AddRGBPoint(1, 1, 0, 0.5);
-  prop->SetColor(colour);
+  auto prop = rampColourProperty();
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(0.05, 0, 0.1);
   plane->SetNormal(0.4, 0.1, 1);
@@ -647,11 +655,7 @@ TEST(vtkScanlineVolumeMapper, IsosurfaceBlendShowsTheTransferFunctionsAtEachValu
   vtkNew<vtkDataSetTriangleFilter> tets;
   tets->SetInputData(im);
   tets->Update();
-  auto prop = constantProperty(0.6, 0, 1);
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(0, 0, 1, 0.5);
-  colour->AddRGBPoint(1, 1, 0, 0.5);
-  prop->SetColor(colour);
+  auto prop = rampColourProperty();
   prop->GetIsoSurfaceValues()->SetValue(0, 0.3);
   prop->GetIsoSurfaceValues()->SetValue(1, 0.8);
   // Looking down -z: s = 0.8 is nearer than 0.3.
