@@ -77,6 +77,27 @@ double renderedValue(vtkDataArray* a, vtkIdType i, int component, std::vector<do
   return std::sqrt(sum);
 }
 
+/// The colour field of dependent components (Selection::dependentComponents)
+/// of a 2- or 4-component array: component 0 for the colour function, or
+/// components 0..2 as direct RGB, integer types divided by 255.
+slv::ColourSource dependentColours(vtkDataArray* a, std::vector<slv::Vec3>& field)
+{
+  const vtkIdType n = a->GetNumberOfTuples();
+  field.resize(static_cast<std::size_t>(n));
+  if (a->GetNumberOfComponents() == 2)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+      field[i] = { a->GetComponent(i, 0), 0, 0 };
+    return slv::ColourSource::Component;
+  }
+  const double scale =
+    a->GetDataType() == VTK_FLOAT || a->GetDataType() == VTK_DOUBLE ? 1.0 : 1.0 / 255;
+  for (vtkIdType i = 0; i < n; ++i)
+    field[i] = { scale * a->GetComponent(i, 0), scale * a->GetComponent(i, 1),
+      scale * a->GetComponent(i, 2) };
+  return slv::ColourSource::Direct;
+}
+
 slv::CellShape shapeOf(int vtkType)
 {
   switch (vtkType)
@@ -393,7 +414,15 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // or the chosen component (the mapper's VectorMode).
   const int ncomp = scalars ? scalars->GetNumberOfComponents() : 1;
   int component = 0;
-  if (ncomp > 1)
+  const bool dependent = sel.dependentComponents && (ncomp == 2 || ncomp == 4);
+  if (sel.dependentComponents && ncomp > 1 && !dependent)
+    vtkWarningWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "
+                                     << ncomp
+                                     << " components; dependent components (IndependentComponents "
+                                        "off) need 2 or 4, so they are rendered as independent.");
+  if (dependent)
+    component = ncomp - 1; // the opacity's component
+  else if (ncomp > 1)
   {
     component = sel.component;
     if (component >= ncomp)
@@ -408,6 +437,10 @@ bool vtkScanlineSceneBuilder::AddBlock(
   std::vector<double> tuple(ncomp);
   for (vtkIdType i = 0; scalars && i < nvals; ++i)
     values[i] = static_cast<float>(renderedValue(scalars, i, component, tuple));
+  slv::ColourSource colourSource = slv::ColourSource::Scalars;
+  std::vector<slv::Vec3> colourField;
+  if (dependent)
+    colourSource = dependentColours(scalars, colourField);
 
   // Ghosts as VTK's mappers skip them: hidden points and cells, and
   // duplicate cells, which another block owns (under Sum a ghost layer
@@ -446,6 +479,8 @@ bool vtkScanlineSceneBuilder::AddBlock(
     in.pointVisible = std::move(pointVis);
     in.cellVisible = std::move(cellVis);
     in.quadSplit = sel.quadSplit;
+    in.colourSource = colourSource;
+    in.colourField = std::move(colourField);
     grid = slv::buildStructuredGrid(std::move(in), report);
   }
   else
@@ -470,6 +505,8 @@ bool vtkScanlineSceneBuilder::AddBlock(
     in.pointVisible = std::move(pointVis);
     in.cellVisible = std::move(cellVis);
     in.quadSplit = sel.quadSplit;
+    in.colourSource = colourSource;
+    in.colourField = std::move(colourField);
     grid = slv::buildUnstructuredGrid(std::move(in), report);
   }
 

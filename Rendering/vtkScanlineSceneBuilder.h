@@ -5,7 +5,9 @@
  *
  * Each leaf block (vtkStructuredGrid, vtkUnstructuredGrid, vtkImageData,
  * vtkRectilinearGrid) becomes one slv::Grid; its scalars are the selected
- * array's magnitude or chosen component (Selection::component).
+ * array's magnitude or chosen component (Selection::component), or, for
+ * dependent components (Selection::dependentComponents), its last component
+ * with a colour field of the others (slv::Grid::colourField).
  * Blanking: vtkGhostType HIDDEN points/cells, and a PLOT3D "IBlank" point
  * array where values <= 0 are blanked (0 = hole; negative = fringe point
  * owned by another grid), are outside the grid; so are DUPLICATECELL ghost
@@ -52,11 +54,20 @@ public:
     /// What a multi-component array renders (the mapper's VectorMode and
     /// VectorComponent): -1 its magnitude, else this component.
     int component = 0;
+    /// vtkVolumeProperty::IndependentComponents off: a 2-component array
+    /// takes its opacity from component 1 and its colour from component 0
+    /// through the colour function; a 4-component one its opacity from
+    /// component 3 and its colour directly from components 0..2 (integer
+    /// types scaled from 0..255, floating point taken in 0..1, both
+    /// clamped), as VTK's volume mappers do. Other arrays render as with
+    /// independent components, `component` above.
+    bool dependentComponents = false;
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
              arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly &&
-             quadSplit == o.quadSplit && component == o.component;
+             quadSplit == o.quadSplit && component == o.component &&
+             dependentComponents == o.dependentComponents;
     }
   };
 

@@ -156,6 +156,7 @@ bool vtkScanlineVolumeMapper::UpdateScene()
                   : this->VectorMode == COMPONENT ? this->VectorComponent
                                                   : 0;
   Internals& d = *this->Impl;
+  sel.dependentComponents = d.DependentComponents;
   const bool any = d.Scene->Update(this->GetInputDataObject(0, 0), surfaces, sel,
     this->UseKdTree != 0, d.Matrix, this, this->IsParallel());
   if (d.PreviewBuild != d.Scene->GetBuildCount())
@@ -289,14 +290,15 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     return fail();
   }
   d.Matrix = matrix;
-  if (!this->UpdateScene() && !parallel)
-    return false;
   vtkVolumeProperty* prop = vol->GetProperty();
   if (!prop)
   {
     vtkErrorMacro("The volume has no vtkVolumeProperty.");
     return fail();
   }
+  d.DependentComponents = prop->GetIndependentComponents() == 0;
+  if (!this->UpdateScene() && !parallel)
+    return false;
   const bool preIntegrated =
     this->IntegrationMethod == static_cast<int>(slv::IntegrationMethod::PreIntegrated);
   d.Transfer.Update(

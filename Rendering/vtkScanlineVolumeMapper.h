@@ -23,7 +23,11 @@
  * restrict box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume property's
  * colour, scalar opacity (unit distance), shading and gradient opacity, opaque geometry drawn
  * before it, and the camera's near plane. Multi-component scalars render component 0, their
- * magnitude or a chosen component (VectorMode). Blanked points and cells (vtkGhostType HIDDEN,
+ * magnitude or a chosen component (VectorMode); with the volume property's IndependentComponents
+ * off, 2- and 4-component arrays are dependent components as in VTK's other volume mappers:
+ * opacity from the last component, colour from component 0 through the colour function (2) or
+ * directly from components 0..2 as RGB (4; integer types on 0..255, floating point on 0..1,
+ * clamped). Blanked points and cells (vtkGhostType HIDDEN,
  * PLOT3D IBlank) are outside their grid, and duplicate ghost cells
  * (vtkGhostType DUPLICATECELL) are left out. An attached k-d tree
  * (vtkScanlineKdTreeFilter) culls and gives previews (thesis 3.4);
@@ -138,7 +142,8 @@ public:
    * they are in every mode. The transfer functions apply to the rendered
    * value, so their range should be its range (ParaView's colour map
    * rescales to it). ParaView's representation sets both from the colour
-   * map each frame.
+   * map each frame. Dependent components (IndependentComponents off, see
+   * above) take precedence for 2- and 4-component arrays.
    */
   vtkSetClampMacro(VectorMode, int, slv::settings::vectorMode.lo, slv::settings::vectorMode.hi);
   vtkGetMacro(VectorMode, int);

@@ -42,6 +42,10 @@ struct vtkScanlineVolumeMapper::Internals
   // One warning per cause, not one per frame.
   int PreviewBuild = -1; ///< the scene build PreviewWarned and Preview belong to
   bool PreviewWarned = false;
+  /// The last rendered property's IndependentComponents was off: 2- and
+  /// 4-component arrays colour by their own components (GetBounds builds
+  /// the scene as the last render did, so the two never rebuild in turn).
+  bool DependentComponents = false;
   bool WarnedParallelDepth = false, WarnedParallelPreview = false;
   int WarnedSurfaceBlend = -1; ///< the blend mode last warned about
   std::string WarnedProperty;  ///< the volume property's last warning, said once

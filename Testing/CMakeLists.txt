@@ -39,6 +39,10 @@ scanline_add_gtest(TestvtkScanlineCamera
 scanline_add_gtest(TestvtkScanlineVectorsAndGhosts
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineVectorsAndGhosts.cxx
   LIBS ${scanline_test_libs})
+# Dependent components (IndependentComponents off): direct RGBA, colour by component 0.
+scanline_add_gtest(TestvtkScanlineDependentComponents
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineDependentComponents.cxx
+  LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineOverlapSource
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineOverlapSource.cxx
   LIBS ${scanline_test_libs})

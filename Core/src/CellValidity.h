@@ -14,6 +14,13 @@ inline bool isFinite(const Vec3& p)
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
+/// Does an input's colour field match its scalars: empty with
+/// ColourSource::Scalars, one value per scalar otherwise?
+inline bool colourFieldFits(ColourSource source, const std::vector<Vec3>& field, std::size_t values)
+{
+  return source == ColourSource::Scalars ? field.empty() : field.size() == values;
+}
+
 /// 1 for a point that is visible and has finite coordinates (and a finite
 /// scalar when scalars are per point); invalid points are counted.
 inline std::vector<unsigned char> usablePoints(const std::vector<Vec3>& points,

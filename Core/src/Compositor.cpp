@@ -24,7 +24,10 @@ Compositor::Compositor(const std::vector<const Grid*>& grids, const ScreenTransf
   , GradientOpacityOn(Effects::gradientOpacityActive(settings))
 {
   for (const Grid* g : grids)
+  {
     IsSurface.push_back(g->surface ? 1 : 0);
+    ColourFieldsOn = ColourFieldsOn || g->hasColourField();
+  }
 }
 
 double Compositor::gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const
@@ -68,17 +71,17 @@ void Compositor::gridEnds(
 namespace
 {
 /// Separate media (OverlapPolicy::Sum): extinctions add, emission is
-/// extinction-weighted; valueOf(g) is grid g's scalar at the sample.
-template<typename ValueOf>
-TransferTable::Entry mixMedia(
-  const TransferTable& tf, const std::vector<std::uint32_t>& covering, ValueOf valueOf)
+/// extinction-weighted; entryOf(g) is grid g's colour and extinction at the
+/// sample.
+template<typename EntryOf>
+TransferTable::Entry mixMedia(const std::vector<std::uint32_t>& covering, EntryOf entryOf)
 {
   if (covering.size() == 1)
-    return tf.lookup(valueOf(covering[0])); // one medium: as without overlap
+    return entryOf(covering[0]); // one medium: as without overlap
   double r = 0, gg = 0, b = 0, sigma = 0;
   for (std::uint32_t g : covering)
   {
-    const TransferTable::Entry e = tf.lookup(valueOf(g));
+    const TransferTable::Entry e = entryOf(g);
     r += double(e.sigma) * e.r;
     gg += double(e.sigma) * e.g;
     b += double(e.sigma) * e.b;
@@ -92,12 +95,12 @@ TransferTable::Entry mixMedia(
 
 TransferTable::Entry Compositor::sumAt(const Fragment* f, double ua, double ub, double t) const
 {
-  return mixMedia(Tf, Covering,
+  return mixMedia(Covering,
     [&](std::uint32_t g)
     {
       double va, vb;
       gridEnds(g, f, ua, ub, va, vb);
-      return va + (vb - va) * t;
+      return coloured(g, ua + (ub - ua) * t, Tf.lookup(va + (vb - va) * t));
     });
 }
 
@@ -131,15 +134,111 @@ bool Compositor::integrateWith(
     for (int k = 0; k < n; ++k)
     {
       const double t = (k + 0.5) / n;
-      compositeHomogeneous(
-        tint(Settings.overlap == OverlapPolicy::Sum ? sumAt(f, ua, ub, t)
-                                                    : Tf.lookup(s0 + (s1 - s0) * t)),
+      compositeHomogeneous(tint(Settings.overlap == OverlapPolicy::Sum
+                                  ? sumAt(f, ua, ub, t)
+                                  : coveringColoured(ua + L * t, Tf.lookup(s0 + (s1 - s0) * t))),
         L / n, C, A);
     }
     return A >= Settings.earlyTerminationOpacity;
   }
-  compositePreIntegrated(Tf, *Pre, s0, s1, L, C, A, tint);
+  if (ColourFieldsOn)
+    preIntegrateColoured(ua, s0, s1, L, C, A, tint);
+  else
+    compositePreIntegrated(Tf, *Pre, s0, s1, L, C, A, tint);
   return A >= Settings.earlyTerminationOpacity;
+}
+
+template<class TintT>
+void Compositor::preIntegrateColoured(
+  double ua, double s0, double s1, double L, double C[3], double& A, const TintT& tint) const
+{
+  // The pieces follow the opacity's breakpoints; each end takes the colour
+  // field's value there. A direct colour is linear along the interval, so
+  // it is linear on every piece too, as the piece formula assumes.
+  double at = ua;
+  forEachPiece(*Pre, s0, Tf.lookup(s0), s1, Tf.lookup(s1), L,
+    [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
+    {
+      const TransferTable::Entry cf = coveringColoured(at, ef);
+      at += D;
+      compositePiece(tint(cf), tint(coveringColoured(at, eb)), D, *Pre, C, A);
+    });
+}
+
+bool Compositor::gridColour(std::uint32_t g, double u, float rgb[3]) const
+{
+  const Grid& grid = *Grids[g];
+  if (!grid.hasColourField())
+    return false;
+  Vec3 c{ 0, 0, 0 };
+  if (grid.cellScalars)
+  {
+    const std::size_t cell = static_cast<std::size_t>(State[g].cell);
+    if (cell < grid.colourField.size())
+      c = grid.colourField[cell];
+  }
+  else if (Colours)
+  {
+    // Linear between the grid's crossings, as its scalar (gridEnds).
+    const std::int32_t p = State[g].prev;
+    const std::int32_t nx = State[g].ahead ? -1 : Next[p];
+    const Rgba& a = Colours[p];
+    c = { a.r, a.g, a.b };
+    if (nx >= 0 && U[nx] > U[p])
+    {
+      const Rgba& b = Colours[nx];
+      const double t = (u - U[p]) / (U[nx] - U[p]);
+      c = c + t * Vec3{ b.r - a.r, b.g - a.g, b.b - a.b };
+    }
+  }
+  if (grid.colourSource == ColourSource::Component)
+  {
+    const TransferTable::Entry e = Tf.lookup(c.x);
+    rgb[0] = e.r;
+    rgb[1] = e.g;
+    rgb[2] = e.b;
+    return true;
+  }
+  // Direct colours are clamped to [0, 1] as VTK clamps them; NaN is 0.
+  const auto unit = [](double v) { return float(v > 0 ? std::min(v, 1.0) : 0.0); };
+  rgb[0] = unit(c.x);
+  rgb[1] = unit(c.y);
+  rgb[2] = unit(c.z);
+  return true;
+}
+
+TransferTable::Entry Compositor::coloured(std::uint32_t g, double u, TransferTable::Entry e) const
+{
+  float rgb[3];
+  if (ColourFieldsOn && gridColour(g, u, rgb))
+    e = { rgb[0], rgb[1], rgb[2], e.sigma };
+  return e;
+}
+
+TransferTable::Entry Compositor::coveringColoured(double u, TransferTable::Entry e) const
+{
+  if (!ColourFieldsOn || Covering.empty())
+    return e;
+  if (Settings.overlap == OverlapPolicy::Priority)
+  {
+    std::uint32_t best = Covering[0];
+    for (std::uint32_t g : Covering)
+      if (outranks(g, best))
+        best = g;
+    return coloured(best, u, e);
+  }
+  if (Covering.size() == 1)
+    return coloured(Covering[0], u, e);
+  double sum[3] = { 0, 0, 0 };
+  for (std::uint32_t g : Covering)
+  {
+    const TransferTable::Entry c = coloured(g, u, e);
+    sum[0] += c.r;
+    sum[1] += c.g;
+    sum[2] += c.b;
+  }
+  const double n = double(Covering.size());
+  return { float(sum[0] / n), float(sum[1] / n), float(sum[2] / n), e.sigma };
 }
 
 Vec3 Compositor::gridGradient(std::uint32_t g, double u) const
@@ -241,7 +340,7 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
       double sum = 0;
       for (std::uint32_t g : Covering)
         sum += gridValue(g, f, ua, ub);
-      return Tf.lookup(sum / Covering.size());
+      return coveringColoured(0.5 * (ua + ub), Tf.lookup(sum / Covering.size()));
     }
     case OverlapPolicy::Priority:
     {
@@ -249,12 +348,13 @@ TransferTable::Entry Compositor::segmentSample(const Fragment* f, double ua, dou
       for (std::uint32_t g : Covering)
         if (outranks(g, best))
           best = g;
-      return Tf.lookup(gridValue(best, f, ua, ub));
+      return coloured(best, 0.5 * (ua + ub), Tf.lookup(gridValue(best, f, ua, ub)));
     }
     case OverlapPolicy::Sum:
     default:
     {
-      return mixMedia(Tf, Covering, [&](std::uint32_t g) { return gridValue(g, f, ua, ub); });
+      return mixMedia(Covering, [&](std::uint32_t g)
+        { return coloured(g, 0.5 * (ua + ub), Tf.lookup(gridValue(g, f, ua, ub))); });
     }
   }
 }
@@ -269,7 +369,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   const bool shadedSurfaces =
     (Settings.blend == BlendMode::Isosurface || Settings.blend == BlendMode::Slice) && ShadeOn;
   Grads = compositing || shadedSurfaces ? attributes.gradients : nullptr;
-  const Rgba* colours = compositing ? attributes.colours : nullptr;
+  const Rgba* colours = compositing ? attributes.colours : nullptr; // surfaces
+  Colours = attributes.colours;
   if (Grads)
   {
     Vec3 o, d;
@@ -323,8 +424,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   // Untinted pre-integration goes through the batch (PieceBatch.h), as in
   // the minimal kernel; a flush that stops the ray sets `errors` to its
   // interval's count.
-  const bool batching =
-    Method == IntegrationMethod::PreIntegrated && !Grads && Settings.blend == BlendMode::Composite;
+  const bool batching = Method == IntegrationMethod::PreIntegrated && !Grads && !ColourFieldsOn &&
+                        Settings.blend == BlendMode::Composite;
   const double early = Settings.earlyTerminationOpacity;
   // Where one grid covers consecutive intervals, an interval's back value is
   // the next one's front: the last lookup is kept (same scalar, same entry).
@@ -514,7 +615,7 @@ bool Compositor::accumulate(const Fragment* f, double ua, double ub)
     {
       double s0 = 0, s1 = 0;
       coveringEnds(f, SliceU, SliceU, s0, s1);
-      e = Tf.lookup(s0);
+      e = coveringColoured(SliceU, Tf.lookup(s0));
     }
     const double a = opacityOf(Tf, e);
     const TransferTable::Entry lit = Grads ? tintAt(SliceU, -1)(e) : e;
@@ -537,6 +638,8 @@ bool Compositor::accumulate(const Fragment* f, double ua, double ub)
         {
           Blend.extremum = v;
           Blend.any = true;
+          // A colour field colours the extremum where it lies.
+          Blend.ownColour = ColourFieldsOn && gridColour(g, v == va ? ua : ub, Blend.colour);
         }
     }
     return false;
@@ -619,10 +722,13 @@ void Compositor::compositeIsoCrossings(double ua, double ub)
   {
     if (Blend.A >= Settings.earlyTerminationOpacity)
       return;
-    const TransferTable::Entry e = Tf.lookup(c.value);
+    const double u = ua + c.t * (ub - ua);
+    const TransferTable::Entry e = c.grid >= 0
+                                     ? coloured(std::uint32_t(c.grid), u, Tf.lookup(c.value))
+                                     : coveringColoured(u, Tf.lookup(c.value));
     const double w = (1 - Blend.A) * opacityOf(Tf, e);
     // Shading changes the colour only: a surface's opacity is its value's.
-    const TransferTable::Entry lit = Grads ? tintAt(ua + c.t * (ub - ua), c.grid)(e) : e;
+    const TransferTable::Entry lit = Grads ? tintAt(u, c.grid)(e) : e;
     Blend.C[0] += w * lit.r;
     Blend.C[1] += w * lit.g;
     Blend.C[2] += w * lit.b;
@@ -645,7 +751,9 @@ void Compositor::finishBlend(float rgba[4]) const
   {
     if (!Blend.any)
       return;
-    const TransferTable::Entry e = Tf.lookup(Blend.extremum);
+    TransferTable::Entry e = Tf.lookup(Blend.extremum);
+    if (Blend.ownColour)
+      e = { Blend.colour[0], Blend.colour[1], Blend.colour[2], e.sigma };
     const double a = opacityOf(Tf, e);
     rgba[0] = float(e.r * a);
     rgba[1] = float(e.g * a);

@@ -100,6 +100,23 @@ private:
     }
   };
   Tint tintOf(const Fragment* f, double ua, double ub) const;
+  /// Grid g's colour at ray distance u from its own field (Grid::colourField:
+  /// linear between its crossings, or its cell's), mapped by the transfer
+  /// function for ColourSource::Component; false where the grid's colour is
+  /// the transfer function's of its scalars.
+  bool gridColour(std::uint32_t g, double u, float rgb[3]) const;
+  /// Entry e with grid g's own colour at u, where it has one.
+  TransferTable::Entry coloured(std::uint32_t g, double u, TransferTable::Entry e) const;
+  /// Entry e of the covering field with the covering colour at u: the
+  /// winner's under Priority, the mean of the covering grids' under Average
+  /// (a grid without a colour field adds e's). Untouched without colour fields.
+  TransferTable::Entry coveringColoured(double u, TransferTable::Entry e) const;
+  /// Pre-integration of [ua, ub] when colour fields give each piece's ends
+  /// their own colour (SegmentIntegrals.h's pieces, recoloured).
+  template<class TintT>
+  void preIntegrateColoured(
+    double ua, double s0, double s1, double L, double C[3], double& A, const TintT& tint) const;
+  const Rgba* Colours = nullptr; ///< this pixel's fragment colours (FragmentAttributes)
   /// The tint at u from the covering field's gradient, or grid g's (g >= 0).
   Tint tintAt(double u, std::int32_t g) const;
   /// Grid g's gradient at u, linear between its crossings.
@@ -120,6 +137,8 @@ private:
     double extremum = 0;
     double sum = 0, length = 0;
     double C[3] = { 0, 0, 0 }, A = 0; ///< Isosurface: premultiplied, front to back
+    bool ownColour = false;           ///< the extremum's grid has a colour field ...
+    float colour[3] = { 0, 0, 0 };    ///< ... which gives it this colour
   };
   /// Appends the iso-surface crossings of a field linear over the current
   /// interval, va at its front and vb at its back (grid g's when g >= 0).
@@ -156,6 +175,7 @@ private:
   const PreIntegrationTable* Pre; ///< for IntegrationMethod::PreIntegrated
   IntegrationMethod Method;       ///< after its fallbacks (resolvedIntegration)
   bool ShadeOn = false, GradientOpacityOn = false; ///< the settings can change the image
+  bool ColourFieldsOn = false;                     ///< some grid has Grid::colourField
   std::vector<unsigned char> IsSurface;            ///< per grid: Grid::surface set
   PieceBatch Batch;                                ///< untinted pre-integration (shade())
   struct

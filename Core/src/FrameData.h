@@ -36,9 +36,10 @@ struct FrameData
   /// The gradient times omega(z) per vertex, affine on screen like q; only
   /// when the frame shades (Kernels.h), else null.
   std::unique_ptr<Vec3[]> gq;
-  /// Embedded surfaces' lit colours per vertex (SurfaceLighting.h), and the
-  /// same times omega(z), affine on screen like q; only when the frame
-  /// draws surfaces (Kernels.h), else null. Zero for volume grids' vertices.
+  /// Embedded surfaces' lit colours per vertex (SurfaceLighting.h), or a
+  /// volume's point colour field (Grid::colourField) as (x, y, z, 1), and
+  /// the same times omega(z), affine on screen like q; only when the frame
+  /// carries colours (Effects::colours), else null. Zero for other vertices.
   std::unique_ptr<Rgba[]> lit, cq;
   std::vector<unsigned char> selected; ///< per grid triangle, 0 = culled; empty = all
   /// Triangles made by NearClip, with IDs from triangleOffset.back() on and

@@ -20,6 +20,7 @@ GridSummary summarize(const Grid& g)
   s.gradients = !g.surface && !g.cellScalars && g.gradients.size() == g.points.size();
   s.surface = g.surface != nullptr;
   s.surfaceVisible = g.surface && g.surface->visible();
+  s.colourSource = g.hasColourField() ? g.colourSource : ColourSource::Scalars;
   return s;
 }
 
@@ -38,6 +39,7 @@ std::unique_ptr<Grid> placeholderGrid(const GridSummary& s)
   g->name = s.name;
   g->bounds = s.bounds;
   g->cellScalars = s.cellScalars;
+  g->colourSource = s.colourSource; // the field travels with the vertices (SortFirst.h)
   g->faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
   if (s.surface)
   {
@@ -51,7 +53,7 @@ std::unique_ptr<Grid> placeholderGrid(const GridSummary& s)
 namespace
 {
 constexpr std::uint32_t kMagic = 0x47564c53; // "SLVG"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 void putBox(std::vector<unsigned char>& out, const Box& b)
 {
@@ -84,8 +86,9 @@ void ProcessGrids::serialize(std::vector<unsigned char>& out) const
     wire::putValue(out, k < keys.size() ? keys[k] : std::uint64_t(k));
     wire::putString(out, g.name);
     putBox(out, g.bounds);
-    const std::uint8_t flags[4] = { g.cellScalars, g.gradients, g.surface, g.surfaceVisible };
-    wire::put(out, flags, 4);
+    const std::uint8_t flags[5] = { g.cellScalars, g.gradients, g.surface, g.surfaceVisible,
+      static_cast<std::uint8_t>(g.colourSource) };
+    wire::put(out, flags, 5);
   }
 }
 
@@ -110,15 +113,15 @@ bool ProcessGrids::deserialize(const unsigned char* data, std::size_t size, std:
   if (!in.value(version) || version != kVersion)
     return fail("grid list of another version");
   std::uint64_t n = 0;
-  // Each grid takes at least 68 bytes: a count beyond the input is corrupt.
-  if (!readBox(in, bounds) || !in.value(n) || n > in.left / 68)
+  // Each grid takes at least 69 bytes: a count beyond the input is corrupt.
+  if (!readBox(in, bounds) || !in.value(n) || n > in.left / 69)
     return fail("truncated grid list");
   grids.resize(static_cast<std::size_t>(n));
   keys.resize(grids.size());
   for (std::size_t k = 0; k < grids.size(); ++k)
   {
     GridSummary& g = grids[k];
-    std::uint8_t flags[4];
+    std::uint8_t flags[5];
     if (!in.value(keys[k]) || !wire::readString(in, g.name) || !readBox(in, g.bounds) ||
         !in.value(flags))
       return fail("truncated grid list");
@@ -126,6 +129,9 @@ bool ProcessGrids::deserialize(const unsigned char* data, std::size_t size, std:
     g.gradients = flags[1] != 0;
     g.surface = flags[2] != 0;
     g.surfaceVisible = flags[3] != 0;
+    if (flags[4] > static_cast<std::uint8_t>(ColourSource::Direct))
+      return fail("grid list with an unknown colour source");
+    g.colourSource = static_cast<ColourSource>(flags[4]);
   }
   if (in.left)
     return fail("grid list with trailing bytes");

@@ -46,6 +46,7 @@ Effects Effects::of(const std::vector<GridSummary>& grids, const ScreenTransform
       continue;
     }
     e.cellScalars = e.cellScalars || g.cellScalars;
+    e.colourFields = e.colourFields || g.colourSource != ColourSource::Scalars;
     gradients = gradients || g.gradients;
     bounds.push_back(g.bounds);
   }
@@ -89,14 +90,14 @@ IntegrationMethod resolvedIntegration(const RenderSettings& s)
 
 KernelKind chooseKernel(const Effects& e, const RenderSettings& settings)
 {
-  if (settings.genericKernel || e.rayInterval)
+  if (settings.genericKernel || e.rayInterval || e.colourFields)
     return KernelKind::Generic;
   if (e.blend == BlendMode::MaximumIntensity)
     return KernelKind::MaximumIntensity;
   if (e.blend == BlendMode::MinimumIntensity)
     return KernelKind::MinimumIntensity;
   if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars || e.gradients() ||
-      e.surfaces || e.method == IntegrationMethod::Subdivided)
+      e.surfaces || e.colourFields || e.method == IntegrationMethod::Subdivided)
     return KernelKind::Generic;
   const bool pre = e.method == IntegrationMethod::PreIntegrated;
   if (e.perspective)

@@ -32,6 +32,11 @@ struct Effects
   /// Some embedded surface (Grid::surface) can show: visible, and Composite
   /// blending (the other blend modes draw no surfaces).
   bool surfaces = false;
+  /// Some volume grid takes its colour from a field of its own
+  /// (Grid::colourField), which the vertices carry like surface colours.
+  bool colourFields = false;
+  /// Do the vertices carry colours (FrameData::lit, cq)?
+  bool colours() const { return surfaces || colourFields; }
   IntegrationMethod method = IntegrationMethod::Homogeneous; ///< after its fallbacks
 
   /// The settings' shading and gradient opacity can change the image (the
@@ -58,7 +63,8 @@ struct Effects
 ///   intensity with no ray interval; no depth sort.
 /// - Compositor, the generic kernel: every other combination, each effect
 ///   checked at run time (also forced by RenderSettings::genericKernel);
-///   the only one that shades and draws embedded surfaces.
+///   the only one that shades, draws embedded surfaces and colours by a
+///   field of its own (Grid::colourField).
 enum class KernelKind : int
 {
   MinimalPerspectiveHomogeneous,

@@ -63,8 +63,8 @@ struct ScanState
 };
 
 void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
-  [[maybe_unused]] int threads, bool gradients, const std::vector<Light>* surfaceLights,
-  FrameData& frame)
+  [[maybe_unused]] int threads, bool gradients, bool colours,
+  const std::vector<Light>* surfaceLights, FrameData& frame)
 {
   frame.grids = grids;
   frame.vertexOffset.assign(grids.size() + 1, 0);
@@ -81,7 +81,7 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
   frame.projected.reset(new unsigned char[nv]);
   if (gradients)
     frame.gq.reset(new Vec3[nv]);
-  if (surfaceLights)
+  if (colours)
   {
     frame.lit.reset(new Rgba[nv]);
     frame.cq.reset(new Rgba[nv]);
@@ -107,14 +107,21 @@ void transformVertices(const std::vector<const Grid*>& grids, const ScreenTransf
       frame.gq[v] = grid.gradients.size() == grid.points.size()
                       ? xf.omega(sv.z) * grid.gradients[local]
                       : Vec3{ 0, 0, 0 };
-    if (surfaceLights)
+    if (colours)
     {
-      // Lit once per point and frame (the view vector moves with the
-      // camera), then interpolated like the scalars (3.1.7).
-      frame.lit[v] = grid.surface ? litPoint(*grid.surface, local,
-                                      xf.towardsEye(grid.points[local]), *surfaceLights)
-                                  : Rgba{};
-      frame.cq[v] = xf.omega(sv.z) * frame.lit[v];
+      // Surfaces are lit once per point and frame (the view vector moves
+      // with the camera), then interpolated like the scalars (3.1.7); a
+      // volume's own colour field is interpolated as it is.
+      Rgba c{};
+      if (grid.surface && surfaceLights)
+        c = litPoint(*grid.surface, local, xf.towardsEye(grid.points[local]), *surfaceLights);
+      else if (grid.hasColourField() && !grid.cellScalars && local < grid.colourField.size())
+      {
+        const Vec3& f = grid.colourField[local];
+        c = { f.x, f.y, f.z, 1 };
+      }
+      frame.lit[v] = c;
+      frame.cq[v] = xf.omega(sv.z) * c;
     }
   }
 }
@@ -417,7 +424,7 @@ bool prepareFrame(const std::vector<const Grid*>& grids, const ScreenTransform& 
   const RenderSettings& settings = plan.settings;
   const int threads = plan.threads;
   const auto t0 = Clock::now();
-  transformVertices(grids, xf, threads, plan.effects.gradients(),
+  transformVertices(grids, xf, threads, plan.effects.gradients(), plan.effects.colours(),
     plan.effects.surfaces ? &settings.lights : nullptr, frame);
   stats.triangles = frame.triangleOffset.back();
   if (stats.triangles >= UINT32_MAX) // Y-bucket IDs are 32-bit

@@ -92,6 +92,9 @@ private:
         table.size.push_back(grid.cellSize[local]);
       if (grid.cellScalars)
         table.scalar.push_back(local < grid.scalars.size() ? grid.scalars[local] : 0.0f);
+      if (grid.cellScalars && grid.hasColourField())
+        table.colour.push_back(
+          local < grid.colourField.size() ? grid.colourField[local] : Vec3{ 0, 0, 0 });
     }
     return CellSlot[g][local];
   }
@@ -200,6 +203,13 @@ void SortFirst::renderRows(const std::vector<GridSummary>& summaries,
         g.scalars.insert(g.scalars.end(), c.scalar.begin(), c.scalar.end());
       else
         g.scalars.resize(g.cellSize.size(), 0.0f);
+      if (g.hasColourField() && g.cellScalars)
+      {
+        if (c.colour.size() == c.count)
+          g.colourField.insert(g.colourField.end(), c.colour.begin(), c.colour.end());
+        else
+          g.colourField.resize(g.cellSize.size(), Vec3{ 0, 0, 0 });
+      }
     }
   }
   stats.triangles = triangles;
@@ -222,7 +232,7 @@ void SortFirst::renderRows(const std::vector<GridSummary>& summaries,
   std::fill(frame.projected.get(), frame.projected.get() + vertices, 1);
   if (plan.effects.gradients())
     frame.gq.reset(new Vec3[vertices]);
-  if (plan.effects.surfaces)
+  if (plan.effects.colours())
     frame.cq.reset(new Rgba[vertices]);
   frame.clipped.reserve(triangles);
   std::size_t base = 0;

@@ -21,7 +21,7 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
                        (in.pointVisible.empty() || in.pointVisible.size() == np) &&
                        (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
                        nc < INT32_MAX;
-  if (!sizesOk)
+  if (!sizesOk || !colourFieldFits(in.colourSource, in.colourField, in.scalars.size()))
   {
     report.error = "array sizes do not match the structured dimensions";
     g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
@@ -88,8 +88,11 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
       return g;
     }
     in.points.resize(np + nq);
+    const bool pointColours = !in.cellScalars && !in.colourField.empty();
     if (!in.cellScalars)
       in.scalars.resize(np + nq);
+    if (pointColours)
+      in.colourField.resize(np + nq);
     std::uint32_t c[4];
     for (std::size_t q = 0; q < nq; ++q)
     {
@@ -99,11 +102,16 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
       if (!in.cellScalars)
         in.scalars[np + q] =
           0.25f * (in.scalars[c[0]] + in.scalars[c[1]] + in.scalars[c[2]] + in.scalars[c[3]]);
+      if (pointColours)
+        in.colourField[np + q] = 0.25 * (in.colourField[c[0]] + in.colourField[c[1]] +
+                                          in.colourField[c[2]] + in.colourField[c[3]]);
     }
   }
   g.points = std::move(in.points);
   g.scalars = std::move(in.scalars);
   g.cellScalars = in.cellScalars;
+  g.colourSource = in.colourSource;
+  g.colourField = std::move(in.colourField);
   g.faces = std::move(faces);
   for (const Vec3& p : g.points)
     g.bounds.add(p);

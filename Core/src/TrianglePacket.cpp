@@ -7,7 +7,7 @@ namespace slv
 namespace
 {
 constexpr std::uint32_t kMagic = 0x50564c53; // "SLVP"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 } // namespace
 
 using wire::put;
@@ -42,6 +42,7 @@ void TrianglePacket::serialize(std::vector<unsigned char>& out) const
     putValue(out, c.count);
     putArray(out, c.size);
     putArray(out, c.scalar);
+    putArray(out, c.colour);
   }
 }
 
@@ -78,12 +79,14 @@ bool TrianglePacket::deserialize(
   for (std::size_t k = 0; k < cells.size(); ++k)
   {
     PacketCells& c = cells[k];
-    if (!in.value(c.grid) || !in.value(c.count) || !in.array(c.size) || !in.array(c.scalar))
+    if (!in.value(c.grid) || !in.value(c.count) || !in.array(c.size) || !in.array(c.scalar) ||
+        !in.array(c.colour))
       return fail("truncated triangle packet");
     if (c.grid >= grids || tableOf[c.grid] >= 0)
       return fail("triangle packet with a bad cell table");
     if ((!c.size.empty() && c.size.size() != c.count) ||
-        (!c.scalar.empty() && c.scalar.size() != c.count))
+        (!c.scalar.empty() && c.scalar.size() != c.count) ||
+        (!c.colour.empty() && c.colour.size() != c.count))
       return fail("triangle packet with a cell table of the wrong length");
     tableOf[c.grid] = static_cast<std::int64_t>(k);
   }

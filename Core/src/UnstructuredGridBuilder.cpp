@@ -70,7 +70,8 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
                  in.scalars.size() == (in.cellScalars ? nc : np) &&
                  (in.pointVisible.empty() || in.pointVisible.size() == np) &&
                  (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
-                 nc < INT32_MAX;
+                 nc < INT32_MAX &&
+                 colourFieldFits(in.colourSource, in.colourField, in.scalars.size());
   for (std::size_t c = 0; sizesOk && c < nc; ++c)
     sizesOk = in.offsets[c] <= in.offsets[c + 1] &&
               static_cast<std::size_t>(in.offsets[c + 1]) <= in.connectivity.size();
@@ -144,6 +145,7 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   faces.reserve(records.size() * 2);
   std::vector<Vec3> centres; // quadSplit 4: new points after the input's
   std::vector<float> centreValues;
+  std::vector<Vec3> centreColours;
   for (std::size_t a = 0; a < records.size();)
   {
     std::size_t b = a + 1;
@@ -196,6 +198,11 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
         if (!in.cellScalars)
           centreValues.push_back(0.25f * (in.scalars[cyc[0]] + in.scalars[cyc[1]] +
                                            in.scalars[cyc[2]] + in.scalars[cyc[3]]));
+        if (!in.cellScalars && !in.colourField.empty())
+        {
+          const Vec3* C = in.colourField.data();
+          centreColours.push_back(0.25 * (C[cyc[0]] + C[cyc[1]] + C[cyc[2]] + C[cyc[3]]));
+        }
         for (int k = 0; k < 4; ++k)
           faces.push_back({ { cyc[k], cyc[(k + 1) % 4], centre }, other, neg });
         continue;
@@ -218,6 +225,9 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   g.scalars = std::move(in.scalars);
   g.scalars.insert(g.scalars.end(), centreValues.begin(), centreValues.end());
   g.cellScalars = in.cellScalars;
+  g.colourSource = in.colourSource;
+  g.colourField = std::move(in.colourField);
+  g.colourField.insert(g.colourField.end(), centreColours.begin(), centreColours.end());
   g.faces = std::make_unique<ExplicitFaceSet>(std::move(faces));
   for (const Vec3& p : g.points)
     g.bounds.add(p);

@@ -17,6 +17,7 @@ add_executable(CoreTests
   TestShading.cpp
   TestIsosurface.cpp
   TestSlice.cpp
+  TestColourFields.cpp
   TestSurfaces.cpp
   TestPieceBatch.cpp)
 target_include_directories(CoreTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

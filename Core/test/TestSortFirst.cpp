@@ -263,6 +263,42 @@ TEST(SortFirst, ShadingAndCellScalarsTravelWithTheTriangles)
   expectSameAsOneProcess({ &s.a, &cells, &s.b }, xf, rampTable(), {}, "cell scalars");
 }
 
+TEST(SortFirst, ColourFieldsTravelWithTheTriangles)
+{
+  // Point colour fields ride on the vertices, cell ones in the cell tables.
+  Scene s;
+  const auto colourOf = [](const Vec3& p) { return Vec3{ 0.5 + p.x, 0.5 - p.y, 0.5 + 0.5 * p.z }; };
+  for (Grid* g : { &s.a, &s.b, &s.c })
+  {
+    g->colourSource = ColourSource::Direct;
+    for (const Vec3& p : g->points)
+      g->colourField.push_back(colourOf(p));
+  }
+  s.b.colourSource = ColourSource::Component;
+  Camera c;
+  c.position = { 1.5, 1.2, 2.5 };
+  const ScreenTransform xf(c, 50, 41, 50, 41, { 0, 0, 0 });
+  expectSameAsOneProcess(s.grids(), xf, rampTable(), {}, "point colour fields");
+
+  StructuredInput in;
+  in.dims = { 5, 5, 5 };
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 5; ++i)
+        in.points.push_back({ -0.3 + 0.2 * i, -0.3 + 0.2 * j, -0.2 + 0.2 * k });
+  for (int cell = 0; cell < 64; ++cell)
+  {
+    in.scalars.push_back(0.6f);
+    in.colourField.push_back({ (cell % 4) / 3.0, (cell / 16) / 3.0, 0.5 });
+  }
+  in.cellScalars = true;
+  in.colourSource = ColourSource::Direct;
+  BuildReport report;
+  Grid cells = buildStructuredGrid(std::move(in), report);
+  ASSERT_TRUE(report.error.empty());
+  expectSameAsOneProcess({ &s.a, &cells, &s.b }, xf, rampTable(), {}, "cell colour field");
+}
+
 TEST(SortFirst, EmbeddedSurfacesTravelWithTheTriangles)
 {
   Scene s;

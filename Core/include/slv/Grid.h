@@ -43,6 +43,22 @@ struct Surface
   }
 };
 
+/// Where a volume grid's colour comes from (vtkVolumeProperty's
+/// IndependentComponents off: the "dependent" components of a 2- or
+/// 4-component array). `scalars` always drive the opacity, the gradients and
+/// the blend modes; the colour is
+/// - Scalars: the transfer function's colour of `scalars` (the default);
+/// - Component: the transfer function's colour of a second field, x of
+///   Grid::colourField (component 0 of a 2-component array);
+/// - Direct: Grid::colourField as straight RGB in [0, 1] (components 0..2
+///   of a 4-component array, no lookup).
+enum class ColourSource : int
+{
+  Scalars,
+  Component,
+  Direct
+};
+
 /// A grid as the renderer sees it: points, one scalar field, triangles (or
 /// an embedded surface: points and triangles, no cells).
 /// Built once per dataset and array by StructuredGridBuilder or
@@ -64,7 +80,15 @@ struct Grid
   /// Non-null: an embedded surface, not a volume (SurfaceBuilder); its
   /// scalars are zeros and it has no cells.
   std::unique_ptr<Surface> surface;
+  /// The colour's own field when colourSource is not Scalars: per point, or
+  /// per cell when cellScalars, like `scalars`; interpolated the same way
+  /// between a grid's crossings, so a linear colour in a cell stays linear
+  /// along the ray.
+  ColourSource colourSource = ColourSource::Scalars;
+  std::vector<Vec3> colourField;
 
+  /// Does the colour come from colourField?
+  bool hasColourField() const { return colourSource != ColourSource::Scalars && !surface; }
   std::size_t numberOfCells() const { return cellSize.size(); }
 };
 

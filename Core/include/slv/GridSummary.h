@@ -25,6 +25,9 @@ struct GridSummary
   bool gradients = false;      ///< point gradients for every point (shading)
   bool surface = false;        ///< an embedded surface (Grid::surface)
   bool surfaceVisible = false; ///< ... that can show (Surface::visible)
+  /// Where a volume's colour comes from (Grid::colourSource; Scalars
+  /// without a colour field).
+  ColourSource colourSource = ColourSource::Scalars;
 };
 
 /// The summary of a grid held here.

@@ -21,6 +21,9 @@ struct StructuredInput
   /// (around a centre point with the mean of the corners' values), see
   /// UnstructuredInput::quadSplit.
   int quadSplit = 2;
+  /// Optional colour field, as UnstructuredInput::colourField.
+  ColourSource colourSource = ColourSource::Scalars;
+  std::vector<Vec3> colourField;
 };
 
 /// Cells touching a blanked or invalid (NaN/Inf) point, blanked cells and

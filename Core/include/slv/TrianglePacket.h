@@ -26,7 +26,8 @@ struct PacketTriangle
 
 /// The cells of one grid that a packet's triangles bound, renumbered from
 /// 0: what the kernels read of a cell (its size for the finest-cell
-/// priority, its scalar for cell-scalar grids). Each array is empty where
+/// priority, its scalar for cell-scalar grids, and its colour field's value
+/// where the colour is a cell field of its own). Each array is empty where
 /// the frame does not use it.
 struct PacketCells
 {
@@ -34,6 +35,7 @@ struct PacketCells
   std::uint32_t count = 0;
   std::vector<float> size;   ///< count entries or none
   std::vector<float> scalar; ///< count entries or none
+  std::vector<Vec3> colour;  ///< count entries or none (Grid::colourField)
 };
 
 /// Everything a band owner needs of one process's triangles for its rows:

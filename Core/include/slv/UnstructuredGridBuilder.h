@@ -32,6 +32,11 @@ struct UnstructuredInput
   /// quad's centre, with the mean of its corners' values: no diagonal to
   /// choose, thesis Figure 4.10).
   int quadSplit = 2;
+  /// Optional: Grid::colourSource and colourField, per point or per cell as
+  /// the scalars (empty with ColourSource::Scalars). Quad centres take the
+  /// mean of the corners, as the scalars do.
+  ColourSource colourSource = ColourSource::Scalars;
+  std::vector<Vec3> colourField;
 };
 
 /// Faces are matched by their sorted vertex IDs (a sort, not a hash, so the
