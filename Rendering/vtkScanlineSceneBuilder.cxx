@@ -68,8 +68,9 @@ void applyIBlank(vtkPointData* pd, vtkIdType n, std::vector<unsigned char>& vis)
 /// component order).
 double renderedValue(vtkDataArray* a, vtkIdType i, int component, std::vector<double>& tuple)
 {
-  if (component >= 0)
-    return a->GetComponent(i, component);
+  // A one-component array is its value in every mode (no absolute value).
+  if (component >= 0 || a->GetNumberOfComponents() == 1)
+    return a->GetComponent(i, std::max(component, 0));
   a->GetTuple(i, tuple.data());
   double sum = 0;
   for (double v : tuple)
@@ -171,6 +172,12 @@ slv::Vec3 vtkScanlineSceneBuilder::NormalToWorld(const slv::Vec3& v) const
     n[6] * v.x + n[7] * v.y + n[8] * v.z };
   const double len = std::sqrt(slv::dot(w, w));
   return len > 0 ? (1.0 / len) * w : w;
+}
+
+bool vtkScanlineSceneBuilder::GetColourFields() const
+{
+  return std::any_of(
+    this->Grids.begin(), this->Grids.end(), [](const slv::Grid& g) { return g.hasColourField(); });
 }
 
 std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection& sel,
@@ -414,8 +421,9 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // or the chosen component (the mapper's VectorMode).
   const int ncomp = scalars ? scalars->GetNumberOfComponents() : 1;
   int component = 0;
-  const bool dependent = sel.dependentComponents && (ncomp == 2 || ncomp == 4);
-  if (sel.dependentComponents && ncomp > 1 && !dependent)
+  const bool separateOpacity = !sel.opacityArrayName.empty() && scalars;
+  const bool dependent = !separateOpacity && sel.dependentComponents && (ncomp == 2 || ncomp == 4);
+  if (!separateOpacity && sel.dependentComponents && ncomp > 1 && !dependent)
     vtkWarningWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' has "
                                      << ncomp
                                      << " components; dependent components (IndependentComponents "
@@ -441,6 +449,46 @@ bool vtkScanlineSceneBuilder::AddBlock(
   std::vector<slv::Vec3> colourField;
   if (dependent)
     colourSource = dependentColours(scalars, colourField);
+  if (separateOpacity)
+  {
+    // The selected array colours; the opacity array's values become the scalars.
+    vtkDataSetAttributes* attrs = cellScalars
+                                    ? static_cast<vtkDataSetAttributes*>(ds->GetCellData())
+                                    : static_cast<vtkDataSetAttributes*>(ds->GetPointData());
+    const char* kind = cellScalars ? "cell" : "point";
+    vtkDataArray* opacity = attrs->GetArray(sel.opacityArrayName.c_str());
+    if (!opacity)
+    {
+      vtkAbstractArray* other = attrs->GetAbstractArray(sel.opacityArrayName.c_str());
+      if (other)
+        vtkErrorWithObjectMacro(owner, << name << ": opacity array '" << sel.opacityArrayName
+                                       << "' is " << other->GetClassName()
+                                       << ", not numeric; block skipped.");
+      else
+        vtkErrorWithObjectMacro(owner, << name << ": no " << kind << " array '"
+                                       << sel.opacityArrayName
+                                       << "' for the opacity; block skipped.");
+      return false;
+    }
+    if (opacity->GetNumberOfTuples() != nvals)
+    {
+      vtkErrorWithObjectMacro(owner, << name << ": opacity array '" << sel.opacityArrayName
+                                     << "' has " << opacity->GetNumberOfTuples()
+                                     << " tuples, expected " << nvals << "; block skipped.");
+      return false;
+    }
+    const int oc = opacity->GetNumberOfComponents();
+    const int opacityComponent =
+      sel.opacityComponent < 0 || sel.opacityComponent >= oc ? -1 : sel.opacityComponent;
+    std::vector<double> opacityTuple(oc);
+    colourField.resize(values.size());
+    for (vtkIdType i = 0; i < nvals; ++i)
+    {
+      colourField[i] = { values[i], 0, 0 };
+      values[i] = static_cast<float>(renderedValue(opacity, i, opacityComponent, opacityTuple));
+    }
+    colourSource = slv::ColourSource::Component;
+  }
 
   // Ghosts as VTK's mappers skip them: hidden points and cells, and
   // duplicate cells, which another block owns (under Sum a ghost layer

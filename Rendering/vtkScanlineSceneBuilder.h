@@ -62,12 +62,20 @@ public:
     /// clamped), as VTK's volume mappers do. Other arrays render as with
     /// independent components, `component` above.
     bool dependentComponents = false;
+    /// A separate opacity array of the scalars' association (empty: none)
+    /// and its component (-1 or >= its count: the magnitude). With one, the
+    /// grid's scalars are its values and the selected array's value is a
+    /// colour field (slv::ColourSource::Component); dependentComponents
+    /// does not apply.
+    std::string opacityArrayName;
+    int opacityComponent = 0;
     bool operator==(const Selection& o) const
     {
       return scalarMode == o.scalarMode && arrayAccessMode == o.arrayAccessMode &&
              arrayId == o.arrayId && arrayName == o.arrayName && geometryOnly == o.geometryOnly &&
              quadSplit == o.quadSplit && component == o.component &&
-             dependentComponents == o.dependentComponents;
+             dependentComponents == o.dependentComponents &&
+             opacityArrayName == o.opacityArrayName && opacityComponent == o.opacityComponent;
     }
   };
 
@@ -123,6 +131,9 @@ public:
   /// What the first grid's scalars are of that array: 0 its component 0
   /// (and any one-component array), -1 its magnitude, k > 0 component k.
   int GetArrayComponent() const { return this->ArrayComponent; }
+  /// Does some grid colour by a field of its own (dependent components or
+  /// a separate opacity array)?
+  bool GetColourFields() const;
 
 protected:
   vtkScanlineSceneBuilder() = default;

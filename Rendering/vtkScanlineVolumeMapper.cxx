@@ -129,6 +129,15 @@ void vtkScanlineVolumeMapper::KeepGlobalBounds()
   }
 }
 
+void vtkScanlineVolumeMapper::SelectOpacityArray(const char* name)
+{
+  const std::string n = name ? name : "";
+  if (n == this->OpacityArrayName)
+    return;
+  this->OpacityArrayName = n;
+  this->Modified();
+}
+
 bool vtkScanlineVolumeMapper::IsParallel()
 {
   vtkMultiProcessController* c = this->Impl->SortFirst->GetController();
@@ -157,6 +166,8 @@ bool vtkScanlineVolumeMapper::UpdateScene()
                                                   : 0;
   Internals& d = *this->Impl;
   sel.dependentComponents = d.DependentComponents;
+  sel.opacityArrayName = this->OpacityArrayName;
+  sel.opacityComponent = this->OpacityArrayComponent;
   const bool any = d.Scene->Update(this->GetInputDataObject(0, 0), surfaces, sel,
     this->UseKdTree != 0, d.Matrix, this, this->IsParallel());
   if (d.PreviewBuild != d.Scene->GetBuildCount())
@@ -181,6 +192,17 @@ const slv::KdApproximation* vtkScanlineVolumeMapper::PreviewApproximation(bool p
                                       << ": previews are not drawn in parallel rendering; "
                                          "rendering exactly.");
     d.WarnedParallelPreview = true;
+    return nullptr;
+  }
+  if (d.Scene->GetBuilder()->GetColourFields())
+  {
+    if (!d.PreviewWarned)
+      vtkWarningMacro("PreviewDepth "
+                      << this->PreviewDepth
+                      << ": the k-d tree's preview approximates one field, and the colour here "
+                         "comes from a field of its own (dependent components or a separate "
+                         "opacity array); rendering exactly.");
+    d.PreviewWarned = true;
     return nullptr;
   }
   const vtkScanlineKdTreeArrays::Contents& tree = d.Scene->GetTree();
@@ -519,6 +541,8 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   static const char* vectorModes[] = { "Disabled", "Magnitude", "Component" };
   os << indent << "VectorMode: " << vectorModes[this->VectorMode + 1] << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
+  os << indent << "OpacityArrayName: " << this->OpacityArrayName << "\n";
+  os << indent << "OpacityArrayComponent: " << this->OpacityArrayComponent << "\n";
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "TransferFunctionSamples: " << this->TransferFunctionSamples << "\n";

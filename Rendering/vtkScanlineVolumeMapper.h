@@ -47,6 +47,7 @@
 #include "slv/Settings.h" // For each setting's range and default
 
 #include <memory> // For std::unique_ptr
+#include <string> // For std::string
 #include <vector> // For std::vector
 
 class vtkAlgorithmOutput;
@@ -161,6 +162,26 @@ public:
   vtkSetClampMacro(
     VectorComponent, int, slv::settings::vectorComponent.lo, slv::settings::vectorComponent.hi);
   vtkGetMacro(VectorComponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * A separate opacity array (ParaView's Use Separate Opacity Array): when
+   * one is named, the opacity, the gradients (shading, gradient opacity)
+   * and the blend modes follow it, and the colour follows the scalars (their
+   * VectorMode value) through the colour function. It is looked up with
+   * the scalars' association (point or cell data); a block without it, or
+   * with it of another length, is skipped with an error naming the block.
+   * OpacityArrayComponent picks its component: default 0, range -1..1023,
+   * -1 or a component at or beyond the array's count its magnitude. Default:
+   * no opacity array (nullptr or ""). The k-d tree's preview is not drawn
+   * with one (it approximates one field).
+   */
+  void SelectOpacityArray(const char* name);
+  const char* GetOpacityArrayName() const { return this->OpacityArrayName.c_str(); }
+  vtkSetClampMacro(OpacityArrayComponent, int, slv::settings::opacityArrayComponent.lo,
+    slv::settings::opacityArrayComponent.hi);
+  vtkGetMacro(OpacityArrayComponent, int);
   ///@}
 
   ///@{
@@ -518,6 +539,8 @@ protected:
   int PriorityRule = slv::settings::priorityRule.byDefault;
   int VectorMode = slv::settings::vectorMode.byDefault;
   int VectorComponent = slv::settings::vectorComponent.byDefault;
+  std::string OpacityArrayName;
+  int OpacityArrayComponent = slv::settings::opacityArrayComponent.byDefault;
   double EarlyTerminationOpacity = slv::settings::earlyTerminationOpacity.byDefault;
   double ImageSampleDistance = slv::settings::imageSampleDistance.byDefault;
   int TransferFunctionSamples = slv::settings::transferFunctionSamples.byDefault;

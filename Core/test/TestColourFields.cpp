@@ -97,7 +97,8 @@ TEST(ColourFields, DirectColoursMatchTheClosedFormOfALinearColour)
   const double sigma = -std::log(1 - 0.7f);
   const Grid box = colouredBox(6, ColourSource::Direct, linearColour);
   // Pre-integration is exact for a colour linear along the ray.
-  const Image pre = slvtest::renderGrids({ &box }, slvtest::orthoCamera(), 40, 40, tf, preIntegrated());
+  const Image pre =
+    slvtest::renderGrids({ &box }, slvtest::orthoCamera(), 40, 40, tf, preIntegrated());
   EXPECT_LT(worstAgainstClosedForm(pre, sigma), 2e-5);
   // Subdivided: the midpoint rule per cell, close; Homogeneous: the mean
   // colour per cell, within the error of 5 constant pieces.
@@ -157,8 +158,10 @@ TEST(ColourFields, AComponentIsMappedByTheColourFunction)
   const TransferTable tf = TransferTable::fromSamples(0, 1, rgb, a, 2, 1.0);
   const auto c = [](const Vec3& p) { return 0.5 + 0.4 * p.x + 0.3 * p.z; };
   const Grid byField = slvtest::boxGrid({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 7, c);
-  const Grid byComponent = colouredBox(
-    7, ColourSource::Component, [&](const Vec3& p) { return Vec3{ c(p), 0, 0 }; });
+  const Grid byComponent = colouredBox(7, ColourSource::Component,
+    [&](const Vec3& p) {
+      return Vec3{ c(p), 0, 0 };
+    });
   Camera cam;
   cam.position = { -1.1, 0.7, 2.2 };
   RenderSettings rs = preIntegrated();
@@ -206,7 +209,8 @@ TEST(ColourFields, CellColoursAreConstantPerCell)
   const Grid g = buildStructuredGrid(std::move(in), report);
   ASSERT_TRUE(report.error.empty()) << report.error;
   const TransferTable tf = slvtest::constantTable(0.5f, 1, 0, 0);
-  const Image im = slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 24, 24, tf, preIntegrated());
+  const Image im =
+    slvtest::renderGrids({ &g }, slvtest::orthoCamera(), 24, 24, tf, preIntegrated());
   const double a = 0.5; // unit length at opacity 0.5
   const float* px = &im.rgba[4 * (12 * 24 + 12)];
   EXPECT_NEAR(px[0], 0.2 * a, 1e-6);
@@ -218,9 +222,12 @@ TEST(ColourFields, CellColoursAreConstantPerCell)
 TEST(ColourFields, DirectColoursAreClampedAndNaNIsBlack)
 {
   const TransferTable tf = slvtest::constantTable(0.5f);
-  const Grid wild =
-    colouredBox(3, ColourSource::Direct, [](const Vec3&) { return Vec3{ 7.0, -3.0, NAN }; });
-  const Image im = slvtest::renderGrids({ &wild }, slvtest::orthoCamera(), 16, 16, tf, preIntegrated());
+  const Grid wild = colouredBox(3, ColourSource::Direct,
+    [](const Vec3&) {
+      return Vec3{ 7.0, -3.0, NAN };
+    });
+  const Image im =
+    slvtest::renderGrids({ &wild }, slvtest::orthoCamera(), 16, 16, tf, preIntegrated());
   const float* px = &im.rgba[4 * (8 * 16 + 8)];
   EXPECT_NEAR(px[0], 0.5, 1e-6);
   EXPECT_EQ(px[1], 0.0f);
@@ -344,6 +351,7 @@ TEST(ColourFields, QuadCentresTakeTheMeanColour)
   ASSERT_TRUE(report.error.empty()) << report.error;
   EXPECT_EQ(four.colourField.size(), four.points.size());
   EXPECT_GT(four.points.size(), box.points.size());
-  const Image im = slvtest::renderGrids({ &four }, slvtest::orthoCamera(), 32, 32, tf, preIntegrated());
+  const Image im =
+    slvtest::renderGrids({ &four }, slvtest::orthoCamera(), 32, 32, tf, preIntegrated());
   EXPECT_LT(worstAgainstClosedForm(im, sigma), 2e-5);
 }

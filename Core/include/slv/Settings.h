@@ -69,6 +69,17 @@ inline constexpr Setting<int> vectorMode{ "VectorMode", -1, 1, -1 };
 /// The component rendered under VectorMode Component; a block whose array
 /// has fewer renders its last one (with a warning).
 inline constexpr Setting<int> vectorComponent{ "VectorComponent", 0, 1023, 0 };
+/// The component of a separate opacity array that gives the opacity: -1, or
+/// any component at or beyond the array's count, is its magnitude (as
+/// ParaView's Opacity Component menu lists Magnitude after the components).
+inline constexpr Setting<int> opacityArrayComponent{ "OpacityArrayComponent", -1, 1023, 0 };
+/// The ParaView representation's colour mapping, as stock Volume's: Map
+/// Scalars (off: 2- and 4-component arrays are dependent components, see
+/// vtkScanlineVolumeMapper), Multi Components Mapping (dependent components
+/// with Map Scalars on) and Use Separate Opacity Array.
+inline constexpr Setting<int> mapScalars{ "MapScalars", 0, 1, 1 };
+inline constexpr Setting<int> multiComponentsMapping{ "MultiComponentsMapping", 0, 1, 0 };
+inline constexpr Setting<int> useSeparateOpacityArray{ "UseSeparateOpacityArray", 0, 1, 0 };
 /// Colour embedded surfaces by their RGB(A) point scalars.
 inline constexpr Setting<int> surfaceScalarVisibility{ "SurfaceScalarVisibility", 0, 1, 1 };
 /// The ParaView representation's restrict box: on/off, and each component

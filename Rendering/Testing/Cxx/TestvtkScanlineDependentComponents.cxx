@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 using namespace slvt;
 
@@ -97,8 +98,9 @@ TEST(vtkScanlineDependentComponents, RgbaBytesColourDirectly)
   // linear along every ray. Alpha byte 128 through an opacity function of
   // 0.5 on 0..255. The colour function (green) must not show.
   auto im = boxWith<vtkUnsignedCharArray>(4,
-    [](double, double, double z, int k)
-    { return k == 0 ? 204.0 : k == 1 ? 0.0 : k == 2 ? std::round(255 * (z + 0.5)) : 128.0; });
+    [](double, double, double z, int k) {
+      return k == 0 ? 204.0 : k == 1 ? 0.0 : k == 2 ? std::round(255 * (z + 0.5)) : 128.0;
+    });
   auto prop = constantProperty(0.5, 0, 255);
   vtkNew<vtkColorTransferFunction> green;
   green->AddRGBPoint(0, 0, 1, 0);
@@ -131,9 +133,10 @@ TEST(vtkScanlineDependentComponents, RgbaBytesColourDirectly)
 
 TEST(vtkScanlineDependentComponents, FloatRgbaIsTakenOnZeroToOneAndClamped)
 {
-  auto im = boxWith<vtkFloatArray>(
-    4, [](double, double, double z, int k)
-    { return k == 0 ? 1.7 : k == 1 ? 0.25 : k == 2 ? (0.5 - z) : 0.3; });
+  auto im = boxWith<vtkFloatArray>(4,
+    [](double, double, double z, int k) {
+      return k == 0 ? 1.7 : k == 1 ? 0.25 : k == 2 ? (0.5 - z) : 0.3;
+    });
   auto prop = constantProperty(0.6, 0, 1);
   prop->SetIndependentComponents(0);
   DRender r;
@@ -148,8 +151,10 @@ TEST(vtkScanlineDependentComponents, TwoComponentsColourByTheFirstAndOpacityByTh
 {
   // Both components the same field s: the plain image of s.
   const auto s = [](double x, double y, double z) { return 0.5 + 0.3 * x - 0.2 * y + 0.4 * z; };
-  auto both = boxWith<vtkFloatArray>(2, [&](double x, double y, double z, int) { return s(x, y, z); });
-  auto plain = boxWith<vtkFloatArray>(1, [&](double x, double y, double z, int) { return s(x, y, z); });
+  auto both =
+    boxWith<vtkFloatArray>(2, [&](double x, double y, double z, int) { return s(x, y, z); });
+  auto plain =
+    boxWith<vtkFloatArray>(1, [&](double x, double y, double z, int) { return s(x, y, z); });
   auto prop = rampProperty(0, 1, 0.9, 0.5);
   DRender a, b;
   vtkCamera* cam = a.renderer->GetActiveCamera();
@@ -164,8 +169,8 @@ TEST(vtkScanlineDependentComponents, TwoComponentsColourByTheFirstAndOpacityByTh
 
   // The opacity follows component 1 alone: with component 0 changed the
   // alpha channel is bit for bit the same, the colour is not.
-  auto other = boxWith<vtkFloatArray>(2, [&](double x, double y, double z, int k)
-    { return k == 0 ? 1 - s(x, y, z) : s(x, y, z); });
+  auto other = boxWith<vtkFloatArray>(
+    2, [&](double x, double y, double z, int k) { return k == 0 ? 1 - s(x, y, z) : s(x, y, z); });
   DRender c;
   c.renderer->GetActiveCamera()->DeepCopy(cam);
   const std::vector<float> changed = c.run(other, prop, 40, 40);
@@ -183,7 +188,8 @@ TEST(vtkScanlineDependentComponents, TwoComponentsColourByTheFirstAndOpacityByTh
 
 TEST(vtkScanlineDependentComponents, OtherComponentCountsRenderAsIndependentWithAWarning)
 {
-  auto im = boxWith<vtkFloatArray>(3, [](double, double, double z, int k) { return k == 2 ? z + 0.5 : 0.1; });
+  auto im = boxWith<vtkFloatArray>(
+    3, [](double, double, double z, int k) { return k == 2 ? z + 0.5 : 0.1; });
   auto prop = rampProperty(0, 1, 0.9, 0.5);
   DRender a, b;
   a.mapper->SetVectorModeToComponent();
@@ -219,4 +225,89 @@ TEST(vtkScanlineDependentComponents, CellArraysColourPerCell)
   EXPECT_NEAR(px[1], 0.4 * 0.5, 1e-6);
   EXPECT_NEAR(px[2], 0.6 * 0.5, 1e-6);
   EXPECT_NEAR(px[3], 0.5, 1e-6);
+}
+
+TEST(vtkScanlineSeparateOpacity, TheOpacityArrayGivesTheOpacityAndTheScalarsTheColour)
+{
+  const auto s = [](double x, double y, double z) { return 0.5 + 0.3 * x - 0.2 * y + 0.4 * z; };
+  const auto t = [](double x, double y, double z) { return 0.5 - 0.35 * x + 0.3 * z; };
+  auto im =
+    boxWith<vtkFloatArray>(1, [&](double x, double y, double z, int) { return s(x, y, z); });
+  // "o": 3 components, t in component 1; "m": t as the magnitude of (0.6 t, 0.8 t).
+  vtkNew<vtkFloatArray> o, m;
+  o->SetName("o");
+  o->SetNumberOfComponents(3);
+  m->SetName("m");
+  m->SetNumberOfComponents(2);
+  double p[3];
+  for (vtkIdType i = 0; i < im->GetNumberOfPoints(); ++i)
+  {
+    im->GetPoint(i, p);
+    const double v = t(p[0], p[1], p[2]);
+    o->InsertNextTuple3(9, v, -9);
+    m->InsertNextTuple2(0.6 * v, 0.8 * v);
+  }
+  im->GetPointData()->AddArray(o);
+  im->GetPointData()->AddArray(m);
+  auto same =
+    boxWith<vtkFloatArray>(1, [&](double x, double y, double z, int) { return s(x, y, z); });
+  auto prop = rampProperty(0, 1, 0.9, 0.5);
+
+  // The opacity array equal to the scalars: the plain image.
+  DRender plain, a;
+  a.mapper->SelectOpacityArray("c");
+  const std::vector<float> want = plain.run(same, prop, 40, 40);
+  const std::vector<float> got = a.run(im, prop, 40, 40);
+  EXPECT_LT(maxDiff(got, want), 2e-6);
+
+  // Component 1 of "o" and the magnitude of "m" are the same field t: the
+  // same image, whose alpha is that of t's own render and whose colour is s's.
+  DRender b, c;
+  b.mapper->SelectOpacityArray("o");
+  b.mapper->SetOpacityArrayComponent(1);
+  c.mapper->SelectOpacityArray("m");
+  c.mapper->SetOpacityArrayComponent(-1);
+  const std::vector<float> byComponent = b.run(im, prop, 40, 40);
+  const std::vector<float> byMagnitude = c.run(im, prop, 40, 40);
+  EXPECT_LT(maxDiff(byComponent, byMagnitude), 1e-6);
+  auto tField =
+    boxWith<vtkFloatArray>(1, [&](double x, double y, double z, int) { return t(x, y, z); });
+  DRender d;
+  const std::vector<float> tAlone = d.run(tField, prop, 40, 40);
+  ASSERT_EQ(tAlone.size(), byComponent.size());
+  double alphaDiff = 0, colourDiff = 0;
+  for (std::size_t k = 0; k < tAlone.size(); ++k)
+    (k % 4 == 3 ? alphaDiff : colourDiff) =
+      std::max(k % 4 == 3 ? alphaDiff : colourDiff, double(std::abs(tAlone[k] - byComponent[k])));
+  EXPECT_LT(alphaDiff, 1e-6);
+  EXPECT_GT(colourDiff, 0.02) << "the colour is the scalars', not the opacity array's";
+  EXPECT_EQ(b.messages->warnings + b.messages->errors, 0) << b.messages->text;
+
+  // No such array, or one of another association: an error naming the
+  // block and the array, nothing drawn.
+  DRender e;
+  e.mapper->SelectOpacityArray("nope");
+  e.run(im, prop, 16, 16);
+  EXPECT_GE(e.messages->errors, 1);
+  EXPECT_NE(e.messages->text.find("no point array 'nope' for the opacity"), std::string::npos)
+    << e.messages->text;
+}
+
+TEST(vtkScanlineSeparateOpacity, SettingsClampAndPrint)
+{
+  vtkNew<vtkScanlineVolumeMapper> m;
+  EXPECT_STREQ(m->GetOpacityArrayName(), "");
+  EXPECT_EQ(m->GetOpacityArrayComponent(), slv::settings::opacityArrayComponent.byDefault);
+  m->SetOpacityArrayComponent(-7);
+  EXPECT_EQ(m->GetOpacityArrayComponent(), -1);
+  m->SetOpacityArrayComponent(5000);
+  EXPECT_EQ(m->GetOpacityArrayComponent(), 1023);
+  const vtkMTimeType before = m->GetMTime();
+  m->SelectOpacityArray(nullptr);
+  EXPECT_EQ(m->GetMTime(), before) << "no change, no Modified";
+  m->SelectOpacityArray("o");
+  EXPECT_GT(m->GetMTime(), before);
+  std::ostringstream os;
+  m->Print(os);
+  EXPECT_NE(os.str().find("OpacityArrayName: o"), std::string::npos);
 }
