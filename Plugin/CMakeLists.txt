@@ -84,9 +84,14 @@ function(scanline_extension extended data shared note)
   set(SCANLINE_SHARING_NOTE "${note}")
   if(shared STREQUAL "SurfaceRepresentation")
     # Surface has no opacity function: the representation's own are exposed.
+    # Nor the separate opacity array (MapScalars and MultiComponentsMapping
+    # come from Surface).
     set(SCANLINE_OPACITY_PROPERTIES
       "            <Property name=\"ScalarOpacityFunction\" />\n"
-      "            <Property name=\"ScalarOpacityUnitDistance\" panel_visibility=\"advanced\" />")
+      "            <Property name=\"ScalarOpacityUnitDistance\" panel_visibility=\"advanced\" />\n"
+      "            <Property name=\"UseSeparateOpacityArray\" panel_visibility=\"advanced\" />\n"
+      "            <Property name=\"OpacityArrayName\" panel_visibility=\"advanced\" />\n"
+      "            <Property name=\"OpacityComponent\" panel_visibility=\"advanced\" />")
   else()
     set(SCANLINE_OPACITY_PROPERTIES
       "            <Property name=\"ScalarOpacityUnitDistance\" exposed_name=\"ScanlineScalarOpacityUnitDistance\" panel_visibility=\"advanced\" />")

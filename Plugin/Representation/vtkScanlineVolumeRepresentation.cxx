@@ -436,6 +436,12 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
     this->Property->SetGradientOpacity(this->GradientOpacity);
   }
 
+  // Colour mapping as stock Volume's: dependent components unless the
+  // colour map maps each component (the separate opacity array, below,
+  // takes precedence in the mapper).
+  this->Property->SetIndependentComponents(
+    this->MapScalars && !this->MultiComponentsMapping ? 1 : 0);
+
   // The colour array (ColorArrayName -> SetInputArrayToProcess).
   std::string name;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
@@ -453,7 +459,8 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
   // Report each distinct problem once (per data, array and association).
   std::ostringstream keyStream;
   keyStream << name << '|' << association << '|' << static_cast<void*>(delivered) << '|'
-            << (delivered ? delivered->GetMTime() : 0);
+            << (delivered ? delivered->GetMTime() : 0) << '|' << this->UseSeparateOpacityArray
+            << '|' << this->OpacityArrayName << '|' << this->OpacityArrayAssociation;
   const std::string key = keyStream.str();
   const bool report = key != this->LastArrayMessageKey;
   this->LastArrayMessageKey = key;
@@ -542,6 +549,41 @@ bool vtkScanlineVolumeRepresentation::UpdateMapperParameters(
                                            << " array '" << name << "' and are not drawn.");
     }
   }
+
+  // The separate opacity array, of the colour array's association.
+  std::string opacityName;
+  if (this->UseSeparateOpacityArray && this->OpacityArrayName.empty())
+  {
+    if (report)
+    {
+      vtkWarningMacro("Scan-line Volume: Use Separate Opacity Array is on with no opacity array "
+                      "chosen; the colour array '"
+                      << name << "' gives the opacity.");
+    }
+  }
+  else if (this->UseSeparateOpacityArray)
+  {
+    const bool opacityCells =
+      this->OpacityArrayAssociation == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    const bool opacityPoints =
+      this->OpacityArrayAssociation == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    if ((cells && !opacityCells) || (!cells && !opacityPoints))
+    {
+      if (report)
+      {
+        vtkErrorMacro(
+          "Scan-line Volume: the opacity array '"
+          << this->OpacityArrayName << "' is " << associationName(this->OpacityArrayAssociation)
+          << " data and the colour array '" << name << "' " << (cells ? "cell" : "point")
+          << " data; a separate opacity array must be of the colour array's kind. Nothing "
+             "is drawn.");
+      }
+      return false;
+    }
+    opacityName = this->OpacityArrayName;
+  }
+  this->Mapper->SelectOpacityArray(opacityName.c_str());
+  this->Mapper->SetOpacityArrayComponent(this->OpacityArrayComponent);
 
   this->Mapper->SelectScalarArray(name.c_str());
   if (cells)
@@ -783,6 +825,30 @@ void vtkScanlineVolumeRepresentation::RemoveAllGradientOpacityPoints()
 {
   this->GradientOpacity->RemoveAllPoints();
   this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::SelectOpacityArray(
+  int, int, int, int fieldAssociation, const char* name)
+{
+  const std::string n = name ? name : "";
+  if (n == this->OpacityArrayName && fieldAssociation == this->OpacityArrayAssociation)
+  {
+    return;
+  }
+  this->OpacityArrayName = n;
+  this->OpacityArrayAssociation = fieldAssociation;
+  this->Modified();
+}
+
+void vtkScanlineVolumeRepresentation::SelectOpacityArrayComponent(int component)
+{
+  const int c = std::clamp(
+    component, slv::settings::opacityArrayComponent.lo, slv::settings::opacityArrayComponent.hi);
+  if (c != this->OpacityArrayComponent)
+  {
+    this->OpacityArrayComponent = c;
+    this->Modified();
+  }
 }
 
 void vtkScanlineVolumeRepresentation::SetShade(int shade)
@@ -1122,6 +1188,12 @@ void vtkScanlineVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
      << ", " << this->CroppingScale[2] << ")\n";
   os << indent << "UseGradientOpacity: " << this->UseGradientOpacity << " ("
      << this->GradientOpacity->GetSize() << " points)\n";
+  os << indent << "MapScalars: " << this->MapScalars << "\n";
+  os << indent << "MultiComponentsMapping: " << this->MultiComponentsMapping << "\n";
+  os << indent << "UseSeparateOpacityArray: " << this->UseSeparateOpacityArray << "\n";
+  os << indent << "OpacityArrayName: " << this->OpacityArrayName << " ("
+     << associationName(this->OpacityArrayAssociation) << ")\n";
+  os << indent << "OpacityArrayComponent: " << this->OpacityArrayComponent << "\n";
   os << indent << "UseKdTree: " << this->UseKdTree << "\n";
   os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
   os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";

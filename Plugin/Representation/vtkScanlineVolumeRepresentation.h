@@ -191,6 +191,34 @@ public:
 
   ///@{
   /**
+   * Colour mapping, as ParaView's Volume has it under the same names (and
+   * shared from it): MapScalars (default 1) and MultiComponentsMapping
+   * (default 0) set the volume property's IndependentComponents, off when
+   * MapScalars is off or MultiComponentsMapping on, so that 2- and
+   * 4-component arrays are dependent components: colour by component 0
+   * through the colour map, or directly as RGB, and opacity by the last
+   * component (see vtkScanlineVolumeMapper). UseSeparateOpacityArray
+   * (default 0) takes the opacity from OpacityArrayName (SelectOpacityArray,
+   * ParaView's five-element array selection; it must be of the colour
+   * array's association), component OpacityComponent (default 0; a
+   * component at or beyond the array's count is its magnitude, as ParaView
+   * lists Magnitude after the components), and the colour from the colour
+   * array as the colour map shows it.
+   */
+  vtkSetClampMacro(MapScalars, int, slv::settings::mapScalars.lo, slv::settings::mapScalars.hi);
+  vtkGetMacro(MapScalars, int);
+  vtkSetClampMacro(MultiComponentsMapping, int, slv::settings::multiComponentsMapping.lo,
+    slv::settings::multiComponentsMapping.hi);
+  vtkGetMacro(MultiComponentsMapping, int);
+  vtkSetClampMacro(UseSeparateOpacityArray, int, slv::settings::useSeparateOpacityArray.lo,
+    slv::settings::useSeparateOpacityArray.hi);
+  vtkGetMacro(UseSeparateOpacityArray, int);
+  void SelectOpacityArray(int, int, int, int fieldAssociation, const char* name);
+  void SelectOpacityArrayComponent(int component);
+  ///@}
+
+  ///@{
+  /**
    * Triangles per quadrilateral face (see vtkScanlineVolumeMapper): 2
    * (default) or 4; below 3 means 2, above means 4.
    */
@@ -405,6 +433,12 @@ protected:
   int UseCropping = slv::settings::useCropping.byDefault;
   int UseGradientOpacity = slv::settings::useGradientOpacity.byDefault;
   vtkNew<vtkPiecewiseFunction> GradientOpacity;
+  int MapScalars = slv::settings::mapScalars.byDefault;
+  int MultiComponentsMapping = slv::settings::multiComponentsMapping.byDefault;
+  int UseSeparateOpacityArray = slv::settings::useSeparateOpacityArray.byDefault;
+  std::string OpacityArrayName;
+  int OpacityArrayAssociation = -1;
+  int OpacityArrayComponent = slv::settings::opacityArrayComponent.byDefault;
   double CroppingOrigin[3] = { slv::settings::croppingOrigin.byDefault,
     slv::settings::croppingOrigin.byDefault, slv::settings::croppingOrigin.byDefault };
   double CroppingScale[3] = { slv::settings::croppingScale.byDefault,

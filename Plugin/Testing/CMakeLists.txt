@@ -16,6 +16,7 @@
 #   ScanlineVolumePlugin.Slice           the Slice blend mode against stock Volume's on image data
 #   ScanlineVolumePlugin.ImageDataHint   image data only: one warning that stock Volume is faster there
 #   ScanlineVolumePlugin.Cropping        stock Volume's cropping properties, against the restrict box and stock Volume
+#   ScanlineVolumePlugin.ColourMapping   Map Scalars, Multi Components Mapping and a separate opacity array against closed forms and stock Volume
 #   ScanlineVolumePlugin.GradientOpacity the gradient-opacity table against scaled opacity
 #   ScanlineVolumePlugin.PickArray       block or solid colour switched to Scan-line Volume picks a point array
 #   ScanlineVolumePlugin.BlockVisibility hidden blocks (Multiblock Inspector) against ExtractBlock
@@ -93,6 +94,7 @@ scanline_plugin_test(StockVolume TestScanlineVolumeStockVolume.py
   ENV "SCANLINE_PVPYTHON=${scanline_pvpython}")
 scanline_plugin_test(Isosurface TestScanlineVolumeIsosurface.py)
 scanline_plugin_test(Slice TestScanlineVolumeSlice.py)
+scanline_plugin_test(ColourMapping TestScanlineVolumeColourMapping.py)
 scanline_plugin_test(ImageDataHint TestScanlineVolumeImageDataHint.py)
 scanline_plugin_test(Cropping TestScanlineVolumeCropping.py)
 scanline_plugin_test(GradientOpacity TestScanlineVolumeGradientOpacity.py)
