@@ -143,6 +143,18 @@ void expectSameAsOneProcess(const std::vector<const Grid*>& grids, const ScreenT
     EXPECT_GE(s.sentTriangles, st.activeTriangles) << what;
   }
 }
+
+/// A 5^3-point lattice of 64 cells inside the scene, without values.
+StructuredInput smallLattice()
+{
+  StructuredInput in;
+  in.dims = { 5, 5, 5 };
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 5; ++i)
+        in.points.push_back({ -0.3 + 0.2 * i, -0.3 + 0.2 * j, -0.2 + 0.2 * k });
+  return in;
+}
 } // namespace
 
 TEST(BandPartition, EvenSplitsWholeBands)
@@ -248,12 +260,7 @@ TEST(SortFirst, ShadingAndCellScalarsTravelWithTheTriangles)
   expectSameAsOneProcess(s.grids(), xf, rampTable(), rs, "shaded");
 
   // A grid with cell scalars among point-scalar grids.
-  StructuredInput in;
-  in.dims = { 5, 5, 5 };
-  for (int k = 0; k < 5; ++k)
-    for (int j = 0; j < 5; ++j)
-      for (int i = 0; i < 5; ++i)
-        in.points.push_back({ -0.3 + 0.2 * i, -0.3 + 0.2 * j, -0.2 + 0.2 * k });
+  StructuredInput in = smallLattice();
   for (int cell = 0; cell < 64; ++cell)
     in.scalars.push_back(static_cast<float>((cell * 37 % 64) / 63.0));
   in.cellScalars = true;
@@ -280,12 +287,7 @@ TEST(SortFirst, ColourFieldsTravelWithTheTriangles)
   const ScreenTransform xf(c, 50, 41, 50, 41, { 0, 0, 0 });
   expectSameAsOneProcess(s.grids(), xf, rampTable(), {}, "point colour fields");
 
-  StructuredInput in;
-  in.dims = { 5, 5, 5 };
-  for (int k = 0; k < 5; ++k)
-    for (int j = 0; j < 5; ++j)
-      for (int i = 0; i < 5; ++i)
-        in.points.push_back({ -0.3 + 0.2 * i, -0.3 + 0.2 * j, -0.2 + 0.2 * k });
+  StructuredInput in = smallLattice();
   for (int cell = 0; cell < 64; ++cell)
   {
     in.scalars.push_back(0.6f);
