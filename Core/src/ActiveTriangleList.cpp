@@ -130,11 +130,17 @@ void ActiveTriangleList::spans(const FrameData& frame, int line, int width, std:
     }
     if (colours)
     {
-      // Every grid's: a volume's colour field, a surface's lit colour (zero
-      // for other volumes; in a parallel frame a grid may be a placeholder).
-      const Rgba cl = interpolateEdgeColour(frame, l0, l1, y);
-      const Rgba cr = interpolateEdgeColour(frame, r0, r1, y);
-      colours->push_back({ cl, (1.0 / w) * (cr - cl) });
+      // A surface's lit colour or a volume's colour field; other volumes
+      // carry none (placeholders of a parallel frame keep both flags).
+      SpanColour c{};
+      const Grid& grid = *frame.grids[t.grid];
+      if (grid.surface || grid.hasColourField())
+      {
+        const Rgba cl = interpolateEdgeColour(frame, l0, l1, y);
+        const Rgba cr = interpolateEdgeColour(frame, r0, r1, y);
+        c = { cl, (1.0 / w) * (cr - cl) };
+      }
+      colours->push_back(c);
     }
   }
 }

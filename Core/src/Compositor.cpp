@@ -155,13 +155,18 @@ void Compositor::preIntegrateColoured(
   // The pieces follow the opacity's breakpoints; each end takes the colour
   // field's value there. A direct colour is linear along the interval, so
   // it is linear on every piece too, as the piece formula assumes.
+  // The covering grids do not change over the interval: under Priority the
+  // winner is found once.
+  const std::int32_t winner = Settings.overlap == OverlapPolicy::Priority ? priorityWinner() : -1;
+  const auto recolour = [&](double u, const TransferTable::Entry& e)
+  { return winner >= 0 ? coloured(std::uint32_t(winner), u, e) : coveringColoured(u, e); };
   double at = ua;
   forEachPiece(*Pre, s0, Tf.lookup(s0), s1, Tf.lookup(s1), L,
     [&](const TransferTable::Entry& ef, const TransferTable::Entry& eb, double D)
     {
-      const TransferTable::Entry cf = coveringColoured(at, ef);
+      const TransferTable::Entry cf = recolour(at, ef);
       at += D;
-      compositePiece(tint(cf), tint(coveringColoured(at, eb)), D, *Pre, C, A);
+      compositePiece(tint(cf), tint(recolour(at, eb)), D, *Pre, C, A);
     });
 }
 
@@ -220,13 +225,7 @@ TransferTable::Entry Compositor::coveringColoured(double u, TransferTable::Entry
   if (!ColourFieldsOn || Covering.empty())
     return e;
   if (Settings.overlap == OverlapPolicy::Priority)
-  {
-    std::uint32_t best = Covering[0];
-    for (std::uint32_t g : Covering)
-      if (outranks(g, best))
-        best = g;
-    return coloured(best, u, e);
-  }
+    return coloured(std::uint32_t(priorityWinner()), u, e);
   if (Covering.size() == 1)
     return coloured(Covering[0], u, e);
   double sum[3] = { 0, 0, 0 };
@@ -239,6 +238,15 @@ TransferTable::Entry Compositor::coveringColoured(double u, TransferTable::Entry
   }
   const double n = double(Covering.size());
   return { float(sum[0] / n), float(sum[1] / n), float(sum[2] / n), e.sigma };
+}
+
+std::int32_t Compositor::priorityWinner() const
+{
+  std::uint32_t best = Covering[0];
+  for (std::uint32_t g : Covering)
+    if (outranks(g, best))
+      best = g;
+  return std::int32_t(best);
 }
 
 Vec3 Compositor::gridGradient(std::uint32_t g, double u) const

@@ -160,6 +160,8 @@ private:
   BlendState Blend;
   /// Under OverlapPolicy::Priority, does grid g win over grid h here?
   bool outranks(std::uint32_t g, std::uint32_t h) const;
+  /// The covering grid that wins under Priority (Covering non-empty).
+  std::int32_t priorityWinner() const;
   double gridValue(std::uint32_t g, const Fragment* f, double ua, double ub) const;
 
   const std::vector<const Grid*>& Grids;
