@@ -4,6 +4,7 @@ set(core_sources
   src/TransferTable.cpp
   src/StructuredGridBuilder.cpp
   src/UnstructuredGridBuilder.cpp
+  src/NanCells.cpp
   src/SurfaceBuilder.cpp
   src/YBuckets.cpp
   src/NearClip.cpp

@@ -131,7 +131,7 @@ void vtkScanlineScene::UpdateGradients(vtkObject* owner)
   for (slv::Grid& g : this->Builder->GetGrids())
   {
     g.gradients = slv::pointGradients(g);
-    if (g.cellScalars)
+    if (g.cellScalars && !g.nanCells) // NaN cells have one colour, unshaded
       vtkWarningWithObjectMacro(
         owner, << g.name
                << ": shading and gradient opacity need point scalars; its cells (cell "

@@ -21,6 +21,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "slv/NanCells.h"
 #include "slv/StructuredGridBuilder.h"
 #include "slv/SurfaceBuilder.h"
 #include "slv/UnstructuredGridBuilder.h"
@@ -189,7 +190,8 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection
   this->ArrayName.clear();
   this->CellScalars = false;
   this->ArrayComponent = 0;
-  this->Blocks = this->QuietlySkipped = 0;
+  this->Blocks = this->QuietlySkipped = this->BlocksKept = 0;
+  this->PendingNanCells.clear();
   emptyBounds(this->Bounds);
   emptyBounds(this->ModelBounds);
   static const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
@@ -205,6 +207,15 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection
       this->NormalMatrix[3 * i + j] = inv[4 * j + i];
   this->AddTree(input, 0, "block", sel, owner);
   this->InputGrids = this->Grids.size();
+  // NaN cells after all the input's grids, so that a k-d tree on the input
+  // still indexes exactly the first ones; their keys sort there too.
+  for (PendingGrid& p : this->PendingNanCells)
+  {
+    this->CurrentKey = p.key | kNanCellsKey;
+    std::copy(p.modelBounds, p.modelBounds + 6, this->BlockModelBounds);
+    this->Keep(std::move(p.grid), p.source);
+  }
+  this->PendingNanCells.clear();
   if (surfaces)
     this->AddTree(surfaces, 1, "surface input block", sel, owner);
   return this->Grids.size();
@@ -218,10 +229,9 @@ void vtkScanlineSceneBuilder::AddTree(
   const auto add = [&](vtkDataSet* ds, const std::string& name)
   {
     ++this->Blocks;
-    if (auto* pd = vtkPolyData::SafeDownCast(ds))
-      this->AddSurface(pd, name, owner);
-    else
-      this->AddBlock(ds, name, sel, owner);
+    auto* pd = vtkPolyData::SafeDownCast(ds);
+    if (pd ? this->AddSurface(pd, name, owner) : this->AddBlock(ds, name, sel, owner))
+      ++this->BlocksKept;
   };
   if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
@@ -501,8 +511,8 @@ bool vtkScanlineSceneBuilder::AddBlock(
   std::vector<unsigned char> cellVis = visibility(ds->GetCellData(), ds->GetNumberOfCells(),
     vtkDataSetAttributes::HIDDENCELL | vtkDataSetAttributes::DUPLICATECELL);
 
-  slv::BuildReport report;
-  slv::Grid grid;
+  slv::BuildReport report, nanReport;
+  slv::Grid grid, nanCells;
   if (structured)
   {
     slv::StructuredInput in;
@@ -529,6 +539,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
     in.quadSplit = sel.quadSplit;
     in.colourSource = colourSource;
     in.colourField = std::move(colourField);
+    nanCells = slv::buildNanCells(in, nanReport);
     grid = slv::buildStructuredGrid(std::move(in), report);
   }
   else
@@ -555,6 +566,7 @@ bool vtkScanlineSceneBuilder::AddBlock(
     in.quadSplit = sel.quadSplit;
     in.colourSource = colourSource;
     in.colourField = std::move(colourField);
+    nanCells = slv::buildNanCells(in, nanReport);
     grid = slv::buildUnstructuredGrid(std::move(in), report);
   }
 
@@ -567,13 +579,18 @@ bool vtkScanlineSceneBuilder::AddBlock(
     vtkWarningWithObjectMacro(owner, << name << ": " << report.unsupportedCells
                                      << " cells of unsupported type (not tetra, hexahedron, wedge, "
                                         "pyramid or voxel) skipped.");
-  if (report.invalidPoints)
-    vtkWarningWithObjectMacro(owner, << name << ": " << report.invalidPoints
-                                     << " points with NaN/Inf coordinates or scalars; the cells "
-                                        "touching them are left out.");
-  if (report.invalidCellScalars)
-    vtkWarningWithObjectMacro(owner,
-      << name << ": " << report.invalidCellScalars << " cells with NaN/Inf scalars left out.");
+  // NaN scalars are data (no value there): their cells are drawn in the
+  // colour map's NaN colour, silently, as ParaView draws NaN on surfaces.
+  // What else is not finite is left out, with a warning.
+  const std::size_t badPoints = report.invalidPoints - nanReport.nanPoints;
+  const std::size_t badCellScalars = report.invalidCellScalars - nanReport.nanCellScalars;
+  if (badPoints)
+    vtkWarningWithObjectMacro(owner, << name << ": " << badPoints
+                                     << " points with NaN/Inf coordinates or Inf scalars; the "
+                                        "cells touching them are left out.");
+  if (badCellScalars)
+    vtkWarningWithObjectMacro(
+      owner, << name << ": " << badCellScalars << " cells with Inf scalars left out.");
   if (report.degenerateCells)
     vtkWarningWithObjectMacro(owner,
       << name << ": " << report.degenerateCells << " degenerate (zero-volume) cells skipped.");
@@ -584,9 +601,15 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // A block of ghost or blanked cells only (a process's ghost layer, a
   // fully blanked grid) is normal: skipped silently. (A structured grid's
   // faces are derived from IDs, so it has faces even then.)
-  const bool allBlanked = report.blankedCells == static_cast<std::size_t>(ds->GetNumberOfCells()) &&
-                          report.invalidPoints == 0 && report.invalidCellScalars == 0;
-  if (grid.faces->size() == 0 || allBlanked)
+  const std::size_t cells = static_cast<std::size_t>(ds->GetNumberOfCells());
+  const bool allBlanked =
+    report.blankedCells == cells && report.invalidPoints == 0 && report.invalidCellScalars == 0;
+  const bool hasNanCells = nanCells.faces->size() > 0;
+  // Cells of NaN values only: the finite grid has no cell (a structured
+  // grid's faces come from its IDs, so it has faces even then).
+  const bool noFiniteCells =
+    grid.faces->size() == 0 || report.blankedCells + report.degenerateCells >= cells;
+  if ((noFiniteCells && !hasNanCells) || allBlanked)
   {
     if (allBlanked)
       ++this->QuietlySkipped;
@@ -594,15 +617,26 @@ bool vtkScanlineSceneBuilder::AddBlock(
       vtkWarningWithObjectMacro(owner, << name << ": no renderable cells left, skipped.");
     return false;
   }
-  grid.name = name;
-  const bool firstVolume = std::none_of(
-    this->Grids.begin(), this->Grids.end(), [](const slv::Grid& g) { return !g.surface; });
+  const bool firstVolume = std::none_of(this->Grids.begin(), this->Grids.end(),
+                             [](const slv::Grid& g) { return !g.surface; }) &&
+                           this->PendingNanCells.empty();
   if (firstVolume && scalars)
   {
     this->ArrayName = scalars->GetName() ? scalars->GetName() : "";
     this->CellScalars = cellScalars;
     this->ArrayComponent = component;
   }
-  this->Keep(std::move(grid), ds);
+  if (hasNanCells)
+  {
+    nanCells.name = name + " NaN cells";
+    PendingGrid p{ std::move(nanCells), ds, this->CurrentKey, {} };
+    std::copy(this->BlockModelBounds, this->BlockModelBounds + 6, p.modelBounds);
+    this->PendingNanCells.push_back(std::move(p));
+  }
+  if (!noFiniteCells)
+  {
+    grid.name = name;
+    this->Keep(std::move(grid), ds);
+  }
   return true;
 }

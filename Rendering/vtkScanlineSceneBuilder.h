@@ -17,6 +17,10 @@
  * 3.1.7): their polygons and triangle strips, with unsigned char RGB(A)
  * point scalars as per-point colours and point normals when present;
  * vertices and lines are skipped with a warning.
+ * Cells touching a NaN scalar become a second grid of the block
+ * (slv::buildNanCells, after all the input's grids), which the colour
+ * map's NaN colour and opacity colour; Inf and non-finite coordinates are
+ * left out with a warning.
  * Problems are reported through the owner's vtkWarningMacro/vtkErrorMacro
  * naming the block.
  */
@@ -98,10 +102,7 @@ public:
   /// Whether the last Build had nothing to say: every block it met (none
   /// at all included) gave a grid, or was empty under QuietEmptyBlocks or
   /// all ghost or blanked cells, and so was skipped silently.
-  bool GetAllBlocksQuiet() const
-  {
-    return this->Blocks == this->Grids.size() + this->QuietlySkipped;
-  }
+  bool GetAllBlocksQuiet() const { return this->Blocks == this->BlocksKept + this->QuietlySkipped; }
   /// The block each grid was built from (for per-block display attributes).
   const std::vector<vtkDataObject*>& GetSources() const { return this->Sources; }
   /// Each grid's place in the scene, the same on every process of a
@@ -169,6 +170,19 @@ private:
   bool QuietEmptyBlocks = false;
   std::size_t Blocks = 0;         ///< leaves the last Build met
   std::size_t QuietlySkipped = 0; ///< of them, skipped without a message
+  std::size_t BlocksKept = 0;     ///< of them, those that gave one grid or two
+  /// A block's NaN cells (slv::buildNanCells), kept after the input's grids.
+  struct PendingGrid
+  {
+    slv::Grid grid;
+    vtkDataObject* source;
+    std::uint64_t key;
+    double modelBounds[6];
+  };
+  std::vector<PendingGrid> PendingNanCells;
+  /// Added to a block's key for its NaN cells: after every block of its
+  /// port (flat indices stay below 2^31), before the next port's.
+  static constexpr std::uint64_t kNanCellsKey = std::uint64_t(1) << 31;
 };
 
 #endif

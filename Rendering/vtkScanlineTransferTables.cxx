@@ -36,8 +36,16 @@ slv::TransferTable sample(vtkVolumeProperty* prop, int n)
       rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = alpha[k];
   }
   opacity->GetTable(range[0], range[1], n, alpha.data());
-  return slv::TransferTable::fromSamples(
+  slv::TransferTable t = slv::TransferTable::fromSamples(
     range[0], range[1], rgb.data(), alpha.data(), n, prop->GetScalarOpacityUnitDistance(0));
+  // NaN cells take the colour map's NaN colour, its NaN opacity per unit
+  // distance; a gray function has no NaN colour, so they stay transparent.
+  if (color)
+  {
+    const double* nan = color->GetNanColor();
+    t.setNan(nan[0], nan[1], nan[2], color->GetNanOpacity());
+  }
+  return t;
 }
 } // namespace
 

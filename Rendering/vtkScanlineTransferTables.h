@@ -5,7 +5,8 @@
  *
  * The colour and scalar opacity of component 0 are sampled over the union
  * of their ranges into slv::TransferTable; the core clamps outside it, as
- * VTK does. Both tables follow the vtkVolumeProperty, not the camera: the
+ * VTK does; NaN maps to the colour function's NanColor and NanOpacity
+ * (per unit distance). Both tables follow the vtkVolumeProperty, not the camera: the
  * samples are taken again when the property or the sample count changes,
  * and the pre-integration table (thesis 3.1.6's interval integral made
  * exact for linear scalars) only when the samples themselves differ.

@@ -21,6 +21,7 @@ GridSummary summarize(const Grid& g)
   s.surface = g.surface != nullptr;
   s.surfaceVisible = g.surface && g.surface->visible();
   s.colourSource = g.hasColourField() ? g.colourSource : ColourSource::Scalars;
+  s.nanCells = g.nanCells;
   return s;
 }
 
@@ -40,6 +41,7 @@ std::unique_ptr<Grid> placeholderGrid(const GridSummary& s)
   g->bounds = s.bounds;
   g->cellScalars = s.cellScalars;
   g->colourSource = s.colourSource; // the field travels with the vertices (SortFirst.h)
+  g->nanCells = s.nanCells;
   g->faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
   if (s.surface)
   {
@@ -53,7 +55,7 @@ std::unique_ptr<Grid> placeholderGrid(const GridSummary& s)
 namespace
 {
 constexpr std::uint32_t kMagic = 0x47564c53; // "SLVG"
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 void putBox(std::vector<unsigned char>& out, const Box& b)
 {
@@ -86,9 +88,9 @@ void ProcessGrids::serialize(std::vector<unsigned char>& out) const
     wire::putValue(out, k < keys.size() ? keys[k] : std::uint64_t(k));
     wire::putString(out, g.name);
     putBox(out, g.bounds);
-    const std::uint8_t flags[5] = { g.cellScalars, g.gradients, g.surface, g.surfaceVisible,
-      static_cast<std::uint8_t>(g.colourSource) };
-    wire::put(out, flags, 5);
+    const std::uint8_t flags[6] = { g.cellScalars, g.gradients, g.surface, g.surfaceVisible,
+      static_cast<std::uint8_t>(g.colourSource), g.nanCells };
+    wire::put(out, flags, 6);
   }
 }
 
@@ -113,15 +115,15 @@ bool ProcessGrids::deserialize(const unsigned char* data, std::size_t size, std:
   if (!in.value(version) || version != kVersion)
     return fail("grid list of another version");
   std::uint64_t n = 0;
-  // Each grid takes at least 69 bytes: a count beyond the input is corrupt.
-  if (!readBox(in, bounds) || !in.value(n) || n > in.left / 69)
+  // Each grid takes at least 70 bytes: a count beyond the input is corrupt.
+  if (!readBox(in, bounds) || !in.value(n) || n > in.left / 70)
     return fail("truncated grid list");
   grids.resize(static_cast<std::size_t>(n));
   keys.resize(grids.size());
   for (std::size_t k = 0; k < grids.size(); ++k)
   {
     GridSummary& g = grids[k];
-    std::uint8_t flags[5];
+    std::uint8_t flags[6];
     if (!in.value(keys[k]) || !wire::readString(in, g.name) || !readBox(in, g.bounds) ||
         !in.value(flags))
       return fail("truncated grid list");
@@ -132,6 +134,7 @@ bool ProcessGrids::deserialize(const unsigned char* data, std::size_t size, std:
     if (flags[4] > static_cast<std::uint8_t>(ColourSource::Direct))
       return fail("grid list with an unknown colour source");
     g.colourSource = static_cast<ColourSource>(flags[4]);
+    g.nanCells = flags[5] != 0;
   }
   if (in.left)
     return fail("grid list with trailing bytes");

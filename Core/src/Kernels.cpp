@@ -16,28 +16,33 @@ bool cuts(const Plane& p, const Box& b)
 }
 } // namespace
 
-bool Effects::hidden(const Grid& g, BlendMode blend)
+bool Effects::hidden(const Grid& g) const
 {
+  if (g.nanCells)
+    return !nanShown;
   return g.surface && (blend != BlendMode::Composite || !g.surface->visible());
 }
 
-bool Effects::hidden(const GridSummary& g, BlendMode blend)
+bool Effects::hidden(const GridSummary& g) const
 {
+  if (g.nanCells)
+    return !nanShown;
   return g.surface && (blend != BlendMode::Composite || !g.surfaceVisible);
 }
 
 Effects Effects::of(const std::vector<GridSummary>& grids, const ScreenTransform& xf,
-  const RenderSettings& settings, const double* depthLimit)
+  const TransferTable& tf, const RenderSettings& settings, const double* depthLimit)
 {
   Effects e;
   e.perspective = !xf.isParallel();
   e.blend = settings.blend;
+  e.nanShown = tf.nan.sigma > 0 && (e.blend == BlendMode::Composite || e.blend == BlendMode::Slice);
   std::vector<Box> bounds; // of the volume grids
   Box all;                 // of everything drawn
   bool gradients = false;
   for (const GridSummary& g : grids)
   {
-    if (hidden(g, e.blend))
+    if (e.hidden(g))
       continue;
     all.add(g.bounds);
     if (g.surface)

@@ -35,6 +35,10 @@ struct Effects
   /// Some volume grid takes its colour from a field of its own
   /// (Grid::colourField), which the vertices carry like surface colours.
   bool colourFields = false;
+  /// Cells of NaN values (Grid::nanCells) can show: the table's NaN entry
+  /// is not transparent, and the blend mode is Composite or Slice (the
+  /// others take extrema or crossings of the values, which NaN has not).
+  bool nanShown = false;
   /// Do the vertices carry colours (FrameData::lit, cq)?
   bool colours() const { return surfaces || colourFields; }
   IntegrationMethod method = IntegrationMethod::Homogeneous; ///< after its fallbacks
@@ -44,14 +48,15 @@ struct Effects
   static bool shadingActive(const RenderSettings& s);
   static bool gradientOpacityActive(const RenderSettings& s);
   /// Is grid g left out of the frame: a surface that cannot show (fully
-  /// transparent, or a blend mode other than Composite)? Its triangles then
-  /// never reach the Y-buckets, so that it changes nothing.
-  static bool hidden(const Grid& g, BlendMode blend);
-  static bool hidden(const GridSummary& g, BlendMode blend);
+  /// transparent, or a blend mode other than Composite), or NaN cells that
+  /// cannot (nanShown false)? Its triangles then never reach the
+  /// Y-buckets, so that it changes nothing (nor the overlap policy's mix).
+  bool hidden(const Grid& g) const;
+  bool hidden(const GridSummary& g) const;
   /// From the summaries of all grids of the frame (GridSummary.h), held
   /// here or not: every process rendering a part of one image decides alike.
   static Effects of(const std::vector<GridSummary>& grids, const ScreenTransform& xf,
-    const RenderSettings& settings, const double* depthLimit);
+    const TransferTable& tf, const RenderSettings& settings, const double* depthLimit);
 };
 
 /// The kernels there are, each a template instance of the scan-line driver

@@ -145,13 +145,13 @@ std::vector<Light> usableLights(const std::vector<Light>& lights)
   return out;
 }
 
-/// Leaves the triangles of surfaces that cannot show (Effects::hidden) out of
+/// Leaves the triangles of grids that cannot show (Effects::hidden) out of
 /// the frame, as if culled.
-void hideSurfaces(const RenderSettings& settings, FrameData& frame)
+void hideGrids(const Effects& effects, FrameData& frame)
 {
   for (std::size_t g = 0; g < frame.grids.size(); ++g)
   {
-    if (!Effects::hidden(*frame.grids[g], settings.blend))
+    if (!effects.hidden(*frame.grids[g]))
       continue;
     if (frame.selected.empty())
       frame.selected.assign(frame.triangleOffset.back(), 1);
@@ -415,7 +415,7 @@ void planFrame(const std::vector<GridSummary>& summaries, const ScreenTransform&
 #else
   plan.threads = 1;
 #endif
-  plan.effects = Effects::of(summaries, xf, plan.settings, depthLimit);
+  plan.effects = Effects::of(summaries, xf, tf, plan.settings, depthLimit);
 }
 
 bool prepareFrame(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
@@ -437,7 +437,7 @@ bool prepareFrame(const std::vector<const Grid*>& grids, const ScreenTransform& 
     stats.treeMismatch = true;
   else if (settings.tree)
     stats.culledTriangles = cull(*settings.tree, xf, settings, frame, threads);
-  hideSurfaces(settings, frame);
+  hideGrids(plan.effects, frame);
   // After the culling, which decides whether a cut face's pieces are kept.
   if (std::any_of(frame.projected.get(), frame.projected.get() + frame.vertexOffset.back(),
         [](unsigned char p) { return p == 0; }))

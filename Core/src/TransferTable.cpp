@@ -1,5 +1,6 @@
 #include "slv/TransferTable.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slv
@@ -15,15 +16,23 @@ TransferTable TransferTable::fromSamples(
   const double u = unitDistance > 0 ? unitDistance : 1.0;
   t.unitDistance = u;
   for (int k = 0; k < n; ++k)
-  {
-    // alpha = 1 would be an infinite extinction; 1 - 1e-7 is opaque to well
-    // below one 8-bit level over any segment longer than u / 16.
-    double a = std::isfinite(alpha[k]) ? alpha[k] : 0.0;
-    a = std::min(std::max(a, 0.0), 1.0 - 1e-7);
-    t.entries[k] = { rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2],
-      static_cast<float>(-std::log1p(-a) / u) };
-  }
+    t.entries[k] = { rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2], extinction(alpha[k], u) };
   return t;
+}
+
+float TransferTable::extinction(double alpha, double unitDistance)
+{
+  // alpha = 1 would be an infinite extinction; 1 - 1e-7 is opaque to well
+  // below one 8-bit level over any segment longer than u / 16.
+  double a = std::isfinite(alpha) ? alpha : 0.0;
+  a = std::min(std::max(a, 0.0), 1.0 - 1e-7);
+  return static_cast<float>(-std::log1p(-a) / unitDistance);
+}
+
+void TransferTable::setNan(double r, double g, double b, double alpha)
+{
+  const auto channel = [](double c) { return static_cast<float>(std::isfinite(c) ? c : 0.0); };
+  nan = { channel(r), channel(g), channel(b), extinction(alpha, unitDistance) };
 }
 
 } // namespace slv

@@ -13,8 +13,8 @@
 namespace slvtest
 {
 
-/// A box [lo, hi] as an n x n x n-point structured grid with scalars f(p).
-inline slv::Grid boxGrid(
+/// A box [lo, hi] as an n x n x n-point structured input with scalars f(p).
+inline slv::StructuredInput boxInput(
   slv::Vec3 lo, slv::Vec3 hi, int n,
   const std::function<double(const slv::Vec3&)>& f = [](const slv::Vec3&) { return 1.0; })
 {
@@ -30,16 +30,24 @@ inline slv::Grid boxGrid(
         in.points.push_back(p);
         in.scalars.push_back(static_cast<float>(f(p)));
       }
+  return in;
+}
+
+/// boxInput, built.
+inline slv::Grid boxGrid(
+  slv::Vec3 lo, slv::Vec3 hi, int n,
+  const std::function<double(const slv::Vec3&)>& f = [](const slv::Vec3&) { return 1.0; })
+{
   slv::BuildReport report;
-  return slv::buildStructuredGrid(std::move(in), report);
+  return slv::buildStructuredGrid(boxInput(lo, hi, n, f), report);
 }
 
 /// The box [lo, hi] as an m x m x m lattice of cubes, each cut into the six
 /// Kuhn tetrahedra around its main diagonal (conforming across cubes), with
 /// interior points moved by `jitter` (a fixed-seed random sub-pixel offset);
-/// scalar `field` (constant 0.5 when none).
-inline slv::Grid kuhnTets(slv::Vec3 lo, slv::Vec3 hi, int m, double jitter, unsigned seed,
-  const std::function<double(const slv::Vec3&)>& field = nullptr)
+/// scalar `field` (constant 0.5 when none): the unstructured input.
+inline slv::UnstructuredInput kuhnTetsInput(slv::Vec3 lo, slv::Vec3 hi, int m, double jitter,
+  unsigned seed, const std::function<double(const slv::Vec3&)>& field = nullptr)
 {
   slv::UnstructuredInput in;
   std::mt19937 rng(seed);
@@ -76,8 +84,15 @@ inline slv::Grid kuhnTets(slv::Vec3 lo, slv::Vec3 hi, int m, double jitter, unsi
           in.connectivity.push_back(id(i + 1, j + 1, k + 1));
           in.offsets.push_back(static_cast<std::int64_t>(in.connectivity.size()));
         }
+  return in;
+}
+
+/// kuhnTetsInput, built.
+inline slv::Grid kuhnTets(slv::Vec3 lo, slv::Vec3 hi, int m, double jitter, unsigned seed,
+  const std::function<double(const slv::Vec3&)>& field = nullptr)
+{
   slv::BuildReport report;
-  return slv::buildUnstructuredGrid(std::move(in), report);
+  return slv::buildUnstructuredGrid(kuhnTetsInput(lo, hi, m, jitter, seed, field), report);
 }
 
 /// A box of one grid whose scalar is linear, s(p) = s0 + g.p, in a transfer

@@ -5,6 +5,7 @@
 #include "CoreTestUtil.h"
 
 #include "slv/Gradients.h"
+#include "slv/NanCells.h"
 #include "slv/SortFirst.h"
 #include "slv/SurfaceBuilder.h"
 
@@ -301,6 +302,26 @@ TEST(SortFirst, ColourFieldsTravelWithTheTriangles)
   expectSameAsOneProcess({ &s.a, &cells, &s.b }, xf, rampTable(), {}, "cell colour field");
 }
 
+TEST(SortFirst, NanCellsTravelWithTheTriangles)
+{
+  // A block's NaN cells are a grid of their own, next to its finite cells.
+  Scene s;
+  StructuredInput in = smallLattice();
+  for (const Vec3& p : in.points)
+    in.scalars.push_back(p.x > 0.05 && p.z < 0.1 ? NAN : static_cast<float>(0.5 + p.y));
+  BuildReport report;
+  Grid nan = buildNanCells(in, report);
+  Grid finite = buildStructuredGrid(std::move(in), report);
+  ASSERT_TRUE(nan.nanCells);
+  ASSERT_GT(report.nanCells, 0u);
+  TransferTable tf = rampTable();
+  tf.setNan(1, 1, 0, 0.6);
+  Camera c;
+  c.position = { 1.5, 1.2, 2.5 };
+  const ScreenTransform xf(c, 50, 41, 50, 41, { 0, 0, 0 });
+  expectSameAsOneProcess({ &s.a, &finite, &nan }, xf, tf, {}, "NaN cells");
+}
+
 TEST(SortFirst, EmbeddedSurfacesTravelWithTheTriangles)
 {
   Scene s;
@@ -411,6 +432,7 @@ TEST(GridList, MergesByKeyThenProcessAndRoundTrips)
   per[0].bounds = s.a.bounds;
   per[0].bounds.add(s.b.bounds);
   per[1].grids = { summarize(s.c), summarize(s.a) };
+  per[1].grids[0].nanCells = true;
   per[1].keys = { 2, 4 };
   per[1].bounds = s.c.bounds;
   per[1].bounds.add(s.a.bounds);
@@ -429,6 +451,7 @@ TEST(GridList, MergesByKeyThenProcessAndRoundTrips)
       EXPECT_EQ(back.grids[k].bounds.lo[0], p.grids[k].bounds.lo[0]);
       EXPECT_EQ(back.grids[k].bounds.hi[2], p.grids[k].bounds.hi[2]);
       EXPECT_EQ(back.grids[k].cellScalars, p.grids[k].cellScalars);
+      EXPECT_EQ(back.grids[k].nanCells, p.grids[k].nanCells);
     }
     p = back;
     for (std::size_t n = 0; n < bytes.size(); ++n)

@@ -16,10 +16,14 @@ TEST(TransferTable, ExtinctionFromOpacityPerUnitDistance)
   EXPECT_NEAR(t.lookup(10).sigma, std::log(2.0) / 2, 1e-7);
   EXPECT_FLOAT_EQ(t.lookup(15).r, 0.5f);
   EXPECT_FLOAT_EQ(t.lookup(15).b, 0.5f);
-  // Clamped outside the range, and NaN maps to the low end instead of UB.
+  // Clamped outside the range; NaN maps to the NaN entry, transparent
+  // until set.
   EXPECT_FLOAT_EQ(t.lookup(-1e30).r, 1.0f);
   EXPECT_FLOAT_EQ(t.lookup(1e30).b, 1.0f);
-  EXPECT_FLOAT_EQ(t.lookup(std::numeric_limits<double>::quiet_NaN()).r, 1.0f);
+  EXPECT_EQ(t.lookup(std::numeric_limits<double>::quiet_NaN()).sigma, 0.0f);
+  t.setNan(0, 1, 0, 0.5);
+  EXPECT_EQ(t.lookup(std::numeric_limits<double>::quiet_NaN()).g, 1.0f);
+  EXPECT_NEAR(t.lookup(std::numeric_limits<double>::quiet_NaN()).sigma, std::log(2.0) / 2, 1e-7);
 }
 
 TEST(TransferTable, OpaqueAndInvalidOpacitiesStayFinite)

@@ -330,7 +330,7 @@ namespace
 {
 /// Runs the engine on `bad` and on `expected` (the same grid with the
 /// offending cells hidden); they must agree and `bad` must warn once about
-/// NaN/Inf naming the block. Also compares with the reference on `bad`
+/// non-finite values ("Inf") naming the block. Also compares with the reference on `bad`
 /// (which leaves out cells touching non-finite points or scalars as well).
 void expectLeftOut(
   vtkDataObject* bad, vtkDataObject* expected, const char* what, bool cellData = false)
@@ -342,7 +342,7 @@ void expectLeftOut(
   EXPECT_EQ(c.messages->errors, 0) << what << ": " << c.messages->text;
   EXPECT_EQ(c.messages->warnings, 1) << what << ": " << c.messages->text;
   EXPECT_TRUE(c.mentions("block 0")) << what << ": " << c.messages->text;
-  EXPECT_TRUE(c.mentions("NaN/Inf")) << what << ": " << c.messages->text;
+  EXPECT_TRUE(c.mentions("Inf")) << what << ": " << c.messages->text;
   EXPECT_EQ(c.r.mapper->GetLastStateErrors(), 0u) << what;
   const auto good = alone(expected, "s", cellData);
   EXPECT_LT(maxDiff(img, good), 1e-5) << what << ": the bad cells must be left out exactly";
@@ -431,16 +431,77 @@ TEST(BadInput, InfPointOnTheBoundary)
     EXPECT_TRUE(std::isfinite(b[k])) << "bound " << k << " = " << b[k];
 }
 
+/// NaN scalars are data without a value: their cells are drawn in the
+/// colour map's NaN colour and opacity, silently, as ParaView draws NaN on
+/// surfaces. `bad` holds them; `leftOut` is `bad` with those cells hidden
+/// and `intact` without the NaN. With NaN opacity 0 the image is
+/// `leftOut`'s; with a constant colour map and the NaN colour and opacity
+/// equal to it, `intact`'s (the NaN cells abut the others without a crack).
+void expectNaNColour(vtkDataObject* bad, vtkDataObject* leftOut, vtkDataObject* intact,
+  const char* what, bool cellData = false)
+{
+  const auto constant = [](double nanOpacity)
+  {
+    auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
+    vtkNew<vtkColorTransferFunction> c;
+    c->AddRGBPoint(0.0, 0.3, 0.6, 0.9);
+    c->AddRGBPoint(1.2, 0.3, 0.6, 0.9);
+    c->SetNanColor(0.3, 0.6, 0.9);
+    c->SetNanOpacity(nanOpacity);
+    vtkNew<vtkPiecewiseFunction> o;
+    o->AddPoint(0.0, 0.5);
+    o->AddPoint(1.2, 0.5);
+    prop->SetColor(c);
+    prop->SetScalarOpacity(o);
+    prop->SetScalarOpacityUnitDistance(0.4);
+    return prop;
+  };
+  for (double nanOpacity : { 0.0, 0.5 })
+  {
+    auto prop = constant(nanOpacity);
+    Case c("s", cellData);
+    const auto img = c.run(bad, prop);
+    ASSERT_FALSE(img.empty()) << what;
+    EXPECT_TRUE(allFinite(img)) << what;
+    EXPECT_EQ(c.messages->errors + c.messages->warnings, 0) << what << ": " << c.messages->text;
+    EXPECT_EQ(c.r.mapper->GetLastStateErrors(), 0u) << what;
+    Case e("s", cellData);
+    const auto expected = e.run(nanOpacity > 0 ? intact : leftOut, prop);
+    EXPECT_LT(maxDiff(img, expected), 1e-5) << what << ", NaN opacity " << nanOpacity;
+  }
+  // The NaN cells are visible from this camera: the test sees them.
+  Case l("s", cellData), i("s", cellData);
+  EXPECT_GT(maxDiff(l.run(leftOut, constant(0)), i.run(intact, constant(0))), 1e-3) << what;
+  // In another colour they show in it.
+  auto prop = constant(0.5);
+  vtkColorTransferFunction::SafeDownCast(prop->GetRGBTransferFunction())->SetNanColor(1, 1, 0);
+  Case y("s", cellData);
+  const auto yellow = y.run(bad, prop);
+  EXPECT_GT(maxDiff(yellow, i.run(intact, constant(0.5))), 1e-3) << what;
+}
+
 TEST(BadInput, NaNScalars)
 {
-  // Point scalars: the cells touching the point are left out.
+  // Point scalars: the cells touching the point are NaN cells.
   {
     auto g = grid(6);
     const vtkIdType pid = 3 + 6 * (3 + 6 * 3);
-    auto expected = hideCells(g.GetPointer(), cellsOfPoint(g, pid));
+    auto leftOut = hideCells(g.GetPointer(), cellsOfPoint(g, pid));
+    auto intact = vtkSmartPointer<vtkStructuredGrid>::New();
+    intact->DeepCopy(g);
     g->GetPointData()->GetArray("s")->SetComponent(pid, 0, kNaN);
-    expectLeftOut(g, expected, "NaN point scalar");
+    expectNaNColour(g, leftOut, intact, "NaN point scalar");
   }
+  {
+    auto ug = toHexahedra(grid(6));
+    const vtkIdType pid = 2 + 6 * (3 + 6 * 3);
+    auto leftOut = hideCells(ug.GetPointer(), cellsOfPoint(ug, pid));
+    auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    g->DeepCopy(ug);
+    g->GetPointData()->GetArray("s")->SetComponent(pid, 0, kNaN);
+    expectNaNColour(g, leftOut, ug, "NaN point scalar, unstructured");
+  }
+  // Inf is not NaN: its cells are left out, with a warning.
   {
     auto ug = toHexahedra(grid(6));
     const vtkIdType pid = 2 + 6 * (3 + 6 * 3);
@@ -450,7 +511,7 @@ TEST(BadInput, NaNScalars)
     g->GetPointData()->GetArray("s")->SetComponent(pid, 0, kInf);
     expectLeftOut(g, expected, "Inf point scalar, unstructured");
   }
-  // Cell scalars: that cell alone is left out.
+  // Cell scalars: that cell alone.
   {
     auto g = grid(5);
     vtkNew<vtkDoubleArray> cs;
@@ -460,9 +521,13 @@ TEST(BadInput, NaNScalars)
     g->GetCellData()->AddArray(cs);
     g->GetPointData()->RemoveArray("s");
     const vtkIdType bad = 1 + 4 * (2 + 4 * 1);
-    auto expected = hideCells(g.GetPointer(), { bad });
+    auto leftOut = hideCells(g.GetPointer(), { bad });
+    auto intact = vtkSmartPointer<vtkStructuredGrid>::New();
+    intact->DeepCopy(g);
     cs->SetValue(bad, kNaN);
-    expectLeftOut(g, expected, "NaN cell scalar", true);
+    expectNaNColour(g, leftOut, intact, "NaN cell scalar", true);
+    cs->SetValue(bad, -kInf);
+    expectLeftOut(g, leftOut, "-Inf cell scalar", true);
   }
 }
 

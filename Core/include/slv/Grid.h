@@ -86,6 +86,10 @@ struct Grid
   /// along the ray.
   ColourSource colourSource = ColourSource::Scalars;
   std::vector<Vec3> colourField;
+  /// The cells of a block whose values are NaN (buildNanCells): cell
+  /// scalars, all NaN, drawn with TransferTable::nan, and left out of
+  /// frames that cannot show them (Kernels.h).
+  bool nanCells = false;
 
   /// Does the colour come from colourField?
   bool hasColourField() const { return colourSource != ColourSource::Scalars && !surface; }
@@ -102,6 +106,9 @@ struct BuildReport
   std::size_t unsupportedCells = 0; ///< cell types without a face table: skipped
   std::size_t nonManifoldFaces = 0; ///< faces shared by more than two cells
   std::size_t invalidCellScalars = 0;
+  /// buildNanCells: of invalidPoints, those with finite coordinates and a
+  /// NaN scalar; of invalidCellScalars, the NaN ones; the cells it built.
+  std::size_t nanPoints = 0, nanCellScalars = 0, nanCells = 0;
   std::string error; ///< non-empty: the input was inconsistent and the grid is empty
 };
 

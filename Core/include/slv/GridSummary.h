@@ -28,6 +28,7 @@ struct GridSummary
   /// Where a volume's colour comes from (Grid::colourSource; Scalars
   /// without a colour field).
   ColourSource colourSource = ColourSource::Scalars;
+  bool nanCells = false; ///< Grid::nanCells
 };
 
 /// The summary of a grid held here.
