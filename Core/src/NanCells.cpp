@@ -67,6 +67,30 @@ bool visibleCell(const std::vector<unsigned char>& cellVisible, std::size_t c)
 {
   return cellVisible.empty() || cellVisible[c];
 }
+
+/// The NaN cells of `in` (nc cells; sizes already checked), built by
+/// `build`: with cell scalars those whose value is NaN, else those for
+/// which touchesNan(c, nanPoint) holds.
+template<class Input, class Touches, class Build>
+Grid nanCellsOf(
+  const Input& in, std::size_t nc, Touches&& touchesNan, Build&& build, BuildReport& report)
+{
+  const std::vector<unsigned char> nanPoint =
+    nanPoints(in.points, in.scalars, in.cellScalars, report);
+  if (report.nanPoints == 0 && report.nanCellScalars == 0)
+    return noCells();
+  std::vector<unsigned char> mask(nc, 0);
+  std::size_t cells = 0;
+  for (std::size_t c = 0; c < nc; ++c)
+  {
+    if (!visibleCell(in.cellVisible, c))
+      continue;
+    mask[c] = in.cellScalars ? std::isnan(in.scalars[c]) : touchesNan(c, nanPoint);
+    cells += mask[c];
+  }
+  BuildReport scratch; // the grid builder's counts are of the block's own build
+  return finish(build(nanInput(in, std::move(mask)), scratch), cells, report);
+}
 } // namespace
 
 Grid buildNanCells(const StructuredInput& in, BuildReport& report)
@@ -80,30 +104,19 @@ Grid buildNanCells(const StructuredInput& in, BuildReport& report)
   if (in.points.size() != np || in.scalars.size() != (in.cellScalars ? nc : np) ||
       !(in.cellVisible.empty() || in.cellVisible.size() == nc))
     return noCells();
-  const std::vector<unsigned char> nanPoint =
-    nanPoints(in.points, in.scalars, in.cellScalars, report);
-  if (report.nanPoints == 0 && report.nanCellScalars == 0)
-    return noCells();
-  std::vector<unsigned char> mask(nc, 0);
-  std::size_t cells = 0;
-  for (int k = 0; k + 1 < nk; ++k)
-    for (int j = 0; j + 1 < nj; ++j)
-      for (int i = 0; i + 1 < ni; ++i)
-      {
-        const std::size_t c =
-          i + static_cast<std::size_t>(ni - 1) * (j + static_cast<std::size_t>(nj - 1) * k);
-        if (!visibleCell(in.cellVisible, c))
-          continue;
-        bool nan = in.cellScalars && std::isnan(in.scalars[c]);
-        for (int d = 0; d < 8 && !nan && !in.cellScalars; ++d)
-          nan = nanPoint[static_cast<std::size_t>(i + (d & 1)) +
-                         static_cast<std::size_t>(ni) *
-                           (j + ((d >> 1) & 1) + static_cast<std::size_t>(nj) * (k + (d >> 2)))];
-        mask[c] = nan;
-        cells += nan;
-      }
-  BuildReport scratch; // the grid builder's counts are of the block's own build
-  return finish(buildStructuredGrid(nanInput(in, std::move(mask)), scratch), cells, report);
+  const auto touches = [&](std::size_t c, const std::vector<unsigned char>& nanPoint)
+  {
+    const std::size_t i = c % (ni - 1), j = c / (ni - 1) % (nj - 1),
+                      k = c / (static_cast<std::size_t>(ni - 1) * (nj - 1));
+    for (int d = 0; d < 8; ++d)
+      if (nanPoint[i + (d & 1) + ni * (j + ((d >> 1) & 1) + nj * (k + (d >> 2)))])
+        return true;
+    return false;
+  };
+  return nanCellsOf(
+    in, nc, touches,
+    [](StructuredInput nan, BuildReport& r) { return buildStructuredGrid(std::move(nan), r); },
+    report);
 }
 
 Grid buildNanCells(const UnstructuredInput& in, BuildReport& report)
@@ -113,29 +126,23 @@ Grid buildNanCells(const UnstructuredInput& in, BuildReport& report)
   if (in.offsets.size() != nc + 1 || in.scalars.size() != (in.cellScalars ? nc : np) ||
       !(in.cellVisible.empty() || in.cellVisible.size() == nc))
     return noCells();
-  const std::vector<unsigned char> nanPoint =
-    nanPoints(in.points, in.scalars, in.cellScalars, report);
-  if (report.nanPoints == 0 && report.nanCellScalars == 0)
-    return noCells();
-  std::vector<unsigned char> mask(nc, 0);
-  std::size_t cells = 0;
-  for (std::size_t c = 0; c < nc; ++c)
+  const auto touches = [&](std::size_t c, const std::vector<unsigned char>& nanPoint)
   {
-    if (!visibleCell(in.cellVisible, c))
-      continue;
-    bool nan = in.cellScalars && std::isnan(in.scalars[c]);
     const std::int64_t b = in.offsets[c], e = in.offsets[c + 1];
-    if (!in.cellScalars && b >= 0 && b <= e && e <= static_cast<std::int64_t>(in.connectivity.size()))
-      for (std::int64_t k = b; k < e && !nan; ++k)
-      {
-        const std::int64_t p = in.connectivity[static_cast<std::size_t>(k)];
-        nan = p >= 0 && static_cast<std::size_t>(p) < np && nanPoint[static_cast<std::size_t>(p)];
-      }
-    mask[c] = nan;
-    cells += nan;
-  }
-  BuildReport scratch;
-  return finish(buildUnstructuredGrid(nanInput(in, std::move(mask)), scratch), cells, report);
+    if (b < 0 || b > e || e > static_cast<std::int64_t>(in.connectivity.size()))
+      return false; // the grid builder rejects the cell
+    for (std::int64_t k = b; k < e; ++k)
+    {
+      const std::int64_t p = in.connectivity[static_cast<std::size_t>(k)];
+      if (p >= 0 && static_cast<std::size_t>(p) < np && nanPoint[static_cast<std::size_t>(p)])
+        return true;
+    }
+    return false;
+  };
+  return nanCellsOf(
+    in, nc, touches,
+    [](UnstructuredInput nan, BuildReport& r) { return buildUnstructuredGrid(std::move(nan), r); },
+    report);
 }
 
 } // namespace slv

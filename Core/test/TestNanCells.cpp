@@ -135,8 +135,8 @@ TEST(NanCells, SlabMatchesTheClosedFormForEveryMethod)
       rs.integration = m;
       rs.earlyTerminationOpacity = 1;
       RenderStats stats;
-      const Image im = slvtest::renderGrids(
-        { &b.finite, &b.nan }, slvtest::orthoCamera(), 8, 8, tf, rs, &stats);
+      const Image im =
+        slvtest::renderGrids({ &b.finite, &b.nan }, slvtest::orthoCamera(), 8, 8, tf, rs, &stats);
       EXPECT_EQ(stats.stateErrors, 0u);
       const float* px = pixel(im, 4, 4);
       for (int c = 0; c < 3; ++c)
@@ -152,7 +152,8 @@ TEST(NanCells, NaNEntryEqualToTheTableGivesTheFiniteImage)
   // Tetrahedra with NaN at interior and boundary points: the two grids
   // abut without a crack, so with the NaN entry equal to the (constant)
   // table the image is that of the all-finite mesh.
-  UnstructuredInput in = slvtest::kuhnTetsInput({ -0.6, -0.5, -0.4 }, { 0.5, 0.6, 0.4 }, 4, 0.03, 7);
+  UnstructuredInput in =
+    slvtest::kuhnTetsInput({ -0.6, -0.5, -0.4 }, { 0.5, 0.6, 0.4 }, 4, 0.03, 7);
   const UnstructuredInput finiteIn = in;
   for (std::size_t p : { std::size_t(31), std::size_t(62), std::size_t(0), std::size_t(57) })
     in.scalars[p] = kNaN;
@@ -180,8 +181,8 @@ TEST(NanCells, LeftOutWhereTheyCannotShow)
   // NaN opacity 0, or a blend mode of extrema or crossings: the NaN grid
   // changes nothing, not even the Average of a grid it overlaps.
   Built b = build(twoLayerSlab(false));
-  const Grid other = slvtest::boxGrid({ -0.3, -0.3, 0.1 }, { 0.3, 0.3, 0.5 }, 3,
-    [](const Vec3& p) { return 0.3 + p.z; });
+  const Grid other = slvtest::boxGrid(
+    { -0.3, -0.3, 0.1 }, { 0.3, 0.3, 0.5 }, 3, [](const Vec3& p) { return 0.3 + p.z; });
   TransferTable tf = slvtest::constantTable(0.5f);
   std::vector<float> rgb, alpha;
   for (int k = 0; k < 16; ++k)

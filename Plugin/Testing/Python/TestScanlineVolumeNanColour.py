@@ -58,12 +58,7 @@ view = u.make_view((N, N))
 
 
 def look_down():
-    Render(view)  # the first render places the camera: set it after
-    view.CameraPosition = [0.0, 0.0, 100.0]
-    view.CameraFocalPoint = [0.0, 0.0, 0.0]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraParallelProjection = 1
-    view.CameraParallelScale = SCALE
+    u.look_down(view, SCALE)
 
 
 def total(a):

@@ -209,6 +209,18 @@ def make_view(size=(400, 400)):
     return view
 
 
+def look_down(view, scale):
+    """Parallel projection straight down -z onto the origin, half height
+    `scale`; renders once first, since the first render places the camera."""
+    from paraview.simple import Render
+    Render(view)
+    view.CameraPosition = [0.0, 0.0, 100.0]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = scale
+
+
 def colour_volume(rep, array=("POINTS", "Field"), preset=VIRIDIS):
     """Colours rep by array with a preset and a linear opacity ramp over the data range."""
     from paraview.simple import ColorBy, GetColorTransferFunction, GetOpacityTransferFunction
