@@ -11,6 +11,7 @@
 // processes (slv/SortFirst.h), which must give the same bits, and a packet
 // with bytes changed is fed back in.
 #include "slv/Gradients.h"
+#include "slv/NanCells.h"
 #include "slv/PreIntegration.h"
 #include "slv/Renderer.h"
 #include "slv/SortFirst.h"
@@ -69,7 +70,9 @@ slv::Vec3 anyPoint(FuzzedDataProvider& in)
   return { anyDouble(in), anyDouble(in), anyDouble(in) };
 }
 
-slv::Grid structured(FuzzedDataProvider& in)
+/// The grid, and its NaN cells (slv::buildNanCells) into `nan` when it has
+/// any: from the same input, so they read no bytes of their own.
+slv::Grid structured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
 {
   slv::StructuredInput s;
   for (int& d : s.dims)
@@ -91,10 +94,13 @@ slv::Grid structured(FuzzedDataProvider& in)
       s.pointVisible.push_back(in.ConsumeIntegralInRange<int>(0, 7) != 0);
   s.quadSplit = in.ConsumeBool() ? 4 : 2;
   slv::BuildReport report;
+  slv::Grid nanGrid = slv::buildNanCells(s, report);
+  if (nanGrid.nanCells)
+    nan.push_back(std::move(nanGrid));
   return slv::buildStructuredGrid(std::move(s), report);
 }
 
-slv::Grid unstructured(FuzzedDataProvider& in)
+slv::Grid unstructured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
 {
   slv::UnstructuredInput u;
   const int np = in.ConsumeIntegralInRange<int>(0, 40);
@@ -122,6 +128,9 @@ slv::Grid unstructured(FuzzedDataProvider& in)
       u.cellVisible.push_back(in.ConsumeBool());
   u.quadSplit = in.ConsumeBool() ? 4 : 2;
   slv::BuildReport report;
+  slv::Grid nanGrid = slv::buildNanCells(u, report);
+  if (nanGrid.nanCells)
+    nan.push_back(std::move(nanGrid));
   return slv::buildUnstructuredGrid(std::move(u), report);
 }
 
@@ -282,10 +291,10 @@ slv::Grid surface(FuzzedDataProvider& in)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   FuzzedDataProvider in(data, size);
-  std::vector<slv::Grid> grids;
+  std::vector<slv::Grid> grids, nanCells;
   const int ng = in.ConsumeIntegralInRange<int>(1, 3);
   for (int g = 0; g < ng; ++g)
-    grids.push_back(in.ConsumeBool() ? structured(in) : unstructured(in));
+    grids.push_back(in.ConsumeBool() ? structured(in, nanCells) : unstructured(in, nanCells));
 
   slv::Camera cam;
   cam.position = anyPoint(in);
@@ -310,7 +319,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double unit = in.ConsumeBool() ? 1.0 : std::abs(anyDouble(in));
   const double lo = in.ConsumeFloatingPointInRange<double>(-1, 1);
   const double hi = lo + (in.ConsumeBool() ? 1.0 : std::abs(anyDouble(in)));
-  const slv::TransferTable tf = slv::TransferTable::fromSamples(
+  slv::TransferTable tf = slv::TransferTable::fromSamples(
     lo, hi, rgb.data(), alpha.data(), samples, std::isfinite(unit) && unit > 0 ? unit : 1.0);
 
   slv::RenderSettings rs;
@@ -364,11 +373,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<slv::Grid> surfaces;
   for (int k = in.ConsumeIntegralInRange<int>(0, 2); k > 0; --k)
     surfaces.push_back(surface(in));
+  // The NaN cells' colour and opacity (none: transparent, left out).
+  if (in.ConsumeBool())
+  {
+    const slv::Vec3 c = anyColour(in);
+    tf.setNan(c.x, c.y, c.z,
+      in.ConsumeBool() ? in.ConsumeFloatingPointInRange<double>(0, 1) : anyDouble(in));
+  }
 
-  // Volume grids first, in order; each surface goes in at any position
-  // (the renderer must not care where among the grids it is).
+  // Volume grids first, in order, then NaN cells (as the VTK layer orders
+  // them); each surface goes in at any position (the renderer must not
+  // care where among the grids it is).
   std::vector<const slv::Grid*> ptrs;
   for (const slv::Grid& g : grids)
+    ptrs.push_back(&g);
+  for (const slv::Grid& g : nanCells)
     ptrs.push_back(&g);
   for (const slv::Grid& g : surfaces)
     ptrs.insert(ptrs.begin() + in.ConsumeIntegralInRange<std::size_t>(0, ptrs.size()), &g);

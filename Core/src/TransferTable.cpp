@@ -31,7 +31,8 @@ float TransferTable::extinction(double alpha, double unitDistance)
 
 void TransferTable::setNan(double r, double g, double b, double alpha)
 {
-  const auto channel = [](double c) { return static_cast<float>(std::isfinite(c) ? c : 0.0); };
+  const auto channel = [](double c)
+  { return static_cast<float>(std::isfinite(c) ? std::min(std::max(c, 0.0), 1.0) : 0.0); };
   nan = { channel(r), channel(g), channel(b), extinction(alpha, unitDistance) };
 }
 

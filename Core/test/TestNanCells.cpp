@@ -75,6 +75,7 @@ TEST(NanCells, TransferTableMapsNaNToItsOwnEntry)
   EXPECT_EQ(tf.lookup(1e30).r, 0.2f);
   tf.setNan(NAN, 2, 0, NAN);
   EXPECT_EQ(tf.lookup(kNaN).r, 0.0f);
+  EXPECT_EQ(tf.lookup(kNaN).g, 1.0f) << "clamped to [0, 1]";
   EXPECT_EQ(tf.lookup(kNaN).sigma, 0.0f);
 }
 

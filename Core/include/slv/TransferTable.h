@@ -28,7 +28,8 @@ struct TransferTable
   /// Extinction of an opacity per unit distance `alpha` (clamped to [0, 1),
   /// non-finite as 0): sigma = -ln(1 - alpha) / unitDistance.
   static float extinction(double alpha, double unitDistance);
-  /// Set `nan` from a colour and an opacity per unit distance.
+  /// Set `nan` from a colour (clamped to [0, 1], non-finite as 0) and an
+  /// opacity per unit distance.
   void setNan(double r, double g, double b, double alpha);
 
   /// Build from n samples of colour (rgb interleaved) and opacity per unit distance.
