@@ -1,4 +1,7 @@
+# vtkScanlineBlockSelection: ParaView's block selectors (Multiblock
+# Inspector) on a data tree, for the representation and VTK applications.
 set(classes
+  vtkScanlineBlockSelection
   vtkScanlineKdTreeBuilder
   vtkScanlineVolumeMapper)
 # One job each: the mapper's scene across frames, the sampled transfer

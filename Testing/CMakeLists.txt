@@ -43,6 +43,10 @@ scanline_add_gtest(TestvtkScanlineVectorsAndGhosts
 scanline_add_gtest(TestvtkScanlineDependentComponents
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineDependentComponents.cxx
   LIBS ${scanline_test_libs})
+# ParaView's block selectors against an oracle on their paths.
+scanline_add_gtest(TestvtkScanlineBlockSelection
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineBlockSelection.cxx
+  LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineOverlapSource
   SOURCES ${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx/TestvtkScanlineOverlapSource.cxx
   LIBS ${scanline_test_libs})

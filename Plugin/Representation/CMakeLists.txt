@@ -4,6 +4,4 @@
 vtk_module_add_module(ScanlineVolume::Representation
   CLASSES
     vtkScanlineVolumeRepresentation
-    vtkSMScanlineVolumeRepresentationProxy
-  PRIVATE_CLASSES
-    vtkScanlineBlockSelection)
+    vtkSMScanlineVolumeRepresentationProxy)

@@ -20,7 +20,7 @@
 #ifndef vtkScanlineBlockSelection_h
 #define vtkScanlineBlockSelection_h
 
-#include "ScanlineVolumeRepresentationModule.h" // For export macro
+#include "ScanlineVolumeRenderingModule.h" // For export macro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
@@ -32,7 +32,7 @@
 class vtkCompositeDataDisplayAttributes;
 class vtkDataObject;
 
-class SCANLINEVOLUMEREPRESENTATION_EXPORT vtkScanlineBlockSelection : public vtkObject
+class SCANLINEVOLUMERENDERING_EXPORT vtkScanlineBlockSelection : public vtkObject
 {
 public:
   static vtkScanlineBlockSelection* New();
