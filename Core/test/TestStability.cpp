@@ -156,6 +156,9 @@ TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
       RenderSettings rs;
       rs.earlyTerminationOpacity = 1.0;
       rs.overlap = policy;
+      // Sum integrates by subdivision; these media are constant, so one
+      // step per interval is exact, and each step mixes every covering grid.
+      rs.subdivisions = 1;
       RenderStats stats;
       Image im = slvtest::renderGrids(ptrs, c, n, n, tf, rs, &stats);
       const double sigma = -std::log1p(-perUnit);
