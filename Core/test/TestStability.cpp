@@ -134,12 +134,11 @@ TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
   // With 10,000 layers a pixel holds 20,000 crossings and every interval is
   // covered by up to 10,000 grids: the cost per pixel grows as the square of
   // the layer count (the timings are in Testing/Stability.md's performance
-  // note), so that case renders one pixel: under ASan 2 x 2 pixels took
-  // close to ctest's 900 s limit.
+  // note), so that case renders 2 x 2 pixels.
   for (int count : { 1000, 10000 })
   {
     const double e = 1e-6;
-    const int n = count > 1000 ? 1 : 8;
+    const int n = count > 1000 ? 2 : 8;
     std::vector<Grid> grids;
     grids.reserve(count);
     for (int k = 0; k < count; ++k)
