@@ -14,6 +14,7 @@ set(core_sources
   src/ActiveTriangleList.cpp
   src/SpanList.cpp
   src/Compositor.cpp
+  src/DepthProfile.cpp
   src/Renderer.cpp
   src/GridSummary.cpp
   src/BandPartition.cpp

@@ -397,6 +397,8 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   const double factor = Xf.rayFactor(px, py);
   for (std::size_t k = 0; k < n; ++k)
     U[k] = factor * Xf.viewDistance(f[0].z, f[k].z);
+  ProfileDepth0 = Xf.viewDepthOfScreenDepth(f[0].z);
+  ProfileFactor = factor;
   if (Settings.blend == BlendMode::Slice)
     SliceU = sliceDistance(px, py, f[0].z, factor);
   const double inf = std::numeric_limits<double>::infinity();
@@ -432,8 +434,10 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   // Untinted pre-integration goes through the batch (PieceBatch.h), as in
   // the minimal kernel; a flush that stops the ray sets `errors` to its
   // interval's count.
+  Profile = attributes.profile;
+  Raw.clear();
   const bool batching = Method == IntegrationMethod::PreIntegrated && !Grads && !ColourFieldsOn &&
-                        Settings.blend == BlendMode::Composite;
+                        Settings.blend == BlendMode::Composite && !Profile;
   const double early = Settings.earlyTerminationOpacity;
   // Where one grid covers consecutive intervals, an interval's back value is
   // the next one's front: the last lookup is kept (same scalar, same entry).
@@ -453,7 +457,19 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
     if (Covering.empty() || !(ub - ua > 0))
       return false;
     if (Settings.blend != BlendMode::Composite)
+    {
+      if (Profile && Raw.empty())
+        recordKnot(ua, C, A); // where the step of the blend's colour will be
       return accumulate(f, ua, ub);
+    }
+    if (Profile)
+    {
+      if (Raw.empty())
+        recordKnot(ua, C, A);
+      const bool stop = integrate(f, ua, ub, C, A);
+      recordKnot(ub, C, A);
+      return stop;
+    }
     if (!batching)
       return integrate(f, ua, ub, C, A);
     double s0 = 0, s1 = 0;
@@ -518,8 +534,12 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
       {
         // The volume in front first: the batch may hold some of it.
         done = batching && Batch.flush(*Pre, early, C, A, errors);
+        if (Profile)
+          recordKnot(U[k], C, A);
         if (!done)
           done = compositeSurface(colours[k], C, A);
+        if (Profile)
+          recordKnot(U[k], C, A);
       }
       if (done)
         break;
@@ -563,15 +583,55 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
   if (Settings.blend != BlendMode::Composite)
   {
     finishBlend(rgba);
-    return errors;
+    if (Profile && !Raw.empty())
+    {
+      // One step at the ray's first interval: the blend's colour as if the
+      // volume were a surface there.
+      const double c[3] = { rgba[0], rgba[1], rgba[2] };
+      recordKnot(0, c, rgba[3]);
+      Raw.back().depth = Raw[0].depth;
+    }
   }
-  if (batching && !done)
-    Batch.flush(*Pre, early, C, A, errors);
-  rgba[0] = float(C[0]);
-  rgba[1] = float(C[1]);
-  rgba[2] = float(C[2]);
-  rgba[3] = float(A);
+  else
+  {
+    if (batching && !done)
+      Batch.flush(*Pre, early, C, A, errors);
+    rgba[0] = float(C[0]);
+    rgba[1] = float(C[1]);
+    rgba[2] = float(C[2]);
+    rgba[3] = float(A);
+  }
+  if (Profile && !Raw.empty())
+  {
+    // Where nothing is composited yet the mean colour is undefined: take
+    // that of the volume behind, so that interpolating towards it is exact.
+    for (std::size_t k = Raw.size() - 1; k-- > 0;)
+      if (Raw[k].tau == 0)
+      {
+        Raw[k].r = Raw[k + 1].r;
+        Raw[k].g = Raw[k + 1].g;
+        Raw[k].b = Raw[k + 1].b;
+      }
+  }
+  if (Profile && !Raw.empty())
+    ProfileTolerance = std::max(ProfileTolerance,
+      simplifyProfile(Raw.data(), Raw.size(), kProfileTolerance, kMaxProfileKnots, *Profile));
   return errors;
+}
+
+void Compositor::recordKnot(double u, const double C[3], double A)
+{
+  ProfileKnot k;
+  k.depth = float(ProfileDepth0 + u / ProfileFactor);
+  const double a = std::clamp(A, 0.0, 1.0);
+  k.tau = float(std::min(double(kMaxProfileTau), -std::log1p(-a)));
+  if (a > 0)
+  {
+    k.r = float(std::clamp(C[0] / a, 0.0, 1.0));
+    k.g = float(std::clamp(C[1] / a, 0.0, 1.0));
+    k.b = float(std::clamp(C[2] / a, 0.0, 1.0));
+  }
+  Raw.push_back(k);
 }
 
 bool Compositor::compositeSurface(const Rgba& c, double C[3], double& A) const

@@ -50,6 +50,9 @@ public:
   /// front of and behind it; null when the frame draws no surfaces.
   unsigned shade(const Fragment* frags, std::size_t n, double px, double py, double zBegin,
     double zEnd, float rgba[4], const FragmentAttributes& attributes = {});
+  /// The largest tolerance a ray's depth profile needed so far
+  /// (simplifyProfile); 0 before any.
+  double profileTolerance() const { return ProfileTolerance; }
 
 private:
   struct GridState
@@ -117,6 +120,13 @@ private:
   void preIntegrateColoured(
     double ua, double s0, double s1, double L, double C[3], double& A, const TintT& tint) const;
   const Rgba* Colours = nullptr; ///< this pixel's fragment colours (FragmentAttributes)
+  /// The depth profile (FragmentAttributes::profile): the exact knot at ray
+  /// distance u of what is composited so far, (C, A).
+  void recordKnot(double u, const double C[3], double A);
+  std::vector<ProfileKnot> Raw;                ///< this ray's exact knots
+  std::vector<ProfileKnot>* Profile = nullptr; ///< where they go, simplified
+  double ProfileDepth0 = 0, ProfileFactor = 1; ///< view depth = depth0 + u / factor
+  double ProfileTolerance = 0;
   /// The tint at u from the covering field's gradient, or grid g's (g >= 0).
   Tint tintAt(double u, std::int32_t g) const;
   /// Grid g's gradient at u, linear between its crossings.

@@ -1,9 +1,11 @@
 // One face crossing on a pixel ray: what the kernels (Kernels.h) work on.
 #pragma once
 
+#include "slv/DepthProfile.h"
 #include "slv/Types.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace slv
 {
@@ -27,6 +29,9 @@ struct FragmentAttributes
 {
   const Vec3* gradients = nullptr; ///< the field's gradient (shading, gradient opacity)
   const Rgba* colours = nullptr;   ///< embedded surfaces' lit colour; zero for volume grids
+  /// Where the ray's depth profile goes (RenderSettings::depthProfile):
+  /// its knots are appended; null when the frame records none.
+  std::vector<ProfileKnot>* profile = nullptr;
 };
 
 } // namespace slv

@@ -164,9 +164,18 @@ void hideGrids(const Effects& effects, FrameData& frame)
 /// kernel (Figures 3.4-3.6). The kernel's flags remove what it does not
 /// need at compile time: the depth sort, the ray interval, the division by
 /// omega.
+/// The depth profile's knots while scanning, one list per scan-line (so
+/// that threads never share one), and each pixel's count.
+struct ProfileLines
+{
+  std::vector<std::vector<ProfileKnot>> lines;
+  std::vector<std::uint32_t> counts;
+};
+
 template<class Kernel>
 void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
-  const RayInterval& interval, const double* depthLimit, ScanState<Kernel>& st, Image& out)
+  const RayInterval& interval, const double* depthLimit, ScanState<Kernel>& st, Image& out,
+  ProfileLines* profile)
 {
   const int width = xf.width();
   st.spans.clear();
@@ -232,8 +241,14 @@ void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
         attributes.gradients = perFragment(st.spanGradients, st.gradients);
       if (surfaces)
         attributes.colours = perFragment(st.spanColours, st.colours);
+      std::vector<ProfileKnot>* knots = profile ? &profile->lines[line] : nullptr;
+      const std::size_t before = knots ? knots->size() : 0;
+      attributes.profile = knots;
       st.stateErrors +=
         st.kernel.shade(fragments, list.size(), px, py, zBegin, zEnd, px4, attributes);
+      if (knots)
+        profile->counts[static_cast<std::size_t>(line) * width + i] =
+          static_cast<std::uint32_t>(knots->size() - before);
     }
     else
       st.stateErrors += st.kernel.shade(fragments, list.size(), px, py, zBegin, zEnd, px4);
@@ -245,13 +260,15 @@ template<class Kernel>
 void scanBands(const FrameData& frame, const YBuckets& buckets,
   const std::vector<std::pair<std::size_t, int>>& order, const ScreenTransform& xf,
   const TransferTable& tf, const RenderSettings& settings, const double* depthLimit,
-  [[maybe_unused]] int threads, Image& out, RenderStats& stats)
+  [[maybe_unused]] int threads, Image& out, RenderStats& stats, ProfileLines* profile)
 {
   const RayInterval interval(xf, settings);
   const int bands = static_cast<int>(order.size()); // those asked for
   std::uint64_t fragments = 0, stateErrors = 0;
+  double tolerance = 0;
 #ifdef _OPENMP
-#pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors)
+#pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors) \
+  reduction(max : tolerance)
 #endif
   {
     ScanState<Kernel> st(frame.grids, xf, tf, settings);
@@ -274,15 +291,36 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
         st.activeY.add(
           frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
         if (!st.activeY.empty())
-          scanLine(frame, xf, line, interval, depthLimit, st, out);
+          scanLine(frame, xf, line, interval, depthLimit, st, out, profile);
       }
       stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
     }
     fragments += st.fragmentCount;
     stateErrors += st.stateErrors;
+    if constexpr (Kernel::kAttributes)
+      tolerance = std::max(tolerance, st.kernel.profileTolerance());
   }
   stats.fragments = fragments;
   stats.stateErrors = stateErrors;
+  if (profile)
+    out.profile.tolerance = tolerance;
+}
+
+/// The scan-lines' knots as one DepthProfile, in pixel order.
+void gatherProfile(ProfileLines& lines, int width, int height, DepthProfile& out)
+{
+  out.width = width;
+  out.height = height;
+  out.offsets.assign(lines.counts.size() + 1, 0);
+  for (std::size_t p = 0; p < lines.counts.size(); ++p)
+    out.offsets[p + 1] = out.offsets[p] + lines.counts[p];
+  out.knots.clear();
+  out.knots.reserve(out.offsets.back());
+  for (std::vector<ProfileKnot>& line : lines.lines)
+  {
+    out.knots.insert(out.knots.end(), line.begin(), line.end());
+    std::vector<ProfileKnot>().swap(line);
+  }
 }
 
 /// The view-frustum test of a node's element bounds against the image.
@@ -499,11 +537,19 @@ void scanFrame(const FrameData& frame, const ScreenTransform& xf, const Transfer
     { return a.first > b.first; });
   const KernelKind kernel = chooseKernel(plan.effects, settings);
   stats.kernel = kernelName(kernel);
+  // Only the generic kernel records depth profiles (render() asks for it).
+  ProfileLines lines;
+  const bool profile = settings.depthProfile && kernel == KernelKind::Generic;
+  if (profile)
+  {
+    lines.lines.resize(out.height);
+    lines.counts.assign(static_cast<std::size_t>(out.width) * out.height, 0);
+  }
   const auto run = [&](auto tag)
   {
     using Kernel = typename decltype(tag)::type;
-    scanBands<Kernel>(
-      frame, buckets, order, xf, tf, settings, depthLimit, plan.threads, out, stats);
+    scanBands<Kernel>(frame, buckets, order, xf, tf, settings, depthLimit, plan.threads, out, stats,
+      profile ? &lines : nullptr);
   };
   switch (kernel)
   {
@@ -529,6 +575,8 @@ void scanFrame(const FrameData& frame, const ScreenTransform& xf, const Transfer
       run(Tag<Compositor>{});
       break;
   }
+  if (profile)
+    gatherProfile(lines, out.width, out.height, out.profile);
   stats.bucketSeconds = seconds(tc, t2);
   stats.scanSeconds = seconds(t2, Clock::now());
 }
@@ -541,10 +589,19 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   out.width = xf.width();
   out.height = xf.height();
   out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);
+  out.profile = DepthProfile{};
+  if (requested.depthProfile)
+  {
+    out.profile.width = out.width;
+    out.profile.height = out.height;
+    out.profile.offsets.assign(static_cast<std::size_t>(out.width) * out.height + 1, 0);
+  }
   if (grids.empty() || !xf.valid() || tf.entries.empty())
     return;
   FramePlan plan;
-  planFrame(summarize(grids), xf, tf, requested, depthLimit, plan);
+  RenderSettings settings = requested;
+  settings.genericKernel = settings.genericKernel || settings.depthProfile;
+  planFrame(summarize(grids), xf, tf, settings, depthLimit, plan);
   FrameData frame;
   if (prepareFrame(grids, xf, plan, frame, stats))
     scanFrame(frame, xf, tf, plan, depthLimit, 0, out.height, out, stats);

@@ -323,6 +323,13 @@ double ScreenTransform::screenDepthOfViewDepth(double ze) const
   return K * (ze - Zc) / ze;
 }
 
+double ScreenTransform::viewDepthOfScreenDepth(double z) const
+{
+  if (Parallel)
+    return z + dot(Center - Eye, Dir);
+  return K * Zc / (K - z); // eq. 3.4
+}
+
 void ScreenTransform::pixelRay(double px, double py, Vec3& o, Vec3& d) const
 {
   double sx, sy;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "slv/Box.h"
+#include "slv/DepthProfile.h"
 #include "slv/Grid.h"
 #include "slv/KdTree.h"
 #include "slv/PreIntegration.h"
@@ -102,6 +103,12 @@ struct RenderSettings
   /// Use the generic kernel, with run-time checks for every effect, even
   /// where a specialised one applies (Kernels.h): for tests and benchmarks.
   bool genericKernel = false;
+  /// Also record each ray's depth profile (Image::profile), so that the
+  /// volume between any two depths can be composited later (depth peeling
+  /// with translucent geometry). It runs the generic kernel. Under the blend
+  /// modes other than Composite a ray's colour is one step, at the depth
+  /// where the ray meets the volume.
+  bool depthProfile = false;
   Shading shading;
   GradientOpacity gradientOpacity;
   /// The renderer's lights: for volume shading and for embedded surfaces
@@ -151,6 +158,7 @@ struct Image
 {
   int width = 0, height = 0;
   std::vector<float> rgba;
+  DepthProfile profile; ///< with RenderSettings::depthProfile; else empty
 };
 
 /// Renders a set of possibly intersecting grids.

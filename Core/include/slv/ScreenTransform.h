@@ -95,6 +95,8 @@ public:
   double viewDepth(const Vec3& p) const;
   /// Screen depth of a view depth z_e (for the opaque depth buffer).
   double screenDepthOfViewDepth(double ze) const;
+  /// View depth z_e of a screen depth: screenDepthOfViewDepth's inverse.
+  double viewDepthOfScreenDepth(double z) const;
   /// omega(z) = A - B z: 1 for parallel, K - z (= K z_c / z_e) for perspective.
   double omega(double z) const { return OmegaA - OmegaB * z; }
   /// World length of the pixel ray between screen depths z1 and z2 (eqs.
