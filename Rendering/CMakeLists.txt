@@ -6,8 +6,9 @@ set(classes
   vtkScanlineVolumeMapper)
 # One job each: the mapper's scene across frames, the sampled transfer
 # function, the k-d tree preview, VTK's frame description turned into the
-# core's, drawing the image, adapting blocks to core grids, sort-first.
+# core's, drawing the image, drawing depth profiles inside depth peeling, adapting blocks to core grids, sort-first.
 set(private_classes
+  vtkScanlineDepthPeelingDrawer
   vtkScanlineFrameSettings
   vtkScanlineImageDrawer
   vtkScanlinePreviewCache

@@ -375,4 +375,31 @@ std::vector<double> OpaqueDepth(vtkRenderer* ren, int iw, int ih)
   return depth;
 }
 
+bool WindowDepths(vtkRenderer* ren, WindowDepthMap& out)
+{
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  slv::Camera camera;
+  std::string error;
+  if (vw <= 0 || vh <= 0 || !Camera(ren, vw, vh, camera, error))
+    return false;
+  out.parallel = camera.parallel;
+  if (camera.projection.enabled)
+  {
+    out.a = camera.projection.depth[0];
+    out.b = camera.projection.depth[1];
+    return true;
+  }
+  double range[2];
+  ren->GetActiveCamera()->GetClippingRange(range);
+  const double n = range[0], f = range[1];
+  if (!(f > n))
+    return false;
+  // OpenGL's projection of a plain camera: perspective
+  // z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) z_e), parallel linear.
+  out.a = (out.parallel ? -1 : 1) * (f + n) / (f - n);
+  out.b = out.parallel ? 2 / (f - n) : -2 * f * n / (f - n);
+  return true;
+}
+
 } // namespace vtkScanlineFrameSettings

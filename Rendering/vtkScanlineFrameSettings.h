@@ -69,6 +69,19 @@ void AddLights(vtkRenderer* renderer, std::vector<slv::Light>& lights);
 /// was drawn). Empty when nothing opaque is in the renderer or the
 /// buffer is clear: a scene without opaque geometry never reads it.
 std::vector<double> OpaqueDepth(vtkRenderer* renderer, int imageW, int imageH);
+
+/// Window depth (0 on the near plane, 1 on the far one, as a depth buffer
+/// holds it) of a view depth z_e: z_ndc = a + b / z_e in perspective,
+/// a + b z_e in parallel projection; OpaqueDepth's reading inverted.
+struct WindowDepthMap
+{
+  bool parallel = false;
+  double a = 0, b = 0;
+  double operator()(double ze) const { return 0.5 * (1 + a + (parallel ? b * ze : b / ze)); }
+};
+/// The renderer camera's WindowDepthMap over its tiled viewport; false for
+/// a camera the core refuses (Camera()).
+bool WindowDepths(vtkRenderer* renderer, WindowDepthMap& out);
 }
 
 #endif

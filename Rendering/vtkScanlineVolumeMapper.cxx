@@ -285,7 +285,7 @@ double* vtkScanlineVolumeMapper::GetBounds()
 }
 
 bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW,
-  double viewportH, int imageW, int imageH, const double* depthLimit)
+  double viewportH, int imageW, int imageH, const double* depthLimit, bool depthProfile)
 {
   Internals& d = *this->Impl;
   const bool parallel = this->IsParallel();
@@ -336,6 +336,7 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.integration = static_cast<slv::IntegrationMethod>(this->IntegrationMethod);
   rs.subdivisions = this->Subdivisions;
   rs.genericKernel = this->ForceGenericKernel != 0;
+  rs.depthProfile = depthProfile && !parallel;
   std::string error;
   if (!vtkScanlineFrameSettings::FromVolumeMapper(this, scene, rs, error) ||
       (this->BlendMode == SLICE_BLEND && !vtkScanlineFrameSettings::SlicePlane(prop, rs, error)))
@@ -468,6 +469,14 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int iw = std::max(1, static_cast<int>(std::lround(vw / isd)));
   const int ih = std::max(1, static_cast<int>(std::lround(vh / isd)));
 
+  // Inside VTK's dual depth peeling the pass says which depths to draw.
+  const vtkScanlineDepthPeelingDrawer::Stage stage = this->Impl->Peeling->Prepare(vol, this);
+  if (stage != vtkScanlineDepthPeelingDrawer::NotPeeling)
+  {
+    this->RenderPeelingStage(ren, vol, stage == vtkScanlineDepthPeelingDrawer::OutsideRange);
+    return;
+  }
+
   // Opaque geometry already drawn ends the rays at its depth.
   const bool parallel = this->IsParallel();
   std::vector<double> depth;
@@ -493,6 +502,46 @@ void vtkScanlineVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const slv::Image& im = this->Impl->Image;
   if (!this->Impl->Display->Draw(ren, im.width, im.height, im.rgba.data(), parallel))
     vtkErrorMacro("Cannot draw the volume image: the render window is not an OpenGL window.");
+}
+
+void vtkScanlineVolumeMapper::RenderPeelingStage(
+  vtkRenderer* ren, vtkVolume* vol, bool firstOfFrame)
+{
+  Internals& d = *this->Impl;
+  if (this->IsParallel())
+  {
+    // The sort-first frame has no profiles, and each process would peel its
+    // own geometry only.
+    if (!d.WarnedParallelPeeling)
+      vtkWarningMacro("Parallel rendering: the volume is not drawn inside depth peeling for "
+                      "volumes; turn the renderer's UseDepthPeelingForVolumes off.");
+    d.WarnedParallelPeeling = true;
+    return;
+  }
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  if (vw <= 0 || vh <= 0)
+    return;
+  std::string error;
+  if (firstOfFrame || !d.PeelingReady)
+  {
+    // The pass ends the ranges at the opaque geometry: the profile runs
+    // through the whole volume.
+    d.PeelingReady = false;
+    const double isd = std::isfinite(this->ImageSampleDistance) ? this->ImageSampleDistance : 1.0;
+    const int iw = std::max(1, static_cast<int>(std::lround(vw / isd)));
+    const int ih = std::max(1, static_cast<int>(std::lround(vh / isd)));
+    if (!this->RenderCore(ren, vol, vw, vh, iw, ih, nullptr, true))
+      return;
+    if (!d.Peeling->Upload(ren, d.Image.profile, error))
+    {
+      vtkErrorMacro("Depth peeling: " << error << "; the volume is not drawn.");
+      return;
+    }
+    d.PeelingReady = true;
+  }
+  if (!d.Peeling->Draw(ren, vol, this, error))
+    vtkErrorMacro("Depth peeling: " << error << "; the volume is not drawn.");
 }
 
 bool vtkScanlineVolumeMapper::RenderToImage(
@@ -529,6 +578,8 @@ bool vtkScanlineVolumeMapper::GetLastImage(vtkImageData* out) const
 void vtkScanlineVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
   this->Impl->Display->ReleaseGraphicsResources(win);
+  this->Impl->Peeling->ReleaseGraphicsResources(win);
+  this->Impl->PeelingReady = false;
 }
 
 void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -22,17 +22,21 @@
  * in world coordinates, one sample of its colour and opacity), cropping (VTK_CROP_SUBVOLUME: the
  * restrict box, thesis 3.1.5), clipping planes, the vtkVolume's matrix, the volume property's
  * colour, scalar opacity (unit distance), shading and gradient opacity, opaque geometry drawn
- * before it, and the camera's near plane. Multi-component scalars render component 0, their
- * magnitude or a chosen component (VectorMode); with the volume property's IndependentComponents
- * off, 2- and 4-component arrays are dependent components as in VTK's other volume mappers:
- * opacity from the last component, colour from component 0 through the colour function (2) or
- * directly from components 0..2 as RGB (4; integer types on 0..255, floating point on 0..1,
- * clamped). Blanked points and cells (vtkGhostType HIDDEN,
- * PLOT3D IBlank) are outside their grid, and duplicate ghost cells
- * (vtkGhostType DUPLICATECELL) are left out. An attached k-d tree
- * (vtkScanlineKdTreeFilter) culls and gives previews (thesis 3.4);
- * SetController renders one image sort-first over several processes. Bad blocks are skipped with a
- * warning naming the block; settings that cannot be rendered are an error and nothing is drawn.
+ * before it, and the camera's near plane. With the renderer's UseDepthPeeling and
+ * UseDepthPeelingForVolumes, translucent geometry and the volume mix in depth order: each frame
+ * renders every ray's depth profile once (slv::DepthProfile, with the generic kernel) and VTK's
+ * dual depth peeling composites it between the peeled surfaces' depths; under the blend modes
+ * other than Composite a ray's colour sits where the ray meets the volume. A parallel frame
+ * (SetController) draws no volume inside depth peeling, with a warning. Multi-component scalars
+ * render component 0, their magnitude or a chosen component (VectorMode); with the volume
+ * property's IndependentComponents off, 2- and 4-component arrays are dependent components as in
+ * VTK's other volume mappers: opacity from the last component, colour from component 0 through the
+ * colour function (2) or directly from components 0..2 as RGB (4; integer types on 0..255, floating
+ * point on 0..1, clamped). Blanked points and cells (vtkGhostType HIDDEN, PLOT3D IBlank) are
+ * outside their grid, and duplicate ghost cells (vtkGhostType DUPLICATECELL) are left out. An
+ * attached k-d tree (vtkScanlineKdTreeFilter) culls and gives previews (thesis 3.4); SetController
+ * renders one image sort-first over several processes. Bad blocks are skipped with a warning naming
+ * the block; settings that cannot be rendered are an error and nothing is drawn.
  *
  * Each setting's default and range are in slv/Settings.h, the one table
  * every layer reads. The design, section by section of the thesis, is
@@ -476,6 +480,12 @@ public:
   ///@}
 
   /**
+   * A controller of more than one process is set. Parallel frames take no
+   * part in depth peeling for volumes (see the class description).
+   */
+  bool IsParallel();
+
+  /**
    * Parallel only (collective: every process calls it, before the frame):
    * shares the processes' grids, so that GetBounds returns the bounds of
    * all their blocks. In parallel GetBounds returns those from the last
@@ -565,12 +575,13 @@ private:
   /// One frame: validate, update the scene, build the settings, dispatch
   /// (serial, preview or parallel) and keep the statistics.
   bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
-    int imageH, const double* depthLimit);
+    int imageH, const double* depthLimit, bool depthProfile = false);
+  /// One draw inside VTK's dual depth peeling: the frame's first renders
+  /// the depth profile, every one draws the pass's stage of it.
+  void RenderPeelingStage(vtkRenderer* ren, vtkVolume* vol, bool firstOfFrame);
   bool UpdateScene();
   /// The k-d tree preview's approximation for this frame, or null (exact).
   const slv::KdApproximation* PreviewApproximation(bool parallel);
-  /// A controller of more than one process is set.
-  bool IsParallel();
   /// GetBounds' answer in parallel, from the last ShareGrids.
   void KeepGlobalBounds();
 };

@@ -10,6 +10,7 @@
 #include "vtkProperty.h"
 #include "vtkSmartPointer.h"
 
+#include "vtkScanlineDepthPeelingDrawer.h"
 #include "vtkScanlineImageDrawer.h"
 #include "vtkScanlinePreviewCache.h"
 #include "vtkScanlineScene.h"
@@ -27,7 +28,9 @@ struct vtkScanlineVolumeMapper::Internals
   vtkScanlineTransferTables Transfer; ///< sampled transfer function, pre-integration
   vtkScanlinePreviewCache Preview;    ///< the k-d tree preview's grid
   vtkNew<vtkScanlineImageDrawer> Display;
-  vtkNew<vtkScanlineSortFirst> SortFirst; ///< parallel frames (SetController)
+  vtkNew<vtkScanlineDepthPeelingDrawer> Peeling; ///< inside VTK's dual depth peeling
+  bool PeelingReady = false;                     ///< this frame's depth profile is uploaded
+  vtkNew<vtkScanlineSortFirst> SortFirst;        ///< parallel frames (SetController)
   /// The volume's matrix (vtkProp3D::GetMatrix, row-major) of the last frame
   /// that had a valid one; GetBounds builds the scene with it too.
   std::array<double, 16> Matrix = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
@@ -46,7 +49,7 @@ struct vtkScanlineVolumeMapper::Internals
   /// 4-component arrays colour by their own components (GetBounds builds
   /// the scene as the last render did, so the two never rebuild in turn).
   bool DependentComponents = false;
-  bool WarnedParallelDepth = false, WarnedParallelPreview = false;
+  bool WarnedParallelDepth = false, WarnedParallelPreview = false, WarnedParallelPeeling = false;
   int WarnedSurfaceBlend = -1; ///< the blend mode last warned about
   std::string WarnedProperty;  ///< the volume property's last warning, said once
 };

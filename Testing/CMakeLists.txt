@@ -44,6 +44,10 @@ scanline_add_gtest(TestvtkScanlineDependentComponents
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineDependentComponents.cxx
   LIBS ${scanline_test_libs})
 # ParaView's block selectors against an oracle on their paths.
+# Translucent geometry and the volume in depth order (dual depth peeling).
+scanline_add_gtest(TestvtkScanlineDepthPeelingDrawer
+  SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineDepthPeelingDrawer.cxx
+  LIBS ${scanline_test_libs})
 scanline_add_gtest(TestvtkScanlineBlockSelection
   SOURCES ${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx/TestvtkScanlineBlockSelection.cxx
   LIBS ${scanline_test_libs})

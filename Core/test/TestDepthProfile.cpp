@@ -38,7 +38,8 @@ std::vector<ProfileKnot> randomRaw(std::mt19937& rng, int n)
     if (!step)
       k.depth += float(0.01 + 0.2 * u(rng));
     k.tau = std::min(kMaxProfileTau, float(k.tau + (step ? 0.5 : 0.05) * u(rng)));
-    const auto walk = [&](float c) { return float(std::clamp(c + 0.1 * (u(rng) - 0.5), 0.0, 1.0)); };
+    const auto walk = [&](float c)
+    { return float(std::clamp(c + 0.1 * (u(rng) - 0.5), 0.0, 1.0)); };
     k.r = walk(k.r);
     k.g = walk(k.g);
     k.b = walk(k.b);
@@ -134,7 +135,8 @@ TEST(DepthProfile, AgreesWithRenderingsEndedAtOpaqueDepths)
   // A linear medium in tetrahedra, perspective: the profile's volume in
   // front of depth z against the renderer's own ray ended at z, and the
   // whole profile against the image.
-  const slvtest::LinearMedium m{ { -0.6, -0.6, -0.6 }, { 0.6, 0.6, 0.6 }, 0.5, { 0.3, -0.2, 0.35 } };
+  const slvtest::LinearMedium m{ { -0.6, -0.6, -0.6 }, { 0.6, 0.6, 0.6 }, 0.5,
+    { 0.3, -0.2, 0.35 } };
   const Grid g = slvtest::kuhnTets(m.lo, m.hi, 4, 0.03, 11, [&](const Vec3& p) { return m.s(p); });
   const TransferTable tf = slvtest::linearExtinction();
   Camera cam;

@@ -695,9 +695,12 @@ void vtkScanlineVolumeRepresentation::OnRendererStart()
   {
     return;
   }
+  // One process draws its volume inside depth peeling (the mapper's depth
+  // profiles); a parallel frame cannot, so there it is switched off.
   // Another visible Scan-line Volume representation may have switched it off
   // already; then that one restores it.
-  this->RestoreDepthPeelingForVolumes = ren->GetUseDepthPeelingForVolumes();
+  this->RestoreDepthPeelingForVolumes =
+    this->Mapper->IsParallel() && ren->GetUseDepthPeelingForVolumes();
   if (this->RestoreDepthPeelingForVolumes)
   {
     ren->SetUseDepthPeelingForVolumes(false);

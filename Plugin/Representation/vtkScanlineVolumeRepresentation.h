@@ -383,8 +383,9 @@ public:
 
   /**
    * 1 if this representation switched the renderer's depth peeling for
-   * volumes off for the last render of its view on this process (it was on
-   * and this representation visible), else 0.
+   * volumes off for the last render of its view on this process (it was on,
+   * this representation visible and rendering in parallel, where the mapper
+   * takes no part in depth peeling), else 0.
    */
   vtkGetMacro(LastRenderSuspendedDepthPeelingForVolumes, int);
 
@@ -472,8 +473,8 @@ private:
   /// SetClamped for three components; a NaN among them refuses all three.
   void SetClamped3(double member[3], const double val[3], const slv::Setting<double>& setting);
 
-  // Depth peeling for volumes, switched off around each render of the
-  // renderer this representation is visible in.
+  // Depth peeling for volumes, switched off around each parallel render of
+  // the renderer this representation is visible in.
   void UpdateRendererObservers();
   void OnRendererStart();
   void OnRendererEnd();

@@ -17,6 +17,7 @@
 #   ScanlineVolumePlugin.ImageDataHint   image data only: one warning that stock Volume is faster there
 #   ScanlineVolumePlugin.Cropping        stock Volume's cropping properties, against the restrict box and stock Volume
 #   ScanlineVolumePlugin.ColourMapping   Map Scalars, Multi Components Mapping and a separate opacity array against closed forms and stock Volume
+#   ScanlineVolumePlugin.DepthPeeling    translucent geometry in depth order (peeling for volumes) against a closed form and stock Volume
 #   ScanlineVolumePlugin.NanColour       cells touching NaN in the colour map's NaN colour and opacity, against a closed form
 #   ScanlineVolumePlugin.GradientOpacity the gradient-opacity table against scaled opacity
 #   ScanlineVolumePlugin.PickArray       block or solid colour switched to Scan-line Volume picks a point array
@@ -97,6 +98,7 @@ scanline_plugin_test(Isosurface TestScanlineVolumeIsosurface.py)
 scanline_plugin_test(Slice TestScanlineVolumeSlice.py)
 scanline_plugin_test(ColourMapping TestScanlineVolumeColourMapping.py)
 scanline_plugin_test(NanColour TestScanlineVolumeNanColour.py)
+scanline_plugin_test(DepthPeeling TestScanlineVolumeDepthPeeling.py)
 scanline_plugin_test(ImageDataHint TestScanlineVolumeImageDataHint.py)
 scanline_plugin_test(Cropping TestScanlineVolumeCropping.py)
 scanline_plugin_test(GradientOpacity TestScanlineVolumeGradientOpacity.py)

@@ -4,9 +4,12 @@
   moves) use InteractiveImageSampleDistance, also when ParaView's LOD
   threshold is met (USE_LOD); still renders go back to ImageSampleDistance.
 * With translucent geometry in the view and DepthPeelingForVolumes on (the
-  default), the image equals the one with DepthPeelingForVolumes off: this
-  representation switches it off around each render where it is visible, and
-  the view's setting is back after every render, hide and delete.
+  default), this single-process representation takes part in the peeling
+  (TestScanlineVolumeDepthPeeling.py checks the images): it switches
+  nothing off, the image is a volume image and differs from the one with
+  DepthPeelingForVolumes off (translucent sphere in front of the volume
+  instead of behind it), and the view's setting stays as the user set it
+  through renders, hide and delete.
 * Opaque geometry in front of the volume hides it.
 """
 import os
@@ -73,16 +76,17 @@ srep.DiffuseColor = [1.0, 1.0, 1.0]
 srep.Opacity = 0.4
 Render(view)
 with_peeling = u.check_volume_image(u.screenshot(view, "peel_on.png"), "translucent sphere, peeling on")
-check(info(rep, "LastRenderSuspendedDepthPeelingForVolumes") == 1,
-      "the representation switched depth peeling for volumes off for its render")
-check(renderer.GetUseDepthPeelingForVolumes(), "the view's setting (on) is back after the render")
+check(info(rep, "LastRenderSuspendedDepthPeelingForVolumes") == 0,
+      "one process: depth peeling for volumes stays on for its render")
+check(renderer.GetUseDepthPeelingForVolumes(), "the view's setting (on) is kept")
 view.DepthPeelingForVolumes = 0
 Render(view)
 check(info(rep, "LastRenderSuspendedDepthPeelingForVolumes") == 0,
       "with the view's setting off nothing is switched")
 without = u.Image(u.screenshot(view, "peel_off.png"))
-diff = with_peeling.max_difference(without)
-check(diff <= 3, "peeling on gives the same image as peeling off (max difference %d)" % diff)
+diff = with_peeling.mean_difference(without)
+check(diff > 1.0, "peeling on puts the translucent sphere in front of the volume, unlike peeling "
+      "off (mean difference %.2f levels)" % diff)
 check(not renderer.GetUseDepthPeelingForVolumes(), "the view's setting (off) is kept")
 view.DepthPeelingForVolumes = 1
 Render(view)

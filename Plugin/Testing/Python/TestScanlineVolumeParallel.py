@@ -91,6 +91,8 @@ if ref:
               entry["LastRenderBytesReceived"] == 0,
               "serial view %d: one process, nothing exchanged" % v)
         check(entry["LastRenderNumberOfGrids"] == 3, "serial view %d: rank 0 holds all 3 grids" % v)
+        check(entry["LastRenderSuspendedDepthPeelingForVolumes"] == 0,
+              "serial view %d: depth peeling for volumes stays on" % v)
         u.check_volume_image(u.output_path("serial-%d.png" % v), "serial view %d" % v)
 
 # (name, ranks, BlockPieces, grids on rank 0)
@@ -102,6 +104,8 @@ for name, ranks, pieces, root_grids in [("np2", 2, "0,1,0", 2), ("np3", 3, "0,2,
         what = "%s (BlockPieces %s) view %d" % (name, pieces, v)
         same_image(u.output_path("serial-%d.png" % v), u.output_path("%s-%d.png" % (name, v)), what)
         check(entry["LastRenderProcesses"] == ranks, "%s: %d processes" % (what, ranks))
+        check(entry["LastRenderSuspendedDepthPeelingForVolumes"] == 1,
+              "%s: depth peeling for volumes is switched off for a parallel frame" % what)
         check(entry["LastRenderNumberOfGrids"] == root_grids,
               "%s: rank 0 holds %d grids (got %d)" % (what, root_grids,
                                                      entry["LastRenderNumberOfGrids"]))

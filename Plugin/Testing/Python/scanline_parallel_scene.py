@@ -33,7 +33,8 @@ INFO = ["LastRenderProcesses", "LastRenderNumberOfGrids", "LastRenderFragmentCou
         "LastRenderExchangeTime", "LastRenderGatherTime", "LastRenderScanTime",
         "LastRenderTrianglesReused", "LastRenderCulledTriangleCount", "LastRenderKdTreeInUse",
         "LastRenderBytesTotal", "LastRenderMaxDistributeTime",
-        "LastRenderMaxExchangeTime", "LastRenderMaxScanTime"]
+        "LastRenderMaxExchangeTime", "LastRenderMaxScanTime",
+        "LastRenderSuspendedDepthPeelingForVolumes"]
 
 VIEWS = [(30, 20), (-50, 35)]  # azimuth, elevation after a reset
 

@@ -9,9 +9,11 @@
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContourValues.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolumeProperty.h>
 
@@ -197,6 +199,43 @@ TEST(FrameSettings, IsoValuesFromTheVolumeProperty)
   prop->GetIsoSurfaceValues()->SetValue(1, 2.0);
   fs::FromProperty(prop, rs, warning);
   EXPECT_TRUE(warning.empty()) << warning;
+}
+
+TEST(FrameSettings, WindowDepthsAreOpenGLsForEveryCameraKind)
+{
+  // The map against vtkCamera's own projection of points on the axis: a
+  // plain perspective camera, a parallel one and a shifted window centre
+  // (the general projection).
+  for (int kind = 0; kind < 3; ++kind)
+  {
+    vtkNew<vtkRenderWindow> win;
+    win->SetSize(64, 48);
+    vtkNew<vtkRenderer> ren;
+    win->AddRenderer(ren);
+    vtkCamera* cam = ren->GetActiveCamera();
+    cam->SetPosition(1, 2, 3);
+    cam->SetFocalPoint(0, 0, -1);
+    cam->SetViewUp(0, 1, 0);
+    cam->SetClippingRange(0.5, 20);
+    cam->SetParallelProjection(kind == 1);
+    if (kind == 2)
+      cam->SetWindowCenter(0.3, -0.2);
+    fs::WindowDepthMap map;
+    ASSERT_TRUE(fs::WindowDepths(ren, map)) << kind;
+    EXPECT_EQ(map.parallel, kind == 1);
+    vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(64.0 / 48, -1, 1);
+    const double* p = cam->GetPosition();
+    const double* d = cam->GetDirectionOfProjection();
+    for (double ze : { 0.5, 0.7, 2.0, 6.5, 19.0, 20.0 })
+    {
+      const double x[4] = { p[0] + ze * d[0], p[1] + ze * d[1], p[2] + ze * d[2], 1 };
+      double c[4];
+      m->MultiplyPoint(x, c);
+      EXPECT_NEAR(map(ze), 0.5 * (c[2] / c[3] + 1), 1e-12) << kind << " at " << ze;
+    }
+    EXPECT_NEAR(map(0.5), 0.0, 1e-12);
+    EXPECT_NEAR(map(20.0), 1.0, 1e-12);
+  }
 }
 
 TEST(FrameSettings, NoLightsMeansAHeadlightAndNoWindowMeansNoDepth)
