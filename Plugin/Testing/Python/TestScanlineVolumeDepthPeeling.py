@@ -12,7 +12,10 @@ closed form and against ParaView's own Volume in the same peeling.
    the volume. Scan-line Volume is within 2 levels of the closed form in
    95% of the pixels; so is stock Volume (its error is logged). With the
    view's peeling for volumes off, the volume is drawn over the translucent
-   planes, more than 8 levels off (the test can fail).
+   planes, more than 8 levels off (the test can fail). The same data as
+   tetrahedra (one merged unstructured grid) are within 2 levels too; stock
+   Volume's unstructured mapper, which takes no part in the peeling, is
+   logged.
 2. Against stock Volume, on the Wavelet's RTData in perspective: a contour
    at opacity 0.4 inside the volume; two translucent slices crossing it; a
    translucent sphere in front of it; an opaque box and the translucent
@@ -28,7 +31,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scanline_test_utils as u
 from paraview.simple import (Box, ColorBy, Contour, GetColorTransferFunction,
                              GetOpacityTransferFunction, Hide, Plane, Render, Show, Slice, Sphere,
-                             Wavelet, XMLImageDataReader)
+                             Tetrahedralize, Wavelet, XMLImageDataReader)
 
 u.hold_x_display()
 u.load_plugin(globals())
@@ -83,6 +86,7 @@ box.PointArrayStatus = ["S"]
 view = u.make_view((N, N))
 check(view.DepthPeeling == 1 and view.DepthPeelingForVolumes == 1,
       "the view peels translucent geometry and volumes (ParaView's defaults)")
+tets = Tetrahedralize(Input=box)
 rep = Show(box, view)
 u.look_down(view, SCALE)
 
@@ -169,6 +173,23 @@ for what, planes in SCENES.items():
     s95, _ = closed_error(shot(view, "stock_%s.png" % tag), want)
     u.log("%s: stock Volume's 95th percentile against the closed form: %.2f levels" % (what, s95))
     check(s95 <= 3.0, "%s: stock Volume agrees with the closed form too (%.2f)" % (what, s95))
+    # The same data as tetrahedra (merged into one unstructured grid, as a
+    # CFD user's would be): ours alike; stock Volume's unstructured mapper
+    # is logged (it takes no part in the peeling).
+    trep = Show(tets, view)
+    Hide(box, view)
+    trep.Representation = "Scan-line Volume"
+    box_colours(trep)
+    t95, _ = closed_error(shot(view, "ours_tets_%s.png" % tag), want)
+    check(t95 <= 2.0, "%s, tetrahedra: Scan-line Volume within %.2f levels of the closed form"
+          % (what, t95))
+    trep.Representation = "Volume"
+    box_colours(trep)
+    st95, _ = closed_error(shot(view, "stock_tets_%s.png" % tag), want)
+    u.log("%s, tetrahedra: stock Volume's 95th percentile against the closed form: %.2f levels"
+          % (what, st95))
+    Hide(tets, view)
+    Show(box, view)
     for p in shown:
         Hide(p, view)
 Hide(box, view)
