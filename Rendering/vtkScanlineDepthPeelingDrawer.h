@@ -76,7 +76,8 @@ public:
   /// Draw the uploaded profile in the prepared stage: the pass's code
   /// around this class's castRay(). False, with the reason in `error`, when
   /// the shader does not build or nothing was uploaded.
-  bool Draw(vtkRenderer* ren, vtkVolume* volume, vtkAbstractVolumeMapper* mapper, std::string& error);
+  bool Draw(
+    vtkRenderer* ren, vtkVolume* volume, vtkAbstractVolumeMapper* mapper, std::string& error);
 
   void ReleaseGraphicsResources(vtkWindow* win);
 

@@ -192,6 +192,7 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection
   this->ArrayComponent = 0;
   this->Blocks = this->QuietlySkipped = this->BlocksKept = 0;
   this->PendingNanCells.clear();
+  this->LackingArray.clear();
   emptyBounds(this->Bounds);
   emptyBounds(this->ModelBounds);
   static const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
@@ -206,6 +207,7 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection
     for (int j = 0; j < 3; ++j)
       this->NormalMatrix[3 * i + j] = inv[4 * j + i];
   this->AddTree(input, 0, "block", sel, owner);
+  this->ReportLackingArray(sel.arrayName, owner);
   this->InputGrids = this->Grids.size();
   // NaN cells after all the input's grids, so that a k-d tree on the input
   // still indexes exactly the first ones; their keys sort there too.
@@ -268,6 +270,30 @@ void vtkScanlineSceneBuilder::AddTree(
     // ParaView's client side hands an empty placeholder: nothing to draw.
     vtkDebugWithObjectMacro(owner, << "input " << input->GetClassName() << " has no blocks");
   }
+}
+
+void vtkScanlineSceneBuilder::ReportLackingArray(
+  const std::string& arrayName, vtkObject* owner) const
+{
+  if (this->LackingArray.empty())
+    return;
+  std::ostringstream names;
+  const std::size_t shown = std::min<std::size_t>(this->LackingArray.size(), 5);
+  for (std::size_t k = 0; k < shown; ++k)
+    names << (k ? ", " : "") << this->LackingArray[k];
+  if (shown < this->LackingArray.size())
+    names << " and " << this->LackingArray.size() - shown << " more";
+  if (this->LackingArray.size() == this->Blocks)
+  {
+    vtkErrorWithObjectMacro(owner, << "no block has an array named '" << arrayName << "' ("
+                                   << names.str() << "); nothing to volume render.");
+    return;
+  }
+  // As ParaView treats a partial array: the blocks it does not reach are
+  // not coloured by it; here they are not volume rendered.
+  vtkWarningWithObjectMacro(owner, << this->LackingArray.size() << " of " << this->Blocks
+                                   << " blocks have no array '" << arrayName
+                                   << "' and are not volume rendered: " << names.str() << ".");
 }
 
 bool vtkScanlineSceneBuilder::AddSurface(vtkPolyData* pd, const std::string& name, vtkObject* owner)
@@ -406,10 +432,10 @@ bool vtkScanlineSceneBuilder::AddBlock(
     if (other)
       vtkErrorWithObjectMacro(owner, << name << ": array '" << sel.arrayName << "' is "
                                      << other->GetClassName() << ", not numeric; block skipped.");
+    else if (named)
+      this->LackingArray.push_back(name); // a partial array: said once, for all
     else
-      vtkErrorWithObjectMacro(owner, << name << ": no scalar array"
-                                     << (named ? " named '" + sel.arrayName + "'" : std::string())
-                                     << "; block skipped.");
+      vtkErrorWithObjectMacro(owner, << name << ": no scalar array; block skipped.");
     return false;
   }
   if (cellFlag == 2)
@@ -503,8 +529,30 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // Ghosts as VTK's mappers skip them: hidden points and cells, and
   // duplicate cells, which another block owns (under Sum a ghost layer
   // would otherwise count twice). Duplicate points stay: they are the
-  // corners of the block's own cells.
+  // corners of the block's own cells. A blanking array of the wrong length
+  // cannot say which are hidden: the block is not drawn rather than drawn
+  // with its holes filled.
   const vtkIdType np = ds->GetNumberOfPoints();
+  const struct
+  {
+    vtkDataArray* array;
+    vtkIdType expected;
+    const char* kind;
+  } blanking[] = {
+    { ds->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()), np, "point" },
+    { ds->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()), ds->GetNumberOfCells(),
+      "cell" },
+    { ds->GetPointData()->GetArray("IBlank"), np, "point" },
+  };
+  for (const auto& b : blanking)
+    if (b.array && b.array->GetNumberOfTuples() != b.expected)
+    {
+      vtkErrorWithObjectMacro(owner, << name << ": " << b.kind << " array '" << b.array->GetName()
+                                     << "' has " << b.array->GetNumberOfTuples()
+                                     << " tuples, expected " << b.expected
+                                     << ", so what it blanks is unknown; block skipped.");
+      return false;
+    }
   std::vector<unsigned char> pointVis =
     visibility(ds->GetPointData(), np, vtkDataSetAttributes::HIDDENPOINT);
   applyIBlank(ds->GetPointData(), np, pointVis);

@@ -171,6 +171,10 @@ private:
   std::size_t Blocks = 0;         ///< leaves the last Build met
   std::size_t QuietlySkipped = 0; ///< of them, skipped without a message
   std::size_t BlocksKept = 0;     ///< of them, those that gave one grid or two
+  /// The blocks without the named array (a partial array), said once per
+  /// Build (ReportLackingArray).
+  std::vector<std::string> LackingArray;
+  void ReportLackingArray(const std::string& arrayName, vtkObject* owner) const;
   /// A block's NaN cells (slv::buildNanCells), kept after the input's grids.
   struct PendingGrid
   {

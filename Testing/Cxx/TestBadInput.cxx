@@ -283,17 +283,68 @@ TEST(BadInput, MissingArrayName)
   EXPECT_TRUE(c.mentions("block 0")) << c.messages->text;
   EXPECT_TRUE(c.mentions("no_such_array")) << c.messages->text;
 
-  // Beside a block that has it: that block alone renders.
-  auto other = grid(4, 1.2);
-  other->GetPointData()->GetArray("s")->SetName("t");
+  // Beside blocks that have it (a partial array, common in multiblock
+  // CFD data: a solid zone without the flow's variables): those render, and
+  // one warning names every block without it.
   vtkNew<vtkMultiBlockDataSet> mb;
   mb->SetBlock(0, g);
-  mb->SetBlock(1, other);
+  for (int b = 1; b < 8; ++b)
+  {
+    auto other = grid(4, 1.2 + b);
+    other->GetPointData()->GetArray("s")->SetName("t");
+    mb->SetBlock(b, other);
+  }
   Case d;
   const auto img = d.run(mb);
-  EXPECT_EQ(d.messages->errors, 1) << d.messages->text;
-  EXPECT_TRUE(d.mentions("block 2")) << d.messages->text;
+  EXPECT_EQ(d.messages->errors, 0) << d.messages->text;
+  EXPECT_EQ(d.messages->warnings, 1) << d.messages->text;
+  EXPECT_TRUE(d.mentions("7 of 8 blocks have no array 's'")) << d.messages->text;
+  EXPECT_TRUE(d.mentions("block 2") && d.mentions("and 2 more")) << d.messages->text;
+  EXPECT_EQ(d.r.mapper->GetNumberOfGrids(), 1);
   EXPECT_LT(maxDiff(img, alone(g)), 1e-6);
+  // Said once per build, not per frame.
+  d.r.renderer->GetActiveCamera()->Azimuth(10);
+  d.run(mb);
+  EXPECT_EQ(d.messages->warnings, 1) << d.messages->text;
+}
+
+TEST(BadInput, WrongLengthArrays)
+{
+  // Scalars, ghost arrays (point and cell) and IBlank of the wrong length:
+  // an error naming the block and the array, the block skipped; a good
+  // block beside it still renders.
+  const auto withArray = [](const char* arrayName, bool cells, vtkIdType tuples)
+  {
+    auto g = grid(5);
+    vtkNew<vtkUnsignedCharArray> a;
+    a->SetName(arrayName);
+    a->SetNumberOfTuples(tuples);
+    a->FillValue(0);
+    if (cells)
+      g->GetCellData()->AddArray(a);
+    else if (std::string(arrayName) == "s")
+      g->GetPointData()->RemoveArray("s"), g->GetPointData()->AddArray(a);
+    else
+      g->GetPointData()->AddArray(a);
+    return g;
+  };
+  const std::string ghost = vtkDataSetAttributes::GhostArrayName();
+  for (const auto& [arrayName, cells] : { std::pair<std::string, bool>{ "s", false },
+         { ghost, false }, { ghost, true }, { "IBlank", false } })
+  {
+    auto bad = withArray(arrayName.c_str(), cells, 7);
+    auto good = grid(4, 1.2);
+    vtkNew<vtkMultiBlockDataSet> mb;
+    mb->SetBlock(0, good);
+    mb->SetBlock(1, bad);
+    Case c;
+    const auto img = c.run(mb);
+    EXPECT_EQ(c.messages->errors, 1) << arrayName << ": " << c.messages->text;
+    EXPECT_TRUE(c.mentions("block 2")) << c.messages->text;
+    EXPECT_TRUE(c.mentions(("'" + arrayName + "' has 7 tuples").c_str())) << c.messages->text;
+    EXPECT_EQ(c.r.mapper->GetNumberOfGrids(), 1) << arrayName;
+    EXPECT_LT(maxDiff(img, alone(good)), 1e-6) << arrayName;
+  }
 }
 
 TEST(BadInput, NonNumericArray)

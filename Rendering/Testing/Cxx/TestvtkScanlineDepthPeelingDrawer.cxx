@@ -33,8 +33,8 @@ struct Layer
 
 /// A box [-1, 1]^3 of opacity 0.5 per unit with unlit planes across it at
 /// heights z, seen along -z in parallel projection; the window's pixels.
-std::vector<unsigned char> render(const std::vector<Layer>& planes, bool scanline,
-  bool peelVolumes, int* errors = nullptr, bool perspective = false)
+std::vector<unsigned char> render(const std::vector<Layer>& planes, bool scanline, bool peelVolumes,
+  int* errors = nullptr, bool perspective = false)
 {
   const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
   auto im = box(lo, hi, 5);
