@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 vtkStandardNewMacro(vtkScanlineSceneBuilder);
@@ -405,6 +406,16 @@ bool vtkScanlineSceneBuilder::AddBlock(
                                        << " cells), skipped.");
     return false;
   }
+  if (ds->GetNumberOfPoints() >= vtkIdType(UINT32_MAX) ||
+      ds->GetNumberOfCells() >= vtkIdType(INT32_MAX))
+  {
+    // Before anything is copied: the core's builders say the same.
+    vtkErrorWithObjectMacro(owner, << name << ": " << ds->GetNumberOfPoints() << " points and "
+                                   << ds->GetNumberOfCells()
+                                   << " cells exceed a block's limit of 2^32 - 2 points and 2^31 "
+                                      "- 2 cells (split it into several blocks); block skipped.");
+    return false;
+  }
   const bool structured = vtkStructuredGrid::SafeDownCast(ds) || vtkImageData::SafeDownCast(ds) ||
                           vtkRectilinearGrid::SafeDownCast(ds);
   auto* ug = vtkUnstructuredGrid::SafeDownCast(ds);
@@ -477,10 +488,39 @@ bool vtkScanlineSceneBuilder::AddBlock(
       component = ncomp - 1;
     }
   }
+  // Scalars are kept as float (the core's precision): a finite double
+  // beyond float's range becomes Inf, and a narrow range far from 0 keeps
+  // few distinct values. Both are said as what they are.
   std::vector<float> values(nvals, 0.0f);
   std::vector<double> tuple(ncomp);
+  std::size_t overflowed = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (vtkIdType i = 0; scalars && i < nvals; ++i)
-    values[i] = static_cast<float>(renderedValue(scalars, i, component, tuple));
+  {
+    const double v = renderedValue(scalars, i, component, tuple);
+    values[i] = static_cast<float>(v);
+    if (std::isfinite(v) && !std::isfinite(values[i]))
+      ++overflowed;
+    else if (std::isfinite(v))
+    {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (overflowed)
+    vtkWarningWithObjectMacro(
+      owner, << name << ": array '" << scalars->GetName() << "' has " << overflowed
+             << " values beyond float's range (+-" << std::numeric_limits<float>::max()
+             << "), where scalars are kept; their " << (cellScalars ? "cells" : "points' cells")
+             << " are left out.");
+  const double magnitude = std::max(std::abs(lo), std::abs(hi));
+  const double steps = (hi - lo) / (magnitude * std::numeric_limits<float>::epsilon());
+  if (hi > lo && steps < 256)
+    vtkWarningWithObjectMacro(owner, << name << ": array '" << scalars->GetName() << "' spans "
+                                     << lo << " .. " << hi << ", which float (where scalars are "
+                                     << "kept) resolves in only about " << std::lround(steps)
+                                     << " steps; subtract an offset (e.g. with a Calculator) "
+                                        "for full resolution.");
   slv::ColourSource colourSource = slv::ColourSource::Scalars;
   std::vector<slv::Vec3> colourField;
   if (dependent)
@@ -623,6 +663,10 @@ bool vtkScanlineSceneBuilder::AddBlock(
     vtkErrorWithObjectMacro(owner, << name << ": " << report.error << "; block skipped.");
     return false;
   }
+  if (report.badConnectivityCells)
+    vtkWarningWithObjectMacro(owner, << name << ": " << report.badConnectivityCells
+                                     << " cells with point ids outside 0.."
+                                     << ds->GetNumberOfPoints() - 1 << " skipped.");
   if (report.unsupportedCells)
     vtkWarningWithObjectMacro(owner, << name << ": " << report.unsupportedCells
                                      << " cells of unsupported type (not tetra, hexahedron, wedge, "
@@ -630,8 +674,13 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // NaN scalars are data (no value there): their cells are drawn in the
   // colour map's NaN colour, silently, as ParaView draws NaN on surfaces.
   // What else is not finite is left out, with a warning.
-  const std::size_t badPoints = report.invalidPoints - nanReport.nanPoints;
-  const std::size_t badCellScalars = report.invalidCellScalars - nanReport.nanCellScalars;
+  // Values beyond float's range were said above, as what they are.
+  const std::size_t badPoints =
+    report.invalidPoints - nanReport.nanPoints -
+    std::min(report.invalidPoints - nanReport.nanPoints, cellScalars ? std::size_t(0) : overflowed);
+  const std::size_t badCellScalars = report.invalidCellScalars - nanReport.nanCellScalars -
+                                     std::min(report.invalidCellScalars - nanReport.nanCellScalars,
+                                       cellScalars ? overflowed : std::size_t(0));
   if (badPoints)
     vtkWarningWithObjectMacro(owner, << name << ": " << badPoints
                                      << " points with NaN/Inf coordinates or Inf scalars; the "

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace slv
 {
@@ -38,16 +39,31 @@ inline std::vector<unsigned char> usablePoints(const std::vector<Vec3>& points,
   return ok;
 }
 
-/// A cell is inside its grid when it is visible, all its points are usable
-/// and (with cell scalars) its scalar is finite; rejected cells are counted.
+/// The error for a block past what triangle and cell ids can address.
+inline std::string blockLimitError(std::size_t points, std::size_t cells)
+{
+  return std::to_string(points) + " points and " + std::to_string(cells) +
+         " cells exceed a block's limit of 2^32 - 2 points and 2^31 - 2 cells (split it into "
+         "several blocks)";
+}
+
+/// A cell is inside its grid when its point ids are in range, it is visible,
+/// all its points are usable and (with cell scalars) its scalar is finite;
+/// rejected cells are counted.
 template<typename Id>
 bool usableCell(std::size_t c, const Id* ids, int n, const std::vector<unsigned char>& pointOk,
   const std::vector<unsigned char>& cellVisible, const std::vector<float>& scalars,
   bool cellScalars, BuildReport& report)
 {
+  for (int k = 0; k < n; ++k)
+    if (ids[k] < 0 || static_cast<std::size_t>(ids[k]) >= pointOk.size())
+    {
+      ++report.badConnectivityCells; // not blanking: corrupt input, reported
+      return false;
+    }
   bool ok = cellVisible.empty() || cellVisible[c];
   for (int k = 0; k < n; ++k)
-    ok = ok && ids[k] >= 0 && static_cast<std::size_t>(ids[k]) < pointOk.size() && pointOk[ids[k]];
+    ok = ok && pointOk[ids[k]];
   if (cellScalars && !std::isfinite(scalars[c]))
   {
     ++report.invalidCellScalars;

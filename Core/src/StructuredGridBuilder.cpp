@@ -17,10 +17,15 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
   const std::size_t nc =
     hasCells ? static_cast<std::size_t>(ni - 1) * (nj - 1) * (nk - 1) : std::size_t(0);
 
+  if (np >= UINT32_MAX || nc >= INT32_MAX)
+  {
+    report.error = blockLimitError(np, nc);
+    g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
+    return g;
+  }
   const bool sizesOk = in.points.size() == np && in.scalars.size() == (in.cellScalars ? nc : np) &&
                        (in.pointVisible.empty() || in.pointVisible.size() == np) &&
-                       (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
-                       nc < INT32_MAX;
+                       (in.cellVisible.empty() || in.cellVisible.size() == nc);
   if (!sizesOk || !colourFieldFits(in.colourSource, in.colourField, in.scalars.size()))
   {
     report.error = "array sizes do not match the structured dimensions";

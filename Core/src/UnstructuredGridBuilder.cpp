@@ -66,11 +66,16 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
   Grid g;
   const std::size_t np = in.points.size();
   const std::size_t nc = in.shapes.size();
+  if (np >= UINT32_MAX || nc >= INT32_MAX)
+  {
+    report.error = blockLimitError(np, nc);
+    g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
+    return g;
+  }
   bool sizesOk = in.offsets.size() == nc + 1 && in.offsets.front() == 0 &&
                  in.scalars.size() == (in.cellScalars ? nc : np) &&
                  (in.pointVisible.empty() || in.pointVisible.size() == np) &&
-                 (in.cellVisible.empty() || in.cellVisible.size() == nc) && np < UINT32_MAX &&
-                 nc < INT32_MAX &&
+                 (in.cellVisible.empty() || in.cellVisible.size() == nc) &&
                  colourFieldFits(in.colourSource, in.colourField, in.scalars.size());
   for (std::size_t c = 0; sizesOk && c < nc; ++c)
     sizesOk = in.offsets[c] <= in.offsets[c + 1] &&

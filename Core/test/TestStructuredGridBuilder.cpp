@@ -99,3 +99,16 @@ TEST(StructuredGridBuilder, QuadsSplitThroughTheLowestIdCorner)
     EXPECT_EQ(f.v[0], lowest);
   }
 }
+
+TEST(StructuredGridBuilder, SaysWhatTheBlockLimitIs)
+{
+  // 2000 x 2000 x 1100 points: past 2^32 - 2. Refused before any array is
+  // read (none is given), with the limit in the message.
+  StructuredInput in;
+  in.dims = { 2000, 2000, 1100 };
+  BuildReport rep;
+  Grid g = buildStructuredGrid(std::move(in), rep);
+  EXPECT_NE(rep.error.find("exceed a block's limit of 2^32 - 2 points"), std::string::npos)
+    << rep.error;
+  EXPECT_EQ(g.faces->size(), 0u);
+}

@@ -88,3 +88,16 @@ TEST(UnstructuredGridBuilder, SkipsUnsupportedDegenerateAndHiddenCells)
   EXPECT_EQ(rep.blankedCells, 1u);
   EXPECT_EQ(g.faces->size(), 4u);
 }
+
+TEST(UnstructuredGridBuilder, CountsPointIdsOutOfRangeApartFromBlanking)
+{
+  UnstructuredInput in = unitCubePoints();
+  addCell(in, CellShape::Tetra, { 0, 1, 2, 4 });
+  addCell(in, CellShape::Tetra, { 0, 1, 2, 8 });  // one past the last point
+  addCell(in, CellShape::Tetra, { -1, 1, 2, 4 }); // negative
+  BuildReport rep;
+  Grid g = buildUnstructuredGrid(std::move(in), rep);
+  EXPECT_EQ(rep.badConnectivityCells, 2u);
+  EXPECT_EQ(rep.blankedCells, 0u) << "corrupt ids are not blanking";
+  EXPECT_EQ(g.faces->size(), 4u);
+}

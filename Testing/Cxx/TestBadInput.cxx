@@ -531,6 +531,36 @@ void expectNaNColour(vtkDataObject* bad, vtkDataObject* leftOut, vtkDataObject* 
   EXPECT_GT(maxDiff(yellow, i.run(intact, constant(0.5))), 1e-3) << what;
 }
 
+TEST(BadInput, DoublesBeyondFloatAndFloatResolution)
+{
+  // Scalars are kept as float: doubles past +-3.4e38 are said to be exactly
+  // that (not "NaN/Inf"), and their cells are left out as for Inf.
+  auto g = grid(5);
+  auto* s = vtkDoubleArray::SafeDownCast(g->GetPointData()->GetArray("s"));
+  s->SetValue(7, 1e39);
+  s->SetValue(8, -2e300);
+  Case c;
+  c.run(g);
+  EXPECT_EQ(c.messages->errors, 0) << c.messages->text;
+  EXPECT_EQ(c.messages->warnings, 1) << c.messages->text;
+  EXPECT_TRUE(c.mentions("block 0: array 's' has 2 values beyond float's range"))
+    << c.messages->text;
+  EXPECT_FALSE(c.mentions("NaN")) << c.messages->text;
+  // A field of 1e9 + [0, 1]: float keeps about 10 distinct values.
+  auto h = grid(5);
+  auto* t = vtkDoubleArray::SafeDownCast(h->GetPointData()->GetArray("s"));
+  for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
+    t->SetValue(i, 1e9 + double(i) / t->GetNumberOfTuples());
+  Case d;
+  d.run(h);
+  EXPECT_EQ(d.messages->warnings, 1) << d.messages->text;
+  EXPECT_TRUE(d.mentions("resolves in only about")) << d.messages->text;
+  // The usual field says nothing.
+  Case e;
+  e.run(grid(5));
+  EXPECT_EQ(e.messages->warnings + e.messages->errors, 0) << e.messages->text;
+}
+
 TEST(BadInput, NaNScalars)
 {
   // Point scalars: the cells touching the point are NaN cells.
@@ -746,6 +776,25 @@ TEST(BadInput, UnsupportedCellTypes)
   EXPECT_EQ(d.messages->warnings, 2) << d.messages->text;
   EXPECT_TRUE(d.mentions("block 1: 2 cells of unsupported type")) << d.messages->text;
   EXPECT_TRUE(d.mentions("block 2: 2 cells of unsupported type")) << d.messages->text;
+}
+
+TEST(BadInput, OutOfRangeConnectivity)
+{
+  // A tetra whose ids reach past the points (and one below 0) beside a good
+  // one: the bad ones are skipped with a warning giving the valid range,
+  // never read; the good one renders as it does alone.
+  std::vector<std::array<double, 3>> pts = kTetPoints;
+  auto ug = cells(pts, { { VTK_TETRA, { 0, 1, 2, 3 } }, { VTK_TETRA, { 0, 1, 2, 9999 } },
+                         { VTK_TETRA, { -5, 1, 2, 3 } } });
+  ASSERT_EQ(ug->GetNumberOfCells(), 3);
+  Case c;
+  const auto img = c.run(ug);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(c.messages->errors, 0) << c.messages->text;
+  EXPECT_EQ(c.messages->warnings, 1) << c.messages->text;
+  EXPECT_TRUE(c.mentions("block 0: 2 cells with point ids outside 0..3 skipped"))
+    << c.messages->text;
+  EXPECT_LT(maxDiff(img, alone(cells(pts, { { VTK_TETRA, { 0, 1, 2, 3 } } }))), 1e-6);
 }
 
 // vtkPolyData blocks are embedded surfaces (thesis 3.1.7): one with only
