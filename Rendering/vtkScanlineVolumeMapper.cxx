@@ -1,6 +1,7 @@
 #include "vtkScanlineVolumeMapperInternals.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -10,6 +11,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -337,6 +339,18 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   rs.subdivisions = this->Subdivisions;
   rs.genericKernel = this->ForceGenericKernel != 0;
   rs.depthProfile = depthProfile && !parallel;
+  if (!parallel)
+  {
+    // Progress between scan-line bands, on this thread (VTK's observers);
+    // the render window's abort check ends a long frame early. A parallel
+    // frame is collective: every process finishes it.
+    vtkRenderWindow* win = ren ? ren->GetRenderWindow() : nullptr;
+    rs.progress = [this, win](double done)
+    {
+      this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &done);
+      return win && win->CheckAbortStatus() != 0;
+    };
+  }
   std::string error;
   if (!vtkScanlineFrameSettings::FromVolumeMapper(this, scene, rs, error) ||
       (this->BlendMode == SLICE_BLEND && !vtkScanlineFrameSettings::SlicePlane(prop, rs, error)))
@@ -449,6 +463,8 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
     stats.slowestPhaseSeconds[2] = stats.bucketSeconds + stats.scanSeconds;
   }
   d.Stats = std::move(stats);
+  if (d.Stats.aborted)
+    return false; // no image, and nothing to say: the window asked for it
   if (d.Stats.tooManyTriangles)
   {
     vtkErrorMacro(<< d.Stats.triangles << " triangles exceed the 2^32 - 1 this mapper addresses; "
@@ -523,6 +539,8 @@ void vtkScanlineVolumeMapper::RenderPeelingStage(
   if (vw <= 0 || vh <= 0)
     return;
   std::string error;
+  if (!firstOfFrame && !d.PeelingReady && d.Stats.aborted)
+    return; // the frame's profile was aborted: its other stages draw nothing
   if (firstOfFrame || !d.PeelingReady)
   {
     // The pass ends the ranges at the opaque geometry: the profile runs

@@ -437,6 +437,16 @@ public:
   void GetLastBandTimes(vtkDoubleArray* out) const;
   ///@}
 
+  /**
+   * Whether the last frame was aborted: between scan-line bands the mapper
+   * invokes vtkCommand::VolumeMapperRenderProgressEvent (call data: a
+   * double, the fraction of bands done) and asks the render window's
+   * CheckAbortStatus(); when it says abort, the bands left are skipped and
+   * nothing is drawn (no half image; GetLastImage has none). A parallel
+   * frame reports and aborts nothing.
+   */
+  bool GetLastFrameAborted() const;
+
   ///@{
   /**
    * k-d tree statistics of the last render: triangles the traversal skipped,

@@ -92,6 +92,11 @@ const double* vtkScanlineVolumeMapper::GetLastMaxPhaseTimes() const
   return this->Impl->Stats.slowestPhaseSeconds;
 }
 
+bool vtkScanlineVolumeMapper::GetLastFrameAborted() const
+{
+  return this->Impl->Stats.aborted;
+}
+
 bool vtkScanlineVolumeMapper::GetKdTreeInUse() const
 {
   return this->Impl->Scene->GetTreeUsable();

@@ -14,6 +14,7 @@
 #include "YBuckets.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -266,6 +267,10 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
   const int bands = static_cast<int>(order.size()); // those asked for
   std::uint64_t fragments = 0, stateErrors = 0;
   double tolerance = 0;
+  // Progress and abort: only thread 0 calls back (the caller's thread, where
+  // a VTK observer may run); an abort makes every thread skip what is left.
+  std::atomic<int> finished{ 0 };
+  std::atomic<bool> abort{ false };
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors) \
   reduction(max : tolerance)
@@ -277,6 +282,8 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
 #endif
     for (int next = 0; next < bands; ++next)
     {
+      if (abort.load(std::memory_order_relaxed))
+        continue;
       const int band = order[next].second;
       const auto bandStart = Clock::now();
       st.activeY.clear();
@@ -294,6 +301,14 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
           scanLine(frame, xf, line, interval, depthLimit, st, out, profile);
       }
       stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
+      const int done = ++finished;
+#ifdef _OPENMP
+      const bool caller = omp_get_thread_num() == 0;
+#else
+      const bool caller = true;
+#endif
+      if (caller && settings.progress && settings.progress(double(done) / bands))
+        abort = true;
     }
     fragments += st.fragmentCount;
     stateErrors += st.stateErrors;
@@ -302,6 +317,7 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
   }
   stats.fragments = fragments;
   stats.stateErrors = stateErrors;
+  stats.aborted = abort;
   if (profile)
     out.profile.tolerance = tolerance;
 }
@@ -575,8 +591,15 @@ void scanFrame(const FrameData& frame, const ScreenTransform& xf, const Transfer
       run(Tag<Compositor>{});
       break;
   }
-  if (profile)
+  if (profile && !stats.aborted)
     gatherProfile(lines, out.width, out.height, out.profile);
+  if (stats.aborted)
+  {
+    // No half-drawn image.
+    out.width = out.height = 0;
+    std::vector<float>().swap(out.rgba);
+    out.profile = DepthProfile{};
+  }
   stats.bucketSeconds = seconds(tc, t2);
   stats.scanSeconds = seconds(t2, Clock::now());
 }

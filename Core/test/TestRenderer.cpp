@@ -214,3 +214,51 @@ TEST(Renderer, ImagesAreBitwiseIdenticalForAnyThreadCount)
     sum += first[k];
   EXPECT_GT(sum, 100.0);
 }
+
+TEST(Renderer, ProgressReachesOneAndAnAbortLeavesNoImage)
+{
+  const Grid g = slvtest::kuhnTets({ -0.6, -0.6, -0.6 }, { 0.6, 0.6, 0.6 }, 4, 0.02, 5,
+    [](const Vec3& p) { return 0.5 + 0.3 * p.x; });
+  const TransferTable tf = slvtest::linearExtinction();
+  Camera cam;
+  cam.position = { 0.5, 0.4, 3.0 };
+  for (int threads : { 1, 2 })
+  {
+    RenderSettings rs;
+    rs.threads = threads;
+    const Image plain = slvtest::renderGrids({ &g }, cam, 96, 80, tf, rs);
+    // Progress: increasing fractions, the last 1 (one thread) or at most 1.
+    std::vector<double> seen;
+    rs.progress = [&](double f)
+    {
+      seen.push_back(f);
+      return false;
+    };
+    RenderStats stats;
+    const Image reported = slvtest::renderGrids({ &g }, cam, 96, 80, tf, rs, &stats);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_LE(seen.back(), 1.0);
+    if (threads == 1)
+      EXPECT_EQ(seen.back(), 1.0);
+    EXPECT_FALSE(stats.aborted);
+    EXPECT_EQ(slvtest::maxAbsDiff(plain, reported), 0.0) << "reporting changes nothing";
+    // Abort at the first report: no image, and the next frame is the same
+    // as one never interrupted.
+    int calls = 0;
+    rs.progress = [&](double)
+    {
+      ++calls;
+      return true;
+    };
+    const Image aborted = slvtest::renderGrids({ &g }, cam, 96, 80, tf, rs, &stats);
+    EXPECT_TRUE(stats.aborted);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(aborted.width, 0);
+    EXPECT_TRUE(aborted.rgba.empty());
+    rs.progress = nullptr;
+    const Image after = slvtest::renderGrids({ &g }, cam, 96, 80, tf, rs, &stats);
+    EXPECT_FALSE(stats.aborted);
+    EXPECT_EQ(slvtest::maxAbsDiff(plain, after), 0.0);
+  }
+}

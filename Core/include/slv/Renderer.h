@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace slv
@@ -109,6 +110,12 @@ struct RenderSettings
   /// modes other than Composite a ray's colour is one step, at the depth
   /// where the ray meets the volume.
   bool depthProfile = false;
+  /// Called on the calling thread's OpenMP thread (thread 0) after each
+  /// scan-line band it finishes, with the fraction of bands done so far;
+  /// returning true aborts the frame: the bands not started are skipped and
+  /// the image comes back empty (0 x 0, RenderStats::aborted). For a
+  /// progress bar and for an interaction that starts a new frame.
+  std::function<bool(double)> progress;
   Shading shading;
   GradientOpacity gradientOpacity;
   /// The renderer's lights: for volume shading and for embedded surfaces
@@ -135,6 +142,7 @@ struct RenderStats
   std::uint64_t stateErrors = 0;
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
   bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
+  bool aborted = false;              ///< RenderSettings::progress asked to stop: the image is empty
   bool treeMismatch = false; ///< the tree indexes more triangles than these grids have: not used
   const char* kernel = "";   ///< the per-pixel kernel that ran (Core/src/Kernels.h)
   double transformSeconds = 0, cullSeconds = 0, bucketSeconds = 0, scanSeconds = 0;

@@ -1156,3 +1156,76 @@ TEST(vtkScanlineVolumeMapper, EmbeddedSurfacesMoveAndAreLitUnderTheMatrix)
   const float* centre = &a[4 * (20 * 40 + 20)];
   EXPECT_FLOAT_EQ(centre[3], 1.0f) << "the opaque sphere is at the centre";
 }
+
+namespace
+{
+/// Counts the mapper's progress events; with `abortAt` >= 0 asks the render
+/// window to abort at that event.
+struct ProgressObserver : public vtkCommand
+{
+  static ProgressObserver* New() { return new ProgressObserver; }
+  std::vector<double> seen;
+  int abortAt = -1;
+  vtkRenderWindow* window = nullptr;
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    seen.push_back(*static_cast<double*>(data));
+    if (abortAt >= 0 && static_cast<int>(seen.size()) > abortAt && window)
+      window->SetAbortRender(1);
+  }
+};
+} // namespace
+
+TEST(vtkScanlineVolumeMapper, ProgressEventsAndAnAbortedFrameDrawsNothing)
+{
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  auto im = box(lo, hi, 9, [](double x, double y, double z) { return 1 + 0.3 * x - 0.2 * y * z; });
+  vtkNew<vtkScanlineVolumeMapper> mapper;
+  mapper->SetInputData(im);
+  vtkNew<vtkVolume> vol;
+  vol->SetMapper(mapper);
+  vol->SetProperty(constantProperty(0.4));
+  vtkNew<vtkRenderer> ren;
+  ren->AddVolume(vol);
+  vtkNew<vtkRenderWindow> win;
+  win->SetOffScreenRendering(1);
+  win->SetSize(96, 96);
+  win->AddRenderer(ren);
+  win->Render();
+  vtkNew<ProgressObserver> progress;
+  progress->window = win;
+  mapper->AddObserver(vtkCommand::VolumeMapperRenderProgressEvent, progress);
+  win->Render();
+  ASSERT_GE(progress->seen.size(), 2u) << "12 bands of 8 lines";
+  EXPECT_TRUE(std::is_sorted(progress->seen.begin(), progress->seen.end()));
+  EXPECT_LE(progress->seen.back(), 1.0);
+  EXPECT_FALSE(mapper->GetLastFrameAborted());
+  vtkNew<vtkImageData> whole;
+  ASSERT_TRUE(mapper->GetLastImage(whole));
+
+  // Abort at the first event: nothing drawn, no image kept, no message.
+  progress->seen.clear();
+  progress->abortAt = 0;
+  vtkNew<MessageCounter> messages;
+  mapper->AddObserver(vtkCommand::ErrorEvent, messages);
+  mapper->AddObserver(vtkCommand::WarningEvent, messages);
+  win->Render();
+  EXPECT_TRUE(mapper->GetLastFrameAborted());
+  EXPECT_EQ(progress->seen.size(), 1u) << "the bands after the abort were skipped";
+  vtkNew<vtkImageData> none;
+  EXPECT_FALSE(mapper->GetLastImage(none));
+  EXPECT_EQ(messages->errors + messages->warnings, 0) << messages->text;
+
+  // The next frame is the uninterrupted one, bit for bit.
+  progress->abortAt = -1;
+  win->SetAbortRender(0);
+  win->Render();
+  EXPECT_FALSE(mapper->GetLastFrameAborted());
+  vtkNew<vtkImageData> again;
+  ASSERT_TRUE(mapper->GetLastImage(again));
+  auto* a = vtkFloatArray::SafeDownCast(whole->GetPointData()->GetScalars());
+  auto* b = vtkFloatArray::SafeDownCast(again->GetPointData()->GetScalars());
+  ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+  EXPECT_TRUE(
+    std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
+}
