@@ -269,7 +269,7 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
   double tolerance = 0;
   // Progress and abort: only thread 0 calls back (the caller's thread, where
   // a VTK observer may run); an abort makes every thread skip what is left.
-  std::atomic<int> finished{ 0 };
+  std::atomic<int> finished{ 0 }, reported{ 0 };
   std::atomic<bool> abort{ false };
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors) \
@@ -307,14 +307,22 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
 #else
       const bool caller = true;
 #endif
-      if (caller && settings.progress && settings.progress(double(done) / bands))
-        abort = true;
+      if (caller && settings.progress)
+      {
+        reported = done;
+        if (settings.progress(double(done) / bands))
+          abort = true;
+      }
     }
     fragments += st.fragmentCount;
     stateErrors += st.stateErrors;
     if constexpr (Kernel::kAttributes)
       tolerance = std::max(tolerance, st.kernel.profileTolerance());
   }
+  // Thread 0 may have finished no band, or not the last: the end is
+  // reported here, and may still abort (the image is then dropped).
+  if (settings.progress && !abort && reported != bands && settings.progress(1.0))
+    abort = true;
   stats.fragments = fragments;
   stats.stateErrors = stateErrors;
   stats.aborted = abort;

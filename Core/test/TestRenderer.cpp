@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 using namespace slv;
 using slvtest::alphaAt;
@@ -92,7 +94,19 @@ TEST(Renderer, SumAddsExtinction)
   Grid b = boxGrid({ -0.5, -0.5, -0.25 }, { 0.5, 0.5, 0.25 }, 2);
   Image im = slvtest::renderGrids({ &a, &b }, slvtest::orthoCamera(), 20, 20, tf, rs);
   const double sigma = -std::log1p(-double(alpha));
-  EXPECT_NEAR(alphaAt(im, 10, 10), 1 - std::exp(-sigma * (1.0 + 0.5)), 1e-6);
+  // Every pixel: inside the square both boxes add their depths (1 + 0.5),
+  // outside nothing (pixel centres are never on the square's edge here).
+  int inside = 0;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 20; ++i)
+    {
+      const double x = (i + 0.5) / 10 - 1, y = (j + 0.5) / 10 - 1;
+      const bool in = std::abs(x) < 0.5 && std::abs(y) < 0.5;
+      inside += in;
+      EXPECT_NEAR(alphaAt(im, i, j), in ? 1 - std::exp(-sigma * (1.0 + 0.5)) : 0.0, 1e-6)
+        << i << "," << j;
+    }
+  EXPECT_EQ(inside, 100);
 }
 
 TEST(Renderer, PerspectiveSlabUsesTheTruePathLength)
@@ -227,7 +241,7 @@ TEST(Renderer, ProgressReachesOneAndAnAbortLeavesNoImage)
     RenderSettings rs;
     rs.threads = threads;
     const Image plain = slvtest::renderGrids({ &g }, cam, 96, 80, tf, rs);
-    // Progress: increasing fractions, the last 1 (one thread) or at most 1.
+    // Progress: increasing fractions, the last 1, each once.
     std::vector<double> seen;
     rs.progress = [&](double f)
     {
@@ -237,10 +251,11 @@ TEST(Renderer, ProgressReachesOneAndAnAbortLeavesNoImage)
     RenderStats stats;
     const Image reported = slvtest::renderGrids({ &g }, cam, 96, 80, tf, rs, &stats);
     ASSERT_FALSE(seen.empty());
-    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
-    EXPECT_LE(seen.back(), 1.0);
+    EXPECT_TRUE(
+      std::adjacent_find(seen.begin(), seen.end(), std::greater_equal<double>()) == seen.end());
+    EXPECT_EQ(seen.back(), 1.0);
     if (threads == 1)
-      EXPECT_EQ(seen.back(), 1.0);
+      EXPECT_EQ(seen.size(), 10u) << "one per band of 8 lines";
     EXPECT_FALSE(stats.aborted);
     EXPECT_EQ(slvtest::maxAbsDiff(plain, reported), 0.0) << "reporting changes nothing";
     // Abort at the first report: no image, and the next frame is the same

@@ -63,7 +63,20 @@ TEST(Analytic, OrthographicSlabAlphaIsBeerLambert)
         // Premultiplied colour: the constant colour times alpha.
         ASSERT_NEAR(img[4 * k + 1], 0.5 * expected, 1e-4);
       }
-    EXPECT_GT(covered, 0);
+    // Coverage: exactly the pixel centres inside the projected rectangle
+    // (no centre lies on its edges at this size).
+    const int u = a == 1 ? 1 : 0, v = a == 0 ? 1 : 2; // screen x, y axes
+    const auto inside = [&](int axis)
+    {
+      int count = 0;
+      for (int i = 0; i < n; ++i)
+      {
+        const double c = (i + 0.5) * 2.0 / n - 1.0;
+        count += c > lo[axis] && c < hi[axis];
+      }
+      return count;
+    };
+    EXPECT_EQ(covered, inside(u) * inside(v)) << "axis " << axis;
     EXPECT_EQ(r.mapper->GetLastStateErrors(), 0u);
   }
 }

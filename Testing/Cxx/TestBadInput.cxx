@@ -957,14 +957,20 @@ TEST(BadInput, ImageSizes)
     vtkNew<vtkVolume> bare;
     bare->SetMapper(c.r.mapper);
     vtkNew<vtkImageData> out;
-    // vtkVolume::GetProperty creates a default property: no crash, finite.
-    if (c.r.mapper->RenderToImage(c.r.renderer, bare, 8, 8, out))
-    {
-      auto* a = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
-      ASSERT_NE(a, nullptr);
-      for (vtkIdType k = 0; k < a->GetNumberOfValues(); ++k)
-        EXPECT_TRUE(std::isfinite(a->GetValue(k)));
-    }
+    // vtkVolume::GetProperty creates a default property: it renders, finite,
+    // as with a default vtkVolumeProperty given explicitly.
+    ASSERT_TRUE(c.r.mapper->RenderToImage(c.r.renderer, bare, 8, 8, out)) << c.messages->text;
+    EXPECT_EQ(c.messages->errors, 0) << c.messages->text;
+    auto* a = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
+    ASSERT_NE(a, nullptr);
+    ASSERT_EQ(a->GetNumberOfValues(), 8 * 8 * 4);
+    for (vtkIdType k = 0; k < a->GetNumberOfValues(); ++k)
+      EXPECT_TRUE(std::isfinite(a->GetValue(k)));
+    Case d;
+    vtkNew<vtkVolumeProperty> defaults;
+    const auto img = d.run(g, defaults, 8, 8);
+    ASSERT_EQ(img.size(), 8u * 8 * 4);
+    EXPECT_TRUE(std::equal(img.begin(), img.end(), a->GetPointer(0)));
   }
   // 1 x 1: the one ray through the image centre, as the reference has it.
   {

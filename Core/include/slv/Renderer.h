@@ -110,11 +110,12 @@ struct RenderSettings
   /// modes other than Composite a ray's colour is one step, at the depth
   /// where the ray meets the volume.
   bool depthProfile = false;
-  /// Called on the calling thread's OpenMP thread (thread 0) after each
-  /// scan-line band it finishes, with the fraction of bands done so far;
-  /// returning true aborts the frame: the bands not started are skipped and
-  /// the image comes back empty (0 x 0, RenderStats::aborted). For a
-  /// progress bar and for an interaction that starts a new frame.
+  /// Called on the calling thread (OpenMP thread 0) after each scan-line
+  /// band it finishes, with the fraction of bands done so far, and at the
+  /// end with 1 if it did not finish the last; returning true aborts the
+  /// frame: the bands not started are skipped and the image comes back
+  /// empty (0 x 0, RenderStats::aborted). For a progress bar and for an
+  /// interaction that starts a new frame.
   std::function<bool(double)> progress;
   Shading shading;
   GradientOpacity gradientOpacity;

@@ -1196,9 +1196,16 @@ TEST(vtkScanlineVolumeMapper, ProgressEventsAndAnAbortedFrameDrawsNothing)
   progress->window = win;
   mapper->AddObserver(vtkCommand::VolumeMapperRenderProgressEvent, progress);
   win->Render();
-  ASSERT_GE(progress->seen.size(), 2u) << "12 bands of 8 lines";
+  // 12 bands of 8 lines: one event per band the calling thread finished,
+  // and 1 at the end.
+  ASSERT_GE(progress->seen.size(), 1u);
   EXPECT_TRUE(std::is_sorted(progress->seen.begin(), progress->seen.end()));
-  EXPECT_LE(progress->seen.back(), 1.0);
+  EXPECT_EQ(progress->seen.back(), 1.0);
+  mapper->SetNumberOfThreads(1);
+  progress->seen.clear();
+  win->Render();
+  EXPECT_EQ(progress->seen.size(), 12u) << "one thread: every band";
+  mapper->SetNumberOfThreads(0);
   EXPECT_FALSE(mapper->GetLastFrameAborted());
   vtkNew<vtkImageData> whole;
   ASSERT_TRUE(mapper->GetLastImage(whole));
