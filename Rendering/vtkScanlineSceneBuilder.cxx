@@ -675,12 +675,11 @@ bool vtkScanlineSceneBuilder::AddBlock(
   // colour map's NaN colour, silently, as ParaView draws NaN on surfaces.
   // What else is not finite is left out, with a warning.
   // Values beyond float's range were said above, as what they are.
-  const std::size_t badPoints =
-    report.invalidPoints - nanReport.nanPoints -
-    std::min(report.invalidPoints - nanReport.nanPoints, cellScalars ? std::size_t(0) : overflowed);
-  const std::size_t badCellScalars = report.invalidCellScalars - nanReport.nanCellScalars -
-                                     std::min(report.invalidCellScalars - nanReport.nanCellScalars,
-                                       cellScalars ? overflowed : std::size_t(0));
+  const std::size_t nonNanPoints = report.invalidPoints - nanReport.nanPoints;
+  const std::size_t nonNanCells = report.invalidCellScalars - nanReport.nanCellScalars;
+  const std::size_t overflowedHere = std::min(cellScalars ? nonNanCells : nonNanPoints, overflowed);
+  const std::size_t badPoints = nonNanPoints - (cellScalars ? 0 : overflowedHere);
+  const std::size_t badCellScalars = nonNanCells - (cellScalars ? overflowedHere : 0);
   if (badPoints)
     vtkWarningWithObjectMacro(owner, << name << ": " << badPoints
                                      << " points with NaN/Inf coordinates or Inf scalars; the "

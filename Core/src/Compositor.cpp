@@ -612,10 +612,9 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
         Raw[k].g = Raw[k + 1].g;
         Raw[k].b = Raw[k + 1].b;
       }
-  }
-  if (Profile && !Raw.empty())
     ProfileTolerance = std::max(ProfileTolerance,
       simplifyProfile(Raw.data(), Raw.size(), kProfileTolerance, kMaxProfileKnots, *Profile));
+  }
   return errors;
 }
 

@@ -161,10 +161,6 @@ void hideGrids(const Effects& effects, FrameData& frame)
   }
 }
 
-/// One scan-line: X-buckets, then pixel by pixel the active list and the
-/// kernel (Figures 3.4-3.6). The kernel's flags remove what it does not
-/// need at compile time: the depth sort, the ray interval, the division by
-/// omega.
 /// The depth profile's knots while scanning, one list per scan-line (so
 /// that threads never share one), and each pixel's count.
 struct ProfileLines
@@ -172,6 +168,11 @@ struct ProfileLines
   std::vector<std::vector<ProfileKnot>> lines;
   std::vector<std::uint32_t> counts;
 };
+
+/// One scan-line: X-buckets, then pixel by pixel the active list and the
+/// kernel (Figures 3.4-3.6). The kernel's flags remove what it does not
+/// need at compile time: the depth sort, the ray interval, the division by
+/// omega.
 
 template<class Kernel>
 void scanLine(const FrameData& frame, const ScreenTransform& xf, int line,
