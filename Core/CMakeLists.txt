@@ -3,6 +3,7 @@ set(core_sources
   src/ScreenTransform.cpp
   src/TransferTable.cpp
   src/StructuredGridBuilder.cpp
+  src/CoincidentPoints.cpp
   src/UnstructuredGridBuilder.cpp
   src/NanCells.cpp
   src/SurfaceBuilder.cpp

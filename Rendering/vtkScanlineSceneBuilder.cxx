@@ -11,6 +11,7 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLogger.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -694,6 +695,13 @@ bool vtkScanlineSceneBuilder::AddBlock(
     vtkWarningWithObjectMacro(
       owner, << name << ": " << report.nonManifoldFaces
              << " faces shared by more than two cells; treated as boundary.");
+  // Not a fault of the data (cuts and seams computed twice differ by
+  // rounding), so said only at the logger's INFO level.
+  if (report.weldedPoints)
+    vtkLogF(INFO,
+      "%s: %zu points within rounding of a cut, seam or collapsed grid line made "
+      "equal to it.",
+      name.c_str(), report.weldedPoints);
   // A block of ghost or blanked cells only (a process's ghost layer, a
   // fully blanked grid) is normal: skipped silently. (A structured grid's
   // faces are derived from IDs, so it has faces even then.)

@@ -240,7 +240,9 @@ public:
   ///@{
   /**
    * Triangles per quadrilateral cell face: 2 (default; split on the
-   * diagonal through its lowest-ID point, as the thesis) or 4 (around a
+   * shorter diagonal, chosen from the corners' coordinates so that the two
+   * copies of a face a grid meets twice, such as a C-grid's cut, split
+   * alike) or 4 (around a
    * centre point carrying the mean of the corners, so the image no longer
    * depends on the diagonal: thesis Figure 4.10). Other values: below 3
    * means 2, above means 4. A k-d tree built with the other split is not

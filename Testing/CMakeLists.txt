@@ -82,109 +82,106 @@ scanline_add_gtest(TestGroundTruth
   SOURCES GroundTruth/TestGroundTruth.cxx
   LIBS ${scanline_test_libs} ScanlineGroundTruth)
 
-# The command-line tool, end to end.
-add_test(NAME scanline-render.DefaultScene
-  COMMAND $<TARGET_FILE:scanline-render> --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/default.png)
-set_tests_properties(scanline-render.DefaultScene PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-add_test(NAME scanline-render.BluntFinPlot3D
-  COMMAND $<TARGET_FILE:scanline-render>
+# The command-line tool, end to end: each run must exit with status EXIT
+# (0 unless given), print what PASS matches and nothing FAIL matches (by
+# default, no VTK error or warning).
+function(scanline_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 t "" "PASS;FAIL;EXIT" "ARGS")
+  if(NOT DEFINED t_EXIT)
+    set(t_EXIT 0)
+  endif()
+  if(NOT DEFINED t_FAIL)
+    set(t_FAIL "ERROR: In|Warning: In")
+  endif()
+  add_test(NAME scanline-render.${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scanline-render> "-DARGS=${t_ARGS}"
+      "-DPASS=${t_PASS}" "-DFAIL=${t_FAIL}" -DEXIT=${t_EXIT}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RunCli.cmake)
+endfunction()
+# A multiblock whose second block lacks the array (a solid zone without the
+# flow variables): one warning, the rest rendered, exit status 0.
+scanline_cli_test(PartialArray
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/Data/partial_array/partial.vtm --array s --size 48x32 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/partial_array.png
+  PASS "\"fragments\":[1-9].*\"grids\":1,.*1 of 2 blocks have no array 's'"
+  FAIL "ERROR: In")
+scanline_cli_test(DefaultScene
+  ARGS --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/default.png
+  PASS "\"fragments\":[1-9]")
+scanline_cli_test(BluntFinPlot3D
+  ARGS
     --xyz ${SCANLINE_DATA_DIR}/bluntfin/bluntfinxyz.bin --q ${SCANLINE_DATA_DIR}/bluntfin/bluntfinq.bin
     --plot3d-binary 1 --multigrid 0 --byte-count 0 --iblanking 0 --byte-order big --function 100
-    --azimuth 30 --elevation 20 --size 80x60 --threads 2 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin.png)
-set_tests_properties(scanline-render.BluntFinPlot3D PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"triangles\":231632,.*\"fragments\":[1-9].*\"stateErrors\":0"
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-add_test(NAME scanline-render.LegacyVtkTetrahedra
-  COMMAND $<TARGET_FILE:scanline-render> ${SCANLINE_DATA_DIR}/post_tets/post.vtk --array Pressure
-    --size 64x64 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/post.png)
-set_tests_properties(scanline-render.LegacyVtkTetrahedra PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9]" FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+    --azimuth 30 --elevation 20 --size 80x60 --threads 2 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin.png
+  PASS "\"triangles\":231632,.*\"fragments\":[1-9].*\"stateErrors\":0")
+scanline_cli_test(LegacyVtkTetrahedra
+  ARGS ${SCANLINE_DATA_DIR}/post_tets/post.vtk --array Pressure
+    --size 64x64 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/post.png
+  PASS "\"fragments\":[1-9]")
 # Isosurfaces of the overlap demo's field: something is drawn, by the generic kernel.
-add_test(NAME scanline-render.BlendIsosurface
-  COMMAND $<TARGET_FILE:scanline-render> --blend isosurface --iso-values 0.5,0.8 --size 64x48 --stats)
-set_tests_properties(scanline-render.BlendIsosurface PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":5.*\"kernel\":\"generic\""
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+scanline_cli_test(BlendIsosurface
+  ARGS --blend isosurface --iso-values 0.5,0.8 --size 64x48 --stats
+  PASS "\"fragments\":[1-9].*\"blendMode\":5.*\"kernel\":\"generic\"")
 # A vector (PLOT3D function 200, velocity): its magnitude, and a component.
 foreach(mode IN ITEMS magnitude component:2)
   string(MAKE_C_IDENTIFIER "${mode}" mode_name)
-  add_test(NAME scanline-render.BluntFinVector_${mode_name}
-    COMMAND $<TARGET_FILE:scanline-render>
+  if(mode STREQUAL "magnitude")
+    set(expect "\"vectorMode\":0,\"vectorComponent\":0,")
+  else()
+    set(expect "\"vectorMode\":1,\"vectorComponent\":2,")
+  endif()
+  scanline_cli_test(BluntFinVector_${mode_name}
+    ARGS
       --xyz ${SCANLINE_DATA_DIR}/bluntfin/bluntfinxyz.bin --q ${SCANLINE_DATA_DIR}/bluntfin/bluntfinq.bin
       --plot3d-binary 1 --multigrid 0 --byte-count 0 --iblanking 0 --byte-order big --function 200
-      --vector-mode ${mode} --size 40x30 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin_${mode_name}.png)
+      --vector-mode ${mode} --size 40x30 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/bluntfin_${mode_name}.png
+    PASS "\"fragments\":[1-9].*${expect}")
 endforeach()
-set_tests_properties(scanline-render.BluntFinVector_magnitude PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"vectorMode\":0,\"vectorComponent\":0,"
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-set_tests_properties(scanline-render.BluntFinVector_component_2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"vectorMode\":1,\"vectorComponent\":2,"
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
 # The thesis-size shuttle scene, small (--demo-scale), with its default view.
-add_test(NAME scanline-render.ShuttleDemo
-  COMMAND $<TARGET_FILE:scanline-render> --demo shuttle --demo-scale 0.25 --size 64x48 --stats
-    -o ${CMAKE_CURRENT_BINARY_DIR}/shuttle.png)
-set_tests_properties(scanline-render.ShuttleDemo PROPERTIES
-  PASS_REGULAR_EXPRESSION
-    "\"fragments\":[1-9].*\"stateErrors\":0,.*\"grids\":9,.*\"input\":\"demo shuttle\",\"array\":\"Density\""
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+scanline_cli_test(ShuttleDemo
+  ARGS --demo shuttle --demo-scale 0.25 --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/shuttle.png
+  PASS "\"fragments\":[1-9].*\"stateErrors\":0,.*\"grids\":9,.*\"input\":\"demo shuttle\",\"array\":\"Density\"")
 # The k-d tree from the tool: culling with a restrict box, and a preview.
-add_test(NAME scanline-render.KdTreeCrop
-  COMMAND $<TARGET_FILE:scanline-render> --kdtree --leaf-threshold 64
-    --crop -0.5,0.4,-0.6,0.3,-0.2,0.5 --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/crop.png)
-set_tests_properties(scanline-render.KdTreeCrop PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"kdTreeInUse\":true.*\"culledTriangles\":[1-9]"
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-add_test(NAME scanline-render.PreviewDepth
-  COMMAND $<TARGET_FILE:scanline-render> --preview-depth 4 --preview-tolerance 0.01 --size 64x48
-    --stats -o ${CMAKE_CURRENT_BINARY_DIR}/preview.png)
-set_tests_properties(scanline-render.PreviewDepth PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"kdTreeInUse\":true.*\"previewBoxes\":[1-9]"
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+scanline_cli_test(KdTreeCrop
+  ARGS --kdtree --leaf-threshold 64
+    --crop -0.5,0.4,-0.6,0.3,-0.2,0.5 --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/crop.png
+  PASS "\"fragments\":[1-9].*\"kdTreeInUse\":true.*\"culledTriangles\":[1-9]")
+scanline_cli_test(PreviewDepth
+  ARGS --preview-depth 4 --preview-tolerance 0.01 --size 64x48
+    --stats -o ${CMAKE_CURRENT_BINARY_DIR}/preview.png
+  PASS "\"kdTreeInUse\":true.*\"previewBoxes\":[1-9]")
 
 # Integration methods from the tool.
-add_test(NAME scanline-render.QuadSplit4
-  COMMAND $<TARGET_FILE:scanline-render> --quad-split 4 --size 64x48 --stats
-    -o ${CMAKE_CURRENT_BINARY_DIR}/quad_split_4.png)
-set_tests_properties(scanline-render.QuadSplit4 PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"stateErrors\":0.*\"quadSplit\":4"
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+scanline_cli_test(QuadSplit4
+  ARGS --quad-split 4 --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/quad_split_4.png
+  PASS "\"fragments\":[1-9].*\"stateErrors\":0.*\"quadSplit\":4")
 foreach(method IN ITEMS preintegrated subdivided:4)
   string(MAKE_C_IDENTIFIER "${method}" method_name)
-  add_test(NAME scanline-render.Integration_${method_name}
-    COMMAND $<TARGET_FILE:scanline-render> --integration ${method} --size 64x48 --stats
-      -o ${CMAKE_CURRENT_BINARY_DIR}/integration_${method_name}.png)
-  set_tests_properties(scanline-render.Integration_${method_name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"integration\":\"(preintegrated|subdivided)\""
-    FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+  scanline_cli_test(Integration_${method_name}
+    ARGS --integration ${method} --size 64x48 --stats
+      -o ${CMAKE_CURRENT_BINARY_DIR}/integration_${method_name}.png
+    PASS "\"fragments\":[1-9].*\"integration\":\"(preintegrated|subdivided)\"")
 endforeach()
 
 # Blend modes and clipping planes from the tool: the kernel each one picks.
-add_test(NAME scanline-render.DemoSurface
-  COMMAND $<TARGET_FILE:scanline-render> --demo overlap --demo-surface --size 64x48 --stats
-    -o ${CMAKE_CURRENT_BINARY_DIR}/demo_surface.png)
-set_tests_properties(scanline-render.DemoSurface PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"grids\":4,\"surfaces\":1.*\"kernel\":\"generic\""
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-add_test(NAME scanline-render.BlendMax
-  COMMAND $<TARGET_FILE:scanline-render> --blend max --size 64x48 --stats
-    -o ${CMAKE_CURRENT_BINARY_DIR}/blend_max.png)
-set_tests_properties(scanline-render.BlendMax PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":1.*\"kernel\":\"maximum intensity\""
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-add_test(NAME scanline-render.BlendSlice
-  COMMAND $<TARGET_FILE:scanline-render> --blend slice --slice-plane 0,0,0,0.3,0.2,1
-    --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/blend_slice.png)
-set_tests_properties(scanline-render.BlendSlice PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"blendMode\":6.*\"kernel\":\"generic\""
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
-add_test(NAME scanline-render.ClipPlane
-  COMMAND $<TARGET_FILE:scanline-render> --clip-plane 0,0,0,1,0.2,0 --size 64x48 --stats
-    -o ${CMAKE_CURRENT_BINARY_DIR}/clip_plane.png)
-set_tests_properties(scanline-render.ClipPlane PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fragments\":[1-9].*\"clipPlanes\":1.*\"kernel\":\"generic\""
-  FAIL_REGULAR_EXPRESSION "ERROR: In|Warning: In")
+scanline_cli_test(DemoSurface
+  ARGS --demo overlap --demo-surface --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/demo_surface.png
+  PASS "\"grids\":4,\"surfaces\":1.*\"kernel\":\"generic\"")
+scanline_cli_test(BlendMax
+  ARGS --blend max --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/blend_max.png
+  PASS "\"fragments\":[1-9].*\"blendMode\":1.*\"kernel\":\"maximum intensity\"")
+scanline_cli_test(BlendSlice
+  ARGS --blend slice --slice-plane 0,0,0,0.3,0.2,1
+    --size 64x48 --stats -o ${CMAKE_CURRENT_BINARY_DIR}/blend_slice.png
+  PASS "\"fragments\":[1-9].*\"blendMode\":6.*\"kernel\":\"generic\"")
+scanline_cli_test(ClipPlane
+  ARGS --clip-plane 0,0,0,1,0.2,0 --size 64x48 --stats
+    -o ${CMAKE_CURRENT_BINARY_DIR}/clip_plane.png
+  PASS "\"fragments\":[1-9].*\"clipPlanes\":1.*\"kernel\":\"generic\"")
 
 # Bad usage: a clear message and exit status 2, never a crash.
 foreach(bad IN ITEMS "--no-such-option" "--size;0x-3" "/no/such/file.vtu" "--overlap;median"

@@ -2,6 +2,7 @@
 // arbitrary structured and unstructured grids (any vertex coordinates and
 // scalars, NaN and Inf included; any cell shapes and point IDs, valid or
 // not), embedded surfaces (any coordinates, indices, colours and normals),
+// grid lines collapsed, folded or seamed as real CFD grids keep them,
 // cameras, transfer tables and settings (volume shading, lights and gradient
 // opacity included) go through the builders and one render. The run must not
 // crash, hang, or trip ASan/UBSan, and every pixel it writes must be finite
@@ -70,6 +71,46 @@ slv::Vec3 anyPoint(FuzzedDataProvider& in)
   return { anyDouble(in), anyDouble(in), anyDouble(in) };
 }
 
+/// What real grids keep (Core/test/TestCollapsedGridLines.cpp): on layer
+/// `layer` of direction e, the points along direction d made one (a
+/// collapsed line), folded onto their mirror images (a C-grid's cut, a
+/// section of zero thickness), or the last of them made the first (a
+/// periodic seam); the copies exact or a rounding apart.
+void collapseLines(FuzzedDataProvider& in, slv::StructuredInput& s)
+{
+  const int d = in.ConsumeIntegralInRange<int>(0, 2);
+  const int e = (d + in.ConsumeIntegralInRange<int>(1, 2)) % 3;
+  const int layer = in.ConsumeIntegralInRange<int>(0, std::max(0, s.dims[e] - 1));
+  const int mode = in.ConsumeIntegralInRange<int>(0, 2);
+  const double jitter = in.ConsumeBool() ? 0.0 : (in.ConsumeBool() ? 1e-15 : 1e-7);
+  auto id = [&](const int ijk[3])
+  { return ijk[0] + s.dims[0] * (ijk[1] + static_cast<std::size_t>(s.dims[1]) * ijk[2]); };
+  int ijk[3];
+  for (ijk[2] = 0; ijk[2] < s.dims[2]; ++ijk[2])
+    for (ijk[1] = 0; ijk[1] < s.dims[1]; ++ijk[1])
+      for (ijk[0] = 0; ijk[0] < s.dims[0]; ++ijk[0])
+      {
+        if (ijk[e] != layer)
+          continue;
+        int from[3] = { ijk[0], ijk[1], ijk[2] };
+        const int last = s.dims[d] - 1;
+        if (mode == 0)
+          from[d] = 0;
+        else if (mode == 1 && 2 * ijk[d] > last)
+          from[d] = last - ijk[d];
+        else if (mode == 2 && ijk[d] == last)
+          from[d] = 0;
+        if (from[d] == ijk[d])
+          continue;
+        slv::Vec3 p = s.points[id(from)];
+        if (jitter > 0)
+          p = p + slv::Vec3{ in.ConsumeFloatingPointInRange<double>(-jitter, jitter),
+            in.ConsumeFloatingPointInRange<double>(-jitter, jitter),
+            in.ConsumeFloatingPointInRange<double>(-jitter, jitter) };
+        s.points[id(ijk)] = p;
+      }
+}
+
 /// The grid, and its NaN cells (slv::buildNanCells) into `nan` when it has
 /// any: from the same input, so they read no bytes of their own.
 slv::Grid structured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
@@ -86,6 +127,8 @@ slv::Grid structured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
     in.ConsumeIntegralInRange<int>(0, 15) == 0 ? in.ConsumeIntegralInRange<int>(0, 130) : n;
   for (int k = 0; k < np; ++k)
     s.points.push_back(anyPoint(in));
+  for (int c = in.ConsumeIntegralInRange<int>(0, 3); c > 0 && np == n && n > 0; --c)
+    collapseLines(in, s);
   const int ns = s.cellScalars ? cells : np;
   for (int k = 0; k < ns; ++k)
     s.scalars.push_back(anyScalar(in));

@@ -1,6 +1,8 @@
 #include "slv/StructuredGridBuilder.h"
 
 #include "CellValidity.h"
+#include "CoincidentPoints.h"
+#include "QuadDiagonal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +34,7 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
     g.faces = std::make_unique<ExplicitFaceSet>(std::vector<Face>{});
     return g;
   }
+  report.weldedPoints = weldCoincidentPoints(in.dims, in.points);
   const std::vector<unsigned char> pointOk =
     usablePoints(in.points, in.scalars, in.cellScalars, in.pointVisible, report);
 
@@ -82,6 +85,8 @@ Grid buildStructuredGrid(StructuredInput in, BuildReport& report)
   const int split = in.quadSplit == 4 ? 4 : 2;
   auto faces = std::make_unique<StructuredFaceSet>(
     in.dims, std::move(cellValid), std::move(handed), split, np);
+  if (split == 2)
+    faces->chooseDiagonals(in.points);
   if (split == 4)
   {
     // Quad q's centre becomes point np + q: the mean of its corners.
@@ -169,6 +174,19 @@ void StructuredFaceSet::quadCorners(std::size_t quad, std::uint32_t c[4]) const
   corners(d, base, c);
 }
 
+void StructuredFaceSet::chooseDiagonals(const std::vector<Vec3>& points)
+{
+  const std::size_t nq = quads();
+  SecondDiagonal.assign((nq + 63) / 64, 0);
+  std::uint32_t c[4];
+  for (std::size_t q = 0; q < nq; ++q)
+  {
+    quadCorners(q, c);
+    if (splitOnSecondDiagonal(points[c[0]], points[c[1]], points[c[2]], points[c[3]]))
+      SecondDiagonal[q >> 6] |= std::uint64_t(1) << (q & 63);
+  }
+}
+
 void StructuredFaceSet::corners(int d, const int base[3], std::uint32_t c[4]) const
 {
   // (0,0), (1,0), (1,1), (0,1) in the in-plane axes u, v cyclic after d.
@@ -225,10 +243,14 @@ bool StructuredFaceSet::face(std::size_t id, Face& f) const
   if (PerQuad == 4) // around the centre
     f.v[0] = c[part], f.v[1] = c[(part + 1) % 4],
     f.v[2] = static_cast<std::uint32_t>(CentreBase + quad);
-  else if (part == 0) // the split diagonal runs through the lowest-ID corner
-    f.v[0] = c[0], f.v[1] = c[1], f.v[2] = c[2];
   else
-    f.v[0] = c[0], f.v[1] = c[2], f.v[2] = c[3];
+  {
+    // The diagonal c0-c2, or c1-c3 (QuadDiagonal.h); the winding is kept.
+    const int s = !SecondDiagonal.empty() && (SecondDiagonal[quad >> 6] >> (quad & 63) & 1) ? 1 : 0;
+    f.v[0] = c[s];
+    f.v[1] = c[s + 1 + part];
+    f.v[2] = c[(s + 2 + part) & 3];
+  }
   const int h = Handed[below >= 0 ? below : above];
   f.cellPos = h > 0 ? above : below;
   f.cellNeg = h > 0 ? below : above;

@@ -1,6 +1,7 @@
 #include "slv/UnstructuredGridBuilder.h"
 
 #include "CellValidity.h"
+#include "QuadDiagonal.h"
 
 #include <algorithm>
 #include <array>
@@ -210,6 +211,12 @@ Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report)
         }
         for (int k = 0; k < 4; ++k)
           faces.push_back({ { cyc[k], cyc[(k + 1) % 4], centre }, other, neg });
+        continue;
+      }
+      if (nv == 4 && splitOnSecondDiagonal(P[cyc[0]], P[cyc[1]], P[cyc[2]], P[cyc[3]]))
+      {
+        faces.push_back({ { cyc[1], cyc[2], cyc[3] }, other, neg });
+        faces.push_back({ { cyc[1], cyc[3], cyc[0] }, other, neg });
         continue;
       }
       faces.push_back({ { cyc[0], cyc[1], cyc[2] }, other, neg });

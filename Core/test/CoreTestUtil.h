@@ -229,9 +229,11 @@ inline double squareAlphaError(const slv::Image& im, double inside)
   return worst;
 }
 
-/// The ray of pixel (i, j) of an n x n image as o + t d, t the view depth,
-/// built as ScreenTransform builds its camera frame.
-inline void pixelRay(const slv::Camera& c, int n, int i, int j, slv::Vec3& o, slv::Vec3& d)
+/// The ray through pixel point (i, j) of a w x h image as o + t d, t the
+/// view depth, built as ScreenTransform builds its camera frame (the view
+/// angle and parallel scale span the height).
+inline void pixelRay(
+  const slv::Camera& c, int w, int h, double i, double j, slv::Vec3& o, slv::Vec3& d)
 {
   using slv::Vec3;
   Vec3 dir = c.focalPoint - c.position;
@@ -241,17 +243,23 @@ inline void pixelRay(const slv::Camera& c, int n, int i, int j, slv::Vec3& o, sl
   const Vec3 up = cross(right, dir);
   o = c.position;
   d = dir;
-  const double x = i + 0.5 - 0.5 * n, y = j + 0.5 - 0.5 * n;
+  const double x = i + 0.5 - 0.5 * w, y = j + 0.5 - 0.5 * h;
   if (c.parallel)
   {
-    const double ppu = 0.5 * n / c.parallelScale;
+    const double ppu = 0.5 * h / c.parallelScale;
     o = c.position + (x / ppu) * right + (y / ppu) * up;
   }
   else
   {
-    const double f = 0.5 * n / std::tan(0.5 * c.viewAngle * M_PI / 180);
+    const double f = 0.5 * h / std::tan(0.5 * c.viewAngle * M_PI / 180);
     d = dir + (x / f) * right + (y / f) * up;
   }
+}
+
+/// The ray of pixel (i, j) of an n x n image.
+inline void pixelRay(const slv::Camera& c, int n, int i, int j, slv::Vec3& o, slv::Vec3& d)
+{
+  pixelRay(c, n, n, i, j, o, d);
 }
 
 struct ChordComparison

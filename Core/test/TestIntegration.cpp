@@ -276,8 +276,11 @@ TEST(QuadSplit, FourTrianglesPerQuadDoNotDependOnTheDiagonal)
   const Image i2b = slvtest::renderGrids({ &b2 }, cam, 40, 40, tf, rs);
   const Image i4a = slvtest::renderGrids({ &a4 }, cam, 40, 40, tf, rs, &s4);
   const Image i4b = slvtest::renderGrids({ &b4 }, cam, 40, 40, tf, rs);
-  EXPECT_GT(maxAbsDiff(i2a, i2b), 1e-2) << "the diagonal changes the two-triangle image";
-  EXPECT_LT(maxAbsDiff(i4a, i4b), 1e-5) << "but not the four-triangle one";
+  // The diagonal follows the corners' coordinates, not their IDs
+  // (QuadDiagonal.h): reversing the index order changes neither image.
+  EXPECT_LT(maxAbsDiff(i2a, i2b), 1e-5) << "the index order changed the two-triangle image";
+  EXPECT_LT(maxAbsDiff(i4a, i4b), 1e-5) << "the index order changed the four-triangle one";
+  EXPECT_GT(maxAbsDiff(i2a, i4a), 1e-2) << "two triangles and four interpolate the saddle alike";
   EXPECT_EQ(s2.stateErrors, 0u);
   EXPECT_EQ(s4.stateErrors, 0u);
   // A linear field is exact either way.

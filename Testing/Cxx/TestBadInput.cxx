@@ -703,10 +703,8 @@ TEST(BadInput, InvertedCellsRenderLikeCorrectlyOrientedOnes)
   EXPECT_EQ(d.r.mapper->GetLastStateErrors(), 0u);
   EXPECT_LT(maxDiff(a, alone(ug)), 1e-5) << "inverted hexahedra among good ones";
 
-  // A left-handed structured grid (i reversed). Its quads split through their
-  // lowest point id too, which is another diagonal than in the right-handed
-  // grid, so the scalar field on the faces differs a little: compare with
-  // the reference on the same grid instead.
+  // A left-handed structured grid (i reversed): compare with the reference
+  // on the same grid.
   auto sg = grid(5);
   auto mirrored = vtkSmartPointer<vtkStructuredGrid>::New();
   mirrored->SetDimensions(5, 5, 5);

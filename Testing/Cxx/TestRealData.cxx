@@ -35,7 +35,7 @@ const std::string kData = SCANLINE_DATA_DIR;
 
 // Tolerance against the reference: both integrate the same piecewise-linear
 // field along the same rays with the same homogeneous rule, the same face
-// triangulation (quads split through their lowest point id) and the same
+// triangulation (quads split on their shorter diagonal) and the same
 // overlap policy. What is left is the engine's float storage of scalars and
 // output and its 4096-entry transfer-function table (colour and extinction
 // interpolated between samples, where the reference evaluates the VTK

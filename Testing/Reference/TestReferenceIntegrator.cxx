@@ -350,11 +350,12 @@ TEST(ReferenceIntegrator, GrayTransferFunction)
   ExpectConstantBox(image, cam, 16, 16, { 0, 0, 0 }, { 1, 1, 1 }, Sigma(0.4), { 0.7, 0.7, 0.7 });
 }
 
-TEST(ReferenceIntegrator, QuadSplitAtSmallestPointId)
+TEST(ReferenceIntegrator, QuadSplitFollowsTheCornersCoordinates)
 {
   // One voxel, s = 1 at point 1 = (1,0,0) only, seen along z. The face z=0 is
-  // (0,1,3,2) and splits along 0-3, so there s = max(x - y, 0); the far face
-  // has s = 0, hence the ray's homogeneous value is half of that.
+  // a square: equal diagonals, so the split runs through its least corner in
+  // (x, y, z) order, (0,0,0), to (1,1,0); there s = max(x - y, 0), the far
+  // face has s = 0, hence the ray's homogeneous value is half of that.
   auto box = Box({ 0, 0, 0 }, { 1, 1, 1 }, 2, 2, 2, Constant(0));
   vtkDataArray::SafeDownCast(box->GetPointData()->GetScalars())->SetComponent(1, 0, 1.0);
   auto prop = Property({ { 0, 0 }, { 1, 0.8 } }, { { 0, 1, 1, 1 }, { 1, 1, 1, 1 } });
@@ -373,8 +374,9 @@ TEST(ReferenceIntegrator, QuadSplitAtSmallestPointId)
     }
   EXPECT_GT(lit, 10);
 
-  // A hexahedron whose smallest id on the face z=0 sits at (1,0,0): the split
-  // is along (1,0)-(0,1); s = 1 at (0,0,0) gives s = max(1 - x - y, 0) there.
+  // The same cube as a hexahedron whose smallest id on the face z=0 sits at
+  // (1,0,0): the IDs do not move the split, still (0,0)-(1,1); with s = 1 at
+  // (0,0,0) that gives s = 1 - max(x, y) there.
   const double corners[8][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 0, 0, 0 }, { 0, 0, 1 },
     { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
   vtkNew<vtkPoints> points;
@@ -391,9 +393,41 @@ TEST(ReferenceIntegrator, QuadSplitAtSmallestPointId)
     for (int i = 0; i < w; ++i)
     {
       const TestRay r = PixelRay(cam, w, h, i, j);
-      const double s = 0.5 * std::max(1 - r.origin[0] - r.origin[1], 0.0);
+      const double s = 0.5 * std::max(1 - std::max(r.origin[0], r.origin[1]), 0.0);
       lit += s > 0;
       ASSERT_NEAR(Pixel(image2, w, i, j)[3], 1 - std::exp(-Sigma(0.8 * s)), kTol)
+        << "pixel " << i << "," << j;
+    }
+  EXPECT_GT(lit, 10);
+
+  // A prism on the parallelogram (0,0) (2,0) (3,1) (1,1): the shorter
+  // diagonal is (2,0)-(1,1), so with s = 1 at (0,0,0) the face z=0 has
+  // s = max(1 - (x + y) / 2, 0) (through the other diagonal it would be
+  // 1 - (x - y) / 2 on the triangle at the origin).
+  const double slanted[8][3] = { { 0, 0, 0 }, { 2, 0, 0 }, { 3, 1, 0 }, { 1, 1, 0 }, { 0, 0, 1 },
+    { 2, 0, 1 }, { 3, 1, 1 }, { 1, 1, 1 } };
+  vtkNew<vtkPoints> sp;
+  for (const auto& c : slanted)
+    sp->InsertNextPoint(c);
+  auto prism = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  prism->SetPoints(sp);
+  const vtkIdType sconn[8] = { 0, 1, 2, 3, 4, 5, 6, 7 };
+  prism->InsertNextCell(VTK_HEXAHEDRON, 8, sconn);
+  SetPointField(prism, [](double x, double y, double z) { return x + y + z == 0 ? 1.0 : 0.0; });
+  // Off the pixel grid by 0.03, so that no ray runs along an edge.
+  auto wide = Ortho({ 1.53, 0.5, -4 }, { 1.53, 0.5, 0.5 }, { 0, 1, 0 }, 0.5);
+  const int ws = 24;
+  const auto image3 = slvref::Render(prism, prop, wide, ws, h, {});
+  lit = 0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < ws; ++i)
+    {
+      const TestRay r = PixelRay(wide, ws, h, i, j);
+      const double x = r.origin[0], y = r.origin[1];
+      const bool inside = y > 0 && y < 1 && x > y && x < y + 2;
+      const double s = inside ? 0.5 * std::max(1 - 0.5 * (x + y), 0.0) : 0.0;
+      lit += s > 0;
+      ASSERT_NEAR(Pixel(image3, ws, i, j)[3], 1 - std::exp(-Sigma(0.8 * s)), kTol)
         << "pixel " << i << "," << j;
     }
   EXPECT_GT(lit, 10);

@@ -75,16 +75,39 @@ const std::vector<Face>& LocalFaces(int cellType)
 using Tri = std::array<vtkIdType, 3>;
 
 // Calls f for each triangle of a face given as block point ids in cyclic
-// order. A quad starts at its smallest id, so both cells sharing it agree.
+// order. A quad is cut on its shorter diagonal; where the two are equal to
+// 1e-6 (relative, in squared length), on the one through its least corner
+// in (x, y, z) order. The rule reads coordinates only, so both cells sharing
+// a face, and both copies of a face a grid meets twice, cut it alike; the
+// renderer follows the same rule.
 template<class F>
-void ForEachTriangle(const vtkIdType* ids, int n, F&& f)
+void ForEachTriangle(const std::vector<Vec3>& points, const vtkIdType* ids, int n, F&& f)
 {
   if (n == 3)
   {
     f(Tri{ ids[0], ids[1], ids[2] });
     return;
   }
-  const int r = static_cast<int>(std::min_element(ids, ids + 4) - ids);
+  auto sq = [&](vtkIdType a, vtkIdType b)
+  {
+    const Vec3 &u = points[a], &v = points[b];
+    const double dx = v[0] - u[0], dy = v[1] - u[1], dz = v[2] - u[2];
+    return dx * dx + dy * dy + dz * dz;
+  };
+  const double d02 = sq(ids[0], ids[2]), d13 = sq(ids[1], ids[3]);
+  int r; // the corner the cut runs from
+  if (std::abs(d02 - d13) > 1e-6 * (d02 + d13))
+    r = d02 < d13 ? 0 : 1;
+  else
+  {
+    r = 0;
+    for (int k = 1; k < 4; ++k)
+    {
+      if (points[ids[k]] < points[ids[r]]) // std::array: lexicographic
+        r = k;
+    }
+    r &= 1;
+  }
   const vtkIdType q0 = ids[r], q1 = ids[(r + 1) % 4], q2 = ids[(r + 2) % 4], q3 = ids[(r + 3) % 4];
   f(Tri{ q0, q1, q2 });
   f(Tri{ q0, q2, q3 });
@@ -253,7 +276,7 @@ void BuildTriangles(Block& block, std::vector<FaceRecord>& faces)
   faces.erase(std::unique(faces.begin(), faces.end(), same), faces.end());
   for (const FaceRecord& f : faces)
   {
-    ForEachTriangle(f.ids.data(), f.count,
+    ForEachTriangle(block.points, f.ids.data(), f.count,
       [&](const Tri& t)
       {
         const Vec3& p0 = block.points[t[0]];
@@ -377,7 +400,7 @@ bool CellContains(const Block& block, const Cell& cell, const Vec3& p)
     std::array<vtkIdType, 4> face;
     for (size_t k = 0; k < local.size(); ++k)
       face[k] = ids[local[k]];
-    ForEachTriangle(face.data(), static_cast<int>(local.size()),
+    ForEachTriangle(block.points, face.data(), static_cast<int>(local.size()),
       [&](const Tri& t)
       {
         inside = inside || InTetrahedron(p, centroid, block.points[t[0]], block.points[t[1]],

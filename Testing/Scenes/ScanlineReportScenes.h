@@ -69,8 +69,9 @@ void frameScene(const Scene& s, vtkCamera* out);
 void buildTets(Scene& s);
 
 /// The structured grid with its i index reversed: the same cells, points and
-/// field, but every face spanned by i has its lowest-ID corner, and so the
-/// 2-split's diagonal, on the other side (thesis Figure 4.10).
+/// field in another index order. The 2-split's diagonal follows the corners'
+/// coordinates, so the image should not change (it did when the diagonal
+/// went through the lowest-ID corner: thesis Figure 4.10).
 vtkSmartPointer<vtkStructuredGrid> reverseI(vtkStructuredGrid* g);
 
 /// vtkMultiBlockPLOT3DReader with the data README's settings for the

@@ -107,6 +107,9 @@ struct BuildReport
   std::size_t nonManifoldFaces = 0; ///< faces shared by more than two cells
   std::size_t invalidCellScalars = 0;
   std::size_t badConnectivityCells = 0; ///< a point id out of range: skipped
+  /// Structured blocks: points moved onto the point their generator meant
+  /// them to be (a cut, a seam, a collapsed line; CoincidentPoints.h).
+  std::size_t weldedPoints = 0;
   /// buildNanCells: of invalidPoints, those with finite coordinates and a
   /// NaN scalar; of invalidCellScalars, the NaN ones; the cells it built.
   std::size_t nanPoints = 0, nanCellScalars = 0, nanCells = 0;

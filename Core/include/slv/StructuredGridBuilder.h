@@ -17,7 +17,8 @@ struct StructuredInput
   /// Optional, empty = all visible. 0 = blanked (IBLANK 0, vtkGhostType HIDDEN).
   std::vector<unsigned char> pointVisible;
   std::vector<unsigned char> cellVisible;
-  /// Triangles per quad: 2 (the diagonal through the lowest-ID corner) or 4
+  /// Triangles per quad: 2 (on the diagonal QuadDiagonal.h chooses from the
+  /// corners' coordinates) or 4
   /// (around a centre point with the mean of the corners' values), see
   /// UnstructuredInput::quadSplit.
   int quadSplit = 2;
@@ -32,10 +33,11 @@ struct StructuredInput
 Grid buildStructuredGrid(StructuredInput in, BuildReport& report);
 
 /// The FaceSet of a structured grid. IDs enumerate i-faces, then j-faces, then
-/// k-faces, two triangles per quad; the quad is split on the diagonal through
-/// its lowest-ID corner, the same rule UnstructuredGridBuilder uses, so shared
-/// and abutting faces always match. With four per quad, quad q's centre is
-/// point centreBase + q.
+/// k-faces, two triangles per quad; the quad is split on the diagonal its
+/// corners' coordinates choose (QuadDiagonal.h), the rule
+/// UnstructuredGridBuilder uses too, so shared, abutting and self-coincident
+/// faces always match. With four per quad, quad q's centre is point
+/// centreBase + q.
 class StructuredFaceSet final : public FaceSet
 {
 public:
@@ -45,6 +47,9 @@ public:
   std::size_t quads() const { return Count / PerQuad; }
   /// Quad q's corners in cyclic order from its lowest-ID corner.
   void quadCorners(std::size_t quad, std::uint32_t c[4]) const;
+  /// Chooses each quad's diagonal from the grid's points (two per quad only;
+  /// before it, every quad splits through its lowest-ID corner).
+  void chooseDiagonals(const std::vector<Vec3>& points);
   std::size_t size() const override { return Count; }
   bool face(std::size_t id, Face& f) const override;
 
@@ -60,6 +65,7 @@ private:
   std::size_t CentreBase = 0;
   std::vector<unsigned char> CellValid;
   std::vector<signed char> Handed;                 ///< +1 if (di x dj).dk > 0 in that cell
+  std::vector<std::uint64_t> SecondDiagonal;       ///< per quad, a bit: split on c1-c3
   std::array<std::size_t, 3> PointStride{};        ///< point index steps along i, j, k
   std::array<std::size_t, 3> CellStride{};         ///< cell index steps along i, j, k
   std::array<std::size_t, 3> StrideU{}, StrideV{}; ///< point steps along the in-plane axes of d

@@ -27,8 +27,8 @@ struct UnstructuredInput
   bool cellScalars = false;
   std::vector<unsigned char> pointVisible; ///< optional, 0 = hidden
   std::vector<unsigned char> cellVisible;  ///< optional, 0 = hidden
-  /// Triangles per quadrilateral face: 2 (split on the diagonal through its
-  /// lowest-ID vertex, as the thesis) or 4 (around a new vertex at the
+  /// Triangles per quadrilateral face: 2 (split on the diagonal its corners'
+  /// coordinates choose, QuadDiagonal.h) or 4 (around a new vertex at the
   /// quad's centre, with the mean of its corners' values: no diagonal to
   /// choose, thesis Figure 4.10).
   int quadSplit = 2;
@@ -40,9 +40,9 @@ struct UnstructuredInput
 };
 
 /// Faces are matched by their sorted vertex IDs (a sort, not a hash, so the
-/// result is deterministic). Quads split on the diagonal through their
-/// lowest-ID vertex. Each face is oriented geometrically away from its first
-/// cell, which makes inverted cells harmless.
+/// result is deterministic). Quads split on the diagonal their corners'
+/// coordinates choose (QuadDiagonal.h), as in StructuredGridBuilder. Each face is oriented
+/// geometrically away from its first cell, which makes inverted cells harmless.
 Grid buildUnstructuredGrid(UnstructuredInput in, BuildReport& report);
 
 } // namespace slv

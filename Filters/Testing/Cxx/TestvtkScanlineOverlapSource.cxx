@@ -6,6 +6,7 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
@@ -115,8 +116,20 @@ TEST(vtkScanlineOverlapSource, BlockCountNamesAndDimensions)
   EXPECT_STREQ(single->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME()), "grid 0");
 }
 
+// The field against the formula the class documents, written out here (not
+// EvaluateField: a test of the class against itself could not fail), at the
+// points for Field and at the mean of each cell's corners for CellField.
 TEST(vtkScanlineOverlapSource, FieldEqualsAnalyticField)
 {
+  const auto formula = [](const double p[3])
+  {
+    const double a =
+      (p[0] + 0.35) * (p[0] + 0.35) + (p[1] + 0.2) * (p[1] + 0.2) + (p[2] - 0.1) * (p[2] - 0.1);
+    const double b =
+      (p[0] - 0.4) * (p[0] - 0.4) + (p[1] - 0.3) * (p[1] - 0.3) + (p[2] + 0.25) * (p[2] + 0.25);
+    return std::exp(-3 * a) + 0.8 * std::exp(-5 * b) +
+           0.1 * std::sin(2 * p[0] + p[1]) * std::cos(1.5 * p[2]);
+  };
   for (int mode : { 0, 1 })
   {
     auto mb = Make(mode, 13);
@@ -129,19 +142,37 @@ TEST(vtkScanlineOverlapSource, FieldEqualsAnalyticField)
       EXPECT_EQ(field->GetNumberOfComponents(), 1);
       EXPECT_EQ(field->GetNumberOfTuples(), g->GetNumberOfPoints());
       EXPECT_EQ(g->GetPointData()->GetScalars(), field) << "Field is the active scalars";
-      double maxErr = 0;
+      double maxErr = 0, maxEval = 0;
       for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i)
       {
         double p[3];
         g->GetPoint(i, p);
-        maxErr = std::max(
-          maxErr, std::abs(field->GetTuple1(i) - vtkScanlineOverlapSource::EvaluateField(p)));
+        maxErr = std::max(maxErr, std::abs(field->GetTuple1(i) - formula(p)));
+        maxEval =
+          std::max(maxEval, std::abs(vtkScanlineOverlapSource::EvaluateField(p) - formula(p)));
       }
-      EXPECT_LT(maxErr, 1e-6) << "mode " << mode << " block " << b;
+      EXPECT_LT(maxErr, 1e-6) << "mode " << mode << " block " << b << ": float storage only";
+      EXPECT_LT(maxEval, 1e-12) << "EvaluateField is the documented formula";
 
       vtkDataArray* cellField = g->GetCellData()->GetArray("CellField");
       ASSERT_NE(cellField, nullptr);
-      EXPECT_EQ(cellField->GetNumberOfTuples(), g->GetNumberOfCells());
+      ASSERT_EQ(cellField->GetNumberOfTuples(), g->GetNumberOfCells());
+      double cellErr = 0;
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+      {
+        g->GetCellPoints(c, ids);
+        double m[3] = { 0, 0, 0 };
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          double p[3];
+          g->GetPoint(ids->GetId(k), p);
+          for (int a = 0; a < 3; ++a)
+            m[a] += p[a] / ids->GetNumberOfIds();
+        }
+        cellErr = std::max(cellErr, std::abs(cellField->GetTuple1(c) - formula(m)));
+      }
+      EXPECT_LT(cellErr, 1e-5) << "mode " << mode << " block " << b;
     }
   }
   // The field is smooth and not constant.

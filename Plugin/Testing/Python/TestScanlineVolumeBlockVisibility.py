@@ -77,7 +77,12 @@ for name, src, keep, hide in cases:
         u.log("mixed blocks: %s" % children)
         keep, hide = children[:1], children[1]
     rep = scanline(src)
-    full = u.check_volume_image(shoot("%s_all.png" % name), "%s, all blocks" % name)
+    # The session's very first frame differs from the next by up to 2 levels
+    # (measured, not yet explained; logged): the baseline is the second.
+    first = u.check_volume_image(shoot("%s_all.png" % name), "%s, all blocks" % name)
+    full = u.Image(shoot("%s_all_second.png" % name))
+    u.log("  %s: the first frame against the second: max difference %d"
+          % (name, first.max_difference(full)))
     rep.BlockSelectors = keep
     with u.CapturedMessages() as m:
         Render(view)
@@ -115,7 +120,7 @@ for name, src, keep, hide in cases:
     rep.BlockSelectors = ["/"]
     Render(view)
     again = u.Image(shoot("%s_all_again.png" % name))
-    check(again.max_difference(full) <= 1, "%s: showing all blocks again restores the image (max difference %d)"
+    check(again.max_difference(full) == 0, "%s: showing all blocks again restores the image (max difference %d)"
           % (name, again.max_difference(full)))
     Hide(src, view)
 

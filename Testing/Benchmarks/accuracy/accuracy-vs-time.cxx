@@ -354,9 +354,10 @@ Args parse(int argc, char** argv)
   return a;
 }
 /// Thesis Figure 4.10 on the blunt fin with the sharp transfer function:
-/// the 2-split's diagonal direction changes the image, the 4-split's
-/// centre point removes the choice. Writes DIR/Figure410.csv and the PNGs
-/// that accuracy_vs_time.py assembles into Figure410.png.
+/// the grid in two index orders, which under the thesis' lowest-ID rule gave
+/// the 2-split's diagonals two directions; the coordinate rule and the
+/// 4-split's centre point both make the image independent of the order. Writes DIR/Figure410.csv
+/// and the PNGs that accuracy_vs_time.py assembles into Figure410.png.
 int figure410(const Args& args)
 {
   Scene s;

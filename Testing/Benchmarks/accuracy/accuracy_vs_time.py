@@ -142,12 +142,13 @@ def figure410(fig_dir, out_dir):
     fig.savefig(os.path.join(out_dir, "Figure410.png"), dpi=80)
     L = ["## Thesis Figure 4.10: the direction of the quads' diagonal", "",
          f"The blunt fin, sharp transfer function, {size}x{size}. Reversing the grid's i index "
-         "keeps every cell, point and value but moves the lowest-ID corner of every face spanned "
-         "by i, and so the 2-split's diagonal, to the other side. With two triangles per quad the "
-         "image changes with that choice (the trilinear face is approximated by one of two "
-         "different piecewise-linear surfaces); the 4-split's centre point (the face's bilinear "
-         "centre value) makes the triangulation symmetric, so the two index orders give the same "
-         "image up to rounding.", "",
+         "keeps every cell, point and value in another index order. A diagonal through the "
+         "lowest-ID corner (the thesis' rule) would move to the other side of every face spanned "
+         "by i, and the 2-split image would change with it: the trilinear face is approximated "
+         "by one of two different piecewise-linear surfaces. The renderer chooses the diagonal "
+         "from the corners' coordinates (the shorter one), so both index orders should give the "
+         "same image, as the 4-split's centre point (the face's bilinear centre value) does; the "
+         "last column shows whether they do.", "",
          "![Figure 4.10 reproduced](Figure410.png)", "",
          "| integration | split | index order | median time | RMSE vs ground truth | max | "
          "change with index order (RMSE / max) |",
