@@ -17,6 +17,7 @@ set(core_sources
   src/Compositor.cpp
   src/DepthProfile.cpp
   src/Renderer.cpp
+  src/MemoryBudget.cpp
   src/GridSummary.cpp
   src/BandPartition.cpp
   src/TrianglePacket.cpp

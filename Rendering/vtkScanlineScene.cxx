@@ -32,6 +32,17 @@ vtkMTimeType deepMTime(vtkDataObject* obj)
 }
 } // namespace
 
+void vtkScanlineScene::Release()
+{
+  this->Grids.clear();
+  this->Builder->Release();
+  this->Tree = vtkScanlineKdTreeArrays::Contents{};
+  this->TreeUsable = false;
+  this->Built = false;
+  this->GradientsDone = false;
+  this->BuiltFrom = this->BuiltSurfacesFrom = nullptr;
+}
+
 bool vtkScanlineScene::Update(vtkDataObject* input, vtkDataObject* surfaces,
   const vtkScanlineSceneBuilder::Selection& sel, bool useTree, const std::array<double, 16>& matrix,
   vtkObject* owner, bool parallel)

@@ -43,6 +43,10 @@ public:
     const vtkScanlineSceneBuilder::Selection& sel, bool useTree,
     const std::array<double, 16>& matrix, vtkObject* owner, bool parallel = false);
 
+  /// Frees the grids and the tree's copy (a frame ran out of memory); the
+  /// next Update builds again.
+  void Release();
+
   /// Fills every grid's point gradients, once per build.
   void UpdateGradients(vtkObject* owner);
 

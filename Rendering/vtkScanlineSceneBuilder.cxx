@@ -1,5 +1,7 @@
 #include "vtkScanlineSceneBuilder.h"
 
+#include "slv/MemoryBudget.h"
+
 #include "vtkAbstractMapper.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -183,6 +185,15 @@ bool vtkScanlineSceneBuilder::GetColourFields() const
     this->Grids.begin(), this->Grids.end(), [](const slv::Grid& g) { return g.hasColourField(); });
 }
 
+void vtkScanlineSceneBuilder::Release()
+{
+  std::vector<slv::Grid>().swap(this->Grids);
+  std::vector<PendingGrid>().swap(this->PendingNanCells);
+  this->Sources.clear();
+  this->Keys.clear();
+  this->InputGrids = 0;
+}
+
 std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection& sel,
   vtkObject* owner, vtkDataObject* surfaces, const double* modelToWorld)
 {
@@ -195,6 +206,8 @@ std::size_t vtkScanlineSceneBuilder::Build(vtkDataObject* input, const Selection
   this->Blocks = this->QuietlySkipped = this->BlocksKept = 0;
   this->PendingNanCells.clear();
   this->LackingArray.clear();
+  // Read once per build (it reads /proc), then drawn down block by block.
+  this->Allocatable = slv::allocatableBytes();
   emptyBounds(this->Bounds);
   emptyBounds(this->ModelBounds);
   static const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
@@ -420,6 +433,25 @@ bool vtkScanlineSceneBuilder::AddBlock(
   const bool structured = vtkStructuredGrid::SafeDownCast(ds) || vtkImageData::SafeDownCast(ds) ||
                           vtkRectilinearGrid::SafeDownCast(ds);
   auto* ug = vtkUnstructuredGrid::SafeDownCast(ds);
+  {
+    // The copy the core keeps, before it is made: a block that cannot fit
+    // is refused whole. Faces: none stored on a lattice (they follow from
+    // the indices), up to 12 triangles per hexahedron elsewhere.
+    const std::size_t points = static_cast<std::size_t>(ds->GetNumberOfPoints());
+    const std::size_t cells = static_cast<std::size_t>(ds->GetNumberOfCells());
+    const std::size_t need = slv::blockBytes(points, cells, structured ? 0 : 12 * cells);
+    const std::size_t have = this->Allocatable;
+    if (need > have)
+    {
+      vtkErrorWithObjectMacro(
+        owner, << name << ": needs at least " << (need >> 20) << " MiB (" << points << " points, "
+               << cells << " cells) but this process can allocate only " << (have >> 20)
+               << " MiB more (available memory or its address-space "
+                  "limit); block skipped.");
+      return false;
+    }
+    this->Allocatable -= need;
+  }
   if (!structured && !ug)
   {
     vtkWarningWithObjectMacro(owner, << name << ": " << ds->GetClassName()

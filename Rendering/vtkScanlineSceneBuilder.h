@@ -96,6 +96,9 @@ public:
   /// How many of the grids came from `input` (the first ones; a k-d tree on
   /// the input indexes exactly these).
   std::size_t GetNumberOfInputGrids() const { return this->InputGrids; }
+  /// Frees every grid (after a frame ran out of memory); the next Build
+  /// starts afresh.
+  void Release();
   /// Parallel: a process's share of the data may be empty blocks, which
   /// are then skipped silently (default: with a warning each).
   void SetQuietEmptyBlocks(bool quiet) { this->QuietEmptyBlocks = quiet; }
@@ -184,6 +187,9 @@ private:
     double modelBounds[6];
   };
   std::vector<PendingGrid> PendingNanCells;
+  /// What the blocks still to come may take (slv::allocatableBytes at the
+  /// start of Build, less each kept block's estimate).
+  std::size_t Allocatable = 0;
   /// Added to a block's key for its NaN cells: after every block of its
   /// port (flat indices stay below 2^31), before the next port's.
   static constexpr std::uint64_t kNanCellsKey = std::uint64_t(1) << 31;

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 vtkStandardNewMacro(vtkScanlineVolumeMapper);
 
@@ -289,6 +290,28 @@ double* vtkScanlineVolumeMapper::GetBounds()
 bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW,
   double viewportH, int imageW, int imageH, const double* depthLimit, bool depthProfile)
 {
+  // The host process (ParaView, pvserver) must survive a frame or scene that
+  // does not fit: an allocation that fails anywhere below ends here, the
+  // scene is dropped to give its memory back, and nothing is drawn.
+  try
+  {
+    return this->RenderFrame(
+      ren, vol, viewportW, viewportH, imageW, imageH, depthLimit, depthProfile);
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->Impl->Image = slv::Image{};
+    this->Impl->Scene->Release();
+    vtkErrorMacro("Out of memory while building or rendering the frame; nothing drawn, and the "
+                  "scene's memory was freed. Reduce the image size (ImageSampleDistance) or the "
+                  "data (ExtractBlock, a coarser level).");
+    return false;
+  }
+}
+
+bool vtkScanlineVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, double viewportW,
+  double viewportH, int imageW, int imageH, const double* depthLimit, bool depthProfile)
+{
   Internals& d = *this->Impl;
   const bool parallel = this->IsParallel();
   // In parallel every process takes part in each frame, with or without
@@ -465,6 +488,21 @@ bool vtkScanlineVolumeMapper::RenderCore(vtkRenderer* ren, vtkVolume* vol, doubl
   d.Stats = std::move(stats);
   if (d.Stats.aborted)
     return false; // no image, and nothing to say: the window asked for it
+  if (d.Stats.outOfMemory)
+  {
+    d.Image = slv::Image{};
+    if (d.Stats.memoryNeeded)
+      vtkErrorMacro(
+        "The frame needs at least "
+        << (d.Stats.memoryNeeded >> 20) << " MiB (" << imageW << "x" << imageH << " pixels, "
+        << d.Stats.triangles << " triangles) but this process can allocate only "
+        << (d.Stats.memoryAvailable >> 20)
+        << " MiB more (available memory or its address-space limit); nothing drawn. Reduce the "
+           "image size (ImageSampleDistance) or the data.");
+    else
+      vtkErrorMacro("Out of memory while rendering the frame; nothing drawn.");
+    return false;
+  }
   if (d.Stats.tooManyTriangles)
   {
     vtkErrorMacro(<< d.Stats.triangles << " triangles exceed the 2^32 - 1 this mapper addresses; "

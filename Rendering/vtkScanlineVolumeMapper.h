@@ -588,6 +588,9 @@ private:
   /// (serial, preview or parallel) and keep the statistics.
   bool RenderCore(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
     int imageH, const double* depthLimit, bool depthProfile = false);
+  /// RenderCore's work, which may throw std::bad_alloc.
+  bool RenderFrame(vtkRenderer* ren, vtkVolume* vol, double viewportW, double viewportH, int imageW,
+    int imageH, const double* depthLimit, bool depthProfile = false);
   /// One draw inside VTK's dual depth peeling: the frame's first renders
   /// the depth profile, every one draws the pass's stage of it.
   void RenderPeelingStage(vtkRenderer* ren, vtkVolume* vol, bool firstOfFrame);

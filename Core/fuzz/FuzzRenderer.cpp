@@ -113,7 +113,8 @@ void collapseLines(FuzzedDataProvider& in, slv::StructuredInput& s)
 
 /// The grid, and its NaN cells (slv::buildNanCells) into `nan` when it has
 /// any: from the same input, so they read no bytes of their own.
-slv::Grid structured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
+slv::Grid structured(
+  FuzzedDataProvider& in, std::vector<slv::Grid>& nan, slv::StructuredInput* keep = nullptr)
 {
   slv::StructuredInput s;
   for (int& d : s.dims)
@@ -127,8 +128,6 @@ slv::Grid structured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
     in.ConsumeIntegralInRange<int>(0, 15) == 0 ? in.ConsumeIntegralInRange<int>(0, 130) : n;
   for (int k = 0; k < np; ++k)
     s.points.push_back(anyPoint(in));
-  for (int c = in.ConsumeIntegralInRange<int>(0, 3); c > 0 && np == n && n > 0; --c)
-    collapseLines(in, s);
   const int ns = s.cellScalars ? cells : np;
   for (int k = 0; k < ns; ++k)
     s.scalars.push_back(anyScalar(in));
@@ -136,6 +135,8 @@ slv::Grid structured(FuzzedDataProvider& in, std::vector<slv::Grid>& nan)
     for (int k = 0; k < np; ++k)
       s.pointVisible.push_back(in.ConsumeIntegralInRange<int>(0, 7) != 0);
   s.quadSplit = in.ConsumeBool() ? 4 : 2;
+  if (keep)
+    *keep = s;
   slv::BuildReport report;
   slv::Grid nanGrid = slv::buildNanCells(s, report);
   if (nanGrid.nanCells)
@@ -329,6 +330,49 @@ slv::Grid surface(FuzzedDataProvider& in)
   }
   return g;
 }
+/// Every pixel there and in [0, 1], or abort.
+void checkImage(const slv::Image& img, const slv::ScreenTransform& xf, const char* what)
+{
+  if (img.width != xf.width() || img.height != xf.height() ||
+      img.rgba.size() != 4 * static_cast<std::size_t>(img.width) * img.height)
+  {
+    std::fprintf(stderr, "%s: image %d x %d with %zu values for a %d x %d view\n", what, img.width,
+      img.height, img.rgba.size(), xf.width(), xf.height());
+    std::abort();
+  }
+  for (float v : img.rgba)
+    if (!(v >= 0 && v <= 1))
+    {
+      std::fprintf(stderr, "%s: pixel value %g outside [0, 1]\n", what, double(v));
+      std::abort();
+    }
+}
+
+/// Where the build has threads (the ctest replay; libFuzzer's build has
+/// none): 2 and 3 threads share the scan-lines and must give 1's bits.
+void checkThreads(const std::vector<const slv::Grid*>& ptrs, const slv::ScreenTransform& xf,
+  const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth,
+  const slv::Image& img)
+{
+#ifdef _OPENMP
+  for (int threads : { 2, 3 })
+  {
+    slv::RenderSettings more = rs;
+    more.threads = threads;
+    slv::Image again;
+    slv::RenderStats st;
+    slv::Renderer().render(ptrs, xf, tf, more, depth.empty() ? nullptr : depth.data(), again, st);
+    if (!std::equal(again.rgba.begin(), again.rgba.end(), img.rgba.begin(), img.rgba.end(),
+          [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); }))
+    {
+      std::fprintf(stderr, "%d threads give another image than 1\n", threads);
+      std::abort();
+    }
+  }
+#else
+  (void)ptrs, (void)xf, (void)tf, (void)rs, (void)depth, (void)img;
+#endif
+}
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -336,8 +380,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   std::vector<slv::Grid> grids, nanCells;
   const int ng = in.ConsumeIntegralInRange<int>(1, 3);
+  std::vector<std::pair<std::size_t, slv::StructuredInput>> lattices; // to collapse at the end
   for (int g = 0; g < ng; ++g)
-    grids.push_back(in.ConsumeBool() ? structured(in, nanCells) : unstructured(in, nanCells));
+    if (in.ConsumeBool())
+    {
+      lattices.emplace_back(grids.size(), slv::StructuredInput{});
+      grids.push_back(structured(in, nanCells, &lattices.back().second));
+    }
+    else
+      grids.push_back(unstructured(in, nanCells));
 
   slv::Camera cam;
   cam.position = anyPoint(in);
@@ -439,19 +490,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   slv::RenderStats stats;
   slv::Renderer().render(ptrs, xf, tf, rs, depth.empty() ? nullptr : depth.data(), img, stats);
   // Every pixel must be there to be checked.
-  if (img.width != xf.width() || img.height != xf.height() ||
-      img.rgba.size() != 4 * static_cast<std::size_t>(img.width) * img.height)
-  {
-    std::fprintf(stderr, "image %d x %d with %zu values for a %d x %d view\n", img.width,
-      img.height, img.rgba.size(), xf.width(), xf.height());
-    std::abort();
-  }
-  for (float v : img.rgba)
-    if (!(v >= 0 && v <= 1))
-    {
-      std::fprintf(stderr, "pixel value %g outside [0, 1]\n", double(v));
-      std::abort();
-    }
+  checkImage(img, xf, "the frame");
+  checkThreads(ptrs, xf, tf, rs, depth, img);
 
   // The same frame sort-first over 1 to 4 simulated processes, each grid on
   // one of them, must give the same bits (without a depth buffer, which
@@ -527,6 +567,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           std::abort();
         }
     }
+  }
+
+  // Grid lines collapsed, folded or seamed as real CFD grids keep them
+  // (collapseLines), read last so that every input before keeps its
+  // meaning: the lattices are built again and the frame is rendered again
+  // under the same checks.
+  bool collapsed = false;
+  for (auto& entry : lattices)
+  {
+    slv::StructuredInput& lattice = entry.second;
+    const std::size_t n = static_cast<std::size_t>(lattice.dims[0]) * lattice.dims[1] *
+                          static_cast<std::size_t>(lattice.dims[2]);
+    if (n == 0 || lattice.points.size() != n)
+      continue;
+    const int times = in.ConsumeIntegralInRange<int>(0, 3);
+    for (int c = 0; c < times; ++c)
+      collapseLines(in, lattice);
+    if (times == 0)
+      continue;
+    slv::BuildReport report;
+    grids[entry.first] = slv::buildStructuredGrid(lattice, report);
+    collapsed = true;
+  }
+  if (collapsed)
+  {
+    slv::Image again;
+    slv::RenderStats st;
+    slv::Renderer().render(ptrs, xf, tf, rs, depth.empty() ? nullptr : depth.data(), again, st);
+    checkImage(again, xf, "the frame with collapsed grid lines");
+    checkThreads(ptrs, xf, tf, rs, depth, again);
   }
   return 0;
 }

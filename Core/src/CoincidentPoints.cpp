@@ -50,7 +50,7 @@ std::size_t weldCoincidentPoints(std::array<int, 3> dims, std::vector<Vec3>& poi
   const int n[3] = { dims[0], dims[1], dims[2] };
   const std::size_t np = points.size();
   if (n[0] < 1 || n[1] < 1 || n[2] < 1 ||
-    np != static_cast<std::size_t>(n[0]) * n[1] * static_cast<std::size_t>(n[2]))
+      np != static_cast<std::size_t>(n[0]) * n[1] * static_cast<std::size_t>(n[2]))
     return 0;
   const std::size_t stride[3] = { 1, static_cast<std::size_t>(n[0]),
     static_cast<std::size_t>(n[0]) * n[1] };
@@ -108,7 +108,8 @@ std::size_t weldCoincidentPoints(std::array<int, 3> dims, std::vector<Vec3>& poi
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i)
       {
-        const bool face = i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1;
+        const bool face =
+          i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1;
         const std::size_t p = i + stride[1] * j + stride[2] * k;
         if (face && finite(P[p]) && longest[p] > 0)
           onFace.push_back(static_cast<std::uint32_t>(p));
@@ -118,7 +119,8 @@ std::size_t weldCoincidentPoints(std::array<int, 3> dims, std::vector<Vec3>& poi
   for (std::uint32_t p : onFace)
     key[p] = dot(P[p], axis);
   std::sort(onFace.begin(), onFace.end(),
-    [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
+    [&](std::uint32_t a, std::uint32_t b)
+    { return key[a] < key[b] || (key[a] == key[b] && a < b); });
   constexpr std::size_t kWindow = 64;
   auto neighbours = [&](std::size_t a, std::size_t b)
   {

@@ -1,5 +1,7 @@
 #include "NearClip.h"
 
+#include "ThreadFailure.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -125,27 +127,31 @@ std::vector<std::uint32_t> crossingFaces(const FrameData& frame, [[maybe_unused]
   const std::size_t total = frame.triangleOffset.back();
   const int nt = std::max(1, threads);
   std::vector<std::vector<std::uint32_t>> found(nt);
+  ThreadFailure failure; // a push_back out of memory: rethrown after the region
 #ifdef _OPENMP
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
 #endif
   for (int p = 0; p < nt; ++p)
-  {
-    // Contiguous ranges, concatenated in order: the same list for any count.
-    const std::size_t lo = total * p / nt, hi = total * (p + 1) / nt;
-    std::uint32_t g = 0;
-    FrameTriangle f;
-    for (std::size_t t = lo; t < hi; ++t)
-    {
-      while (frame.triangleOffset[g + 1] <= t)
-        ++g;
-      if (!frame.gridTriangle(g, t, f))
-        continue;
-      const int beyond =
-        frame.projected[f.v[0]] + frame.projected[f.v[1]] + frame.projected[f.v[2]];
-      if (beyond == 1 || beyond == 2)
-        found[p].push_back(static_cast<std::uint32_t>(t));
-    }
-  }
+    failure.run(
+      [&]
+      {
+        // Contiguous ranges, concatenated in order: the same list for any count.
+        const std::size_t lo = total * p / nt, hi = total * (p + 1) / nt;
+        std::uint32_t g = 0;
+        FrameTriangle f;
+        for (std::size_t t = lo; t < hi; ++t)
+        {
+          while (frame.triangleOffset[g + 1] <= t)
+            ++g;
+          if (!frame.gridTriangle(g, t, f))
+            continue;
+          const int beyond =
+            frame.projected[f.v[0]] + frame.projected[f.v[1]] + frame.projected[f.v[2]];
+          if (beyond == 1 || beyond == 2)
+            found[p].push_back(static_cast<std::uint32_t>(t));
+        }
+      });
+  failure.rethrow();
   std::vector<std::uint32_t> all;
   for (const auto& v : found)
     all.insert(all.end(), v.begin(), v.end());

@@ -1,5 +1,7 @@
 #include "slv/Renderer.h"
 
+#include "slv/MemoryBudget.h"
+
 #include "ActiveTriangleList.h"
 #include "Compositor.h"
 #include "ExtremumKernel.h"
@@ -11,6 +13,7 @@
 #include "RayInterval.h"
 #include "SpanList.h"
 #include "SurfaceLighting.h"
+#include "ThreadFailure.h"
 #include "YBuckets.h"
 
 #include <algorithm>
@@ -272,54 +275,66 @@ void scanBands(const FrameData& frame, const YBuckets& buckets,
   // a VTK observer may run); an abort makes every thread skip what is left.
   std::atomic<int> finished{ 0 }, reported{ 0 };
   std::atomic<bool> abort{ false };
+  ThreadFailure failure; // out of memory on a thread: the frame stops, then rethrows
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads) reduction(+ : fragments, stateErrors) \
   reduction(max : tolerance)
 #endif
   {
-    ScanState<Kernel> st(frame.grids, xf, tf, settings);
+    std::unique_ptr<ScanState<Kernel>> state;
+    failure.run(
+      [&] { state = std::make_unique<ScanState<Kernel>>(frame.grids, xf, tf, settings); });
 #ifdef _OPENMP
 #pragma omp for schedule(dynamic, 1)
 #endif
     for (int next = 0; next < bands; ++next)
     {
-      if (abort.load(std::memory_order_relaxed))
+      if (abort.load(std::memory_order_relaxed) || failure.failed())
         continue;
-      const int band = order[next].second;
-      const auto bandStart = Clock::now();
-      st.activeY.clear();
-      st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],
-        buckets.carryIds.data() + buckets.carryOffsets[band + 1]);
-      const int first = band * YBuckets::kBandLines;
-      const int last = std::min(out.height, first + YBuckets::kBandLines);
-      for (int line = first; line < last; ++line)
-      {
-        // Update the active Y list: retire, then add this line's Y-bucket.
-        st.activeY.retire(line);
-        st.activeY.add(
-          frame, buckets.ids.data() + buckets.begin(line), buckets.ids.data() + buckets.end(line));
-        if (!st.activeY.empty())
-          scanLine(frame, xf, line, interval, depthLimit, st, out, profile);
-      }
-      stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
-      const int done = ++finished;
+      failure.run(
+        [&]
+        {
+          ScanState<Kernel>& st = *state;
+          const int band = order[next].second;
+          const auto bandStart = Clock::now();
+          st.activeY.clear();
+          st.activeY.add(frame, buckets.carryIds.data() + buckets.carryOffsets[band],
+            buckets.carryIds.data() + buckets.carryOffsets[band + 1]);
+          const int first = band * YBuckets::kBandLines;
+          const int last = std::min(out.height, first + YBuckets::kBandLines);
+          for (int line = first; line < last; ++line)
+          {
+            // Update the active Y list: retire, then add this line's Y-bucket.
+            st.activeY.retire(line);
+            st.activeY.add(frame, buckets.ids.data() + buckets.begin(line),
+              buckets.ids.data() + buckets.end(line));
+            if (!st.activeY.empty())
+              scanLine(frame, xf, line, interval, depthLimit, st, out, profile);
+          }
+          stats.bandSeconds[band] = seconds(bandStart, Clock::now()); // one writer per band
+          const int done = ++finished;
 #ifdef _OPENMP
-      const bool caller = omp_get_thread_num() == 0;
+          const bool caller = omp_get_thread_num() == 0;
 #else
-      const bool caller = true;
+          const bool caller = true;
 #endif
-      if (caller && settings.progress)
-      {
-        reported = done;
-        if (settings.progress(double(done) / bands))
-          abort = true;
-      }
+          if (caller && settings.progress)
+          {
+            reported = done;
+            if (settings.progress(double(done) / bands))
+              abort = true;
+          }
+        });
     }
-    fragments += st.fragmentCount;
-    stateErrors += st.stateErrors;
-    if constexpr (Kernel::kAttributes)
-      tolerance = std::max(tolerance, st.kernel.profileTolerance());
+    if (state)
+    {
+      fragments += state->fragmentCount;
+      stateErrors += state->stateErrors;
+      if constexpr (Kernel::kAttributes)
+        tolerance = std::max(tolerance, state->kernel.profileTolerance());
+    }
   }
+  failure.rethrow();
   // Thread 0 may have finished no band, or not the last: the end is
   // reported here, and may still abort (the image is then dropped).
   if (settings.progress && !abort && reported != bands && settings.progress(1.0))
@@ -618,6 +633,33 @@ void Renderer::render(const std::vector<const Grid*>& grids, const ScreenTransfo
   RenderStats& stats) const
 {
   stats = RenderStats{};
+  out = Image{};
+  // A frame that cannot fit is refused before anything is allocated; one
+  // whose scratch outgrows what is left stops where the allocation fails.
+  try
+  {
+    const std::size_t need = frameBytes(grids, xf.width(), xf.height(), requested);
+    const std::size_t have = allocatableBytes();
+    if (need > have)
+    {
+      stats.outOfMemory = true;
+      stats.memoryNeeded = need;
+      stats.memoryAvailable = have;
+      return;
+    }
+    renderFrame(grids, xf, tf, requested, depthLimit, out, stats);
+  }
+  catch (const std::bad_alloc&)
+  {
+    out = Image{};
+    stats.outOfMemory = true;
+  }
+}
+
+void Renderer::renderFrame(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+  const TransferTable& tf, const RenderSettings& requested, const double* depthLimit, Image& out,
+  RenderStats& stats) const
+{
   out.width = xf.width();
   out.height = xf.height();
   out.rgba.assign(4 * static_cast<std::size_t>(out.width) * out.height, 0.0f);

@@ -7,6 +7,11 @@
 
 namespace slv
 {
+
+namespace testing
+{
+bool inclusiveFillRule = false;
+} // namespace testing
 namespace
 {
 /// First pass for triangle IDs [lo, hi): the first and last covered

@@ -52,9 +52,19 @@ inline int firstCenterAtOrAbove(double lo)
 {
   return static_cast<int>(std::ceil(clampForIndex(lo) - 0.5));
 }
+namespace testing
+{
+/// Test only (Core/test/TestStability.cpp): a centre exactly on a
+/// triangle's right or top edge counts as inside too, the naive inclusive
+/// rule, which covers the centres on edges two triangles share twice. Never
+/// set outside that test.
+extern bool inclusiveFillRule;
+} // namespace testing
 inline int lastCenterBelow(double hi)
 {
-  return static_cast<int>(std::ceil(clampForIndex(hi) - 0.5)) - 1;
+  const double h = clampForIndex(hi) - 0.5;
+  const int c = static_cast<int>(std::ceil(h));
+  return testing::inclusiveFillRule && double(c) == h ? c : c - 1;
 }
 
 /// The scan-lines [j0, j1] triangle f covers (3.1.1): false when it covers

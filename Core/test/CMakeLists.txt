@@ -29,3 +29,26 @@ gtest_discover_tests(CoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 add_test(NAME Core.NoVtkIncludes
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/..
   -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreIsVtkFree.cmake)
+# Its own executable: it replaces the global operator new.
+add_executable(CoreAllocationTests TestAllocationFailure.cpp)
+target_include_directories(CoreAllocationTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_link_libraries(CoreAllocationTests PRIVATE ScanlineVolumeCore GTest::gtest GTest::gtest_main)
+gtest_discover_tests(CoreAllocationTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
+
+# The fuzz target's regressions, replayed by ctest without libFuzzer (its
+# FuzzedDataProvider.h comes with clang, which the host's set-up installs),
+# with OpenMP: the target then also checks several threads against one.
+file(GLOB fuzz_provider_dirs /usr/lib/llvm-*/lib/clang/*/include)
+find_path(SCANLINE_FUZZED_DATA_PROVIDER_DIR fuzzer/FuzzedDataProvider.h HINTS ${fuzz_provider_dirs})
+if(SCANLINE_FUZZED_DATA_PROVIDER_DIR)
+  # The header alone: clang's include directory would shadow gcc's own headers.
+  configure_file(${SCANLINE_FUZZED_DATA_PROVIDER_DIR}/fuzzer/FuzzedDataProvider.h
+    ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include/fuzzer/FuzzedDataProvider.h COPYONLY)
+  add_executable(FuzzReplay ../fuzz/FuzzRenderer.cpp ../fuzz/ReplayMain.cpp)
+  target_include_directories(FuzzReplay SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include)
+  target_link_libraries(FuzzReplay PRIVATE ScanlineVolumeCore)
+  add_test(NAME Core.FuzzRegressions
+    COMMAND FuzzReplay ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions)
+else()
+  message(STATUS "No fuzzer/FuzzedDataProvider.h (clang): the fuzz regressions are replayed by scripts/fuzz.sh only")
+endif()

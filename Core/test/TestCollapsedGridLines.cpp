@@ -69,8 +69,8 @@ void jitterInterior(StructuredInput& in, double fraction, unsigned seed)
       {
         const Vec3 p = orig[id(i, j, k)];
         double spacing = 1e300;
-        const std::size_t nb[6] = { id(i - 1, j, k), id(i + 1, j, k), id(i, j - 1, k), id(i, j + 1, k),
-          id(i, j, k - 1), id(i, j, k + 1) };
+        const std::size_t nb[6] = { id(i - 1, j, k), id(i + 1, j, k), id(i, j - 1, k),
+          id(i, j + 1, k), id(i, j, k - 1), id(i, j, k + 1) };
         for (std::size_t q : nb)
         {
           const Vec3 e = orig[q] - p;
@@ -103,7 +103,8 @@ CollapsedBlock chWedge()
       {
         const double t = double(k) / (nk - 1), r = R * t * t;
         const double a = a1 * j / (nj - 1);
-        b.in.points.push_back({ -0.6 + 1.2 * i / (ni - 1), -0.3 + r * std::cos(a), -0.3 + r * std::sin(a) });
+        b.in.points.push_back(
+          { -0.6 + 1.2 * i / (ni - 1), -0.3 + r * std::cos(a), -0.3 + r * std::sin(a) });
       }
   // The planes x = +-0.6, the angle's two sides and the outer facets.
   b.halfSpaces.push_back({ { -0.6, 0, 0 }, { 1, 0, 0 } });
@@ -138,7 +139,8 @@ CollapsedBlock oGrid()
       {
         const double r = R * k / (nk - 1);
         const double a = 2 * M_PI * (j % (nj - 1)) / (nj - 1);
-        b.in.points.push_back({ -0.5 + 1.0 * i / (ni - 1), 0.05 + r * std::cos(a), -0.02 + r * std::sin(a) });
+        b.in.points.push_back(
+          { -0.5 + 1.0 * i / (ni - 1), 0.05 + r * std::cos(a), -0.02 + r * std::sin(a) });
       }
   b.halfSpaces.push_back({ { -0.5, 0, 0 }, { 1, 0, 0 } });
   b.halfSpaces.push_back({ { 0.5, 0, 0 }, { -1, 0, 0 } });
@@ -154,7 +156,8 @@ CollapsedBlock oGrid()
   for (int k = 0; k < nk; ++k)
     for (int i = 0; i < ni; ++i)
     {
-      auto at = [&](int j) -> Vec3& { return b.in.points[i + std::size_t(ni) * (j + std::size_t(nj) * k)]; };
+      auto at = [&](int j) -> Vec3&
+      { return b.in.points[i + std::size_t(ni) * (j + std::size_t(nj) * k)]; };
       at(nj - 1) = at(0);
       if (k == 0)
         for (int j = 1; j < nj; ++j)
@@ -202,7 +205,8 @@ CollapsedBlock wingTip()
 /// cambered in x and y, so the quadrilaterals on it are not planar.
 CollapsedBlock cGridPlate()
 {
-  CollapsedBlock b{ "C-grid around a plate of zero thickness (face k = 0 folded onto itself)", {}, {} };
+  CollapsedBlock b{ "C-grid around a plate of zero thickness (face k = 0 folded onto itself)", {},
+    {} };
   const int ni = 8, nj = 17, nk = 7;
   const double a = 0.4, muMax = 0.9;
   b.in.dims = { ni, nj, nk };
@@ -276,7 +280,12 @@ ViewResult compareView(const Grid& g, const std::vector<Plane>& hs, const Camera
       bool edge = false;
       for (int e = 0; e < 4 && !edge; ++e)
       {
-        const double di = e == 0 ? 1e-6 : e == 1 ? -1e-6 : 0, dj = e == 2 ? 1e-6 : e == 3 ? -1e-6 : 0;
+        const double di = e == 0   ? 1e-6
+                          : e == 1 ? -1e-6
+                                   : 0,
+                     dj = e == 2   ? 1e-6
+                          : e == 3 ? -1e-6
+                                   : 0;
         Vec3 o2, d2;
         pixelRay(c, w, h, i + di, j + dj, o2, d2);
         const double near = -std::expm1(-chordTau(hs, o2, d2, nearT));
@@ -342,9 +351,11 @@ TEST(CollapsedGridLines, ExactChordsAndNoStateErrorsAtObliqueViews)
         ambiguous += r.ambiguous;
         ++views;
         EXPECT_LT(r.worst, 1e-5) << b.name << (parallel ? ", parallel" : ", perspective")
-                                 << " view from (" << dir.x << ", " << dir.y << ", " << dir.z << ")";
-        EXPECT_EQ(r.stateErrors, 0u) << b.name << (parallel ? ", parallel" : ", perspective")
-                                     << " view from (" << dir.x << ", " << dir.y << ", " << dir.z << ")";
+                                 << " view from (" << dir.x << ", " << dir.y << ", " << dir.z
+                                 << ")";
+        EXPECT_EQ(r.stateErrors, 0u)
+          << b.name << (parallel ? ", parallel" : ", perspective") << " view from (" << dir.x
+          << ", " << dir.y << ", " << dir.z << ")";
       }
     std::printf("%s: %d views at 160x120, worst %.2e, state errors %llu, %d silhouette rays\n",
       b.name, views, worst, static_cast<unsigned long long>(errors), ambiguous);
@@ -373,7 +384,7 @@ TEST(CollapsedGridLines, CopiesThatDifferByRoundingAreMadeEqual)
       for (std::size_t q = 0; q < b.in.points.size(); ++q)
         for (std::size_t r = 0; r < q; ++r)
           if (b.in.points[q].x == b.in.points[r].x && b.in.points[q].y == b.in.points[r].y &&
-            b.in.points[q].z == b.in.points[r].z)
+              b.in.points[q].z == b.in.points[r].z)
           {
             const Vec3 was = b.in.points[q];
             b.in.points[q] = was + Vec3{ u(rng), u(rng), u(rng) };

@@ -4,6 +4,7 @@
 // it (the naive variants live here, not in the product). The bounds and the
 // naive failures measured are listed in Testing/Stability.md.
 #include "CoreTestUtil.h"
+#include "YBuckets.h"
 #include "slv/PreIntegration.h"
 
 #include <gtest/gtest.h>
@@ -731,41 +732,32 @@ TEST(Stability, WatertightStructuredAndTetrahedralGrids)
     }
 }
 
-// Case 3, the fill rule itself. The closed fan of ScanConversion's test
-// covers each pixel centre exactly once under the engine's top-left rule;
-// an inclusive rule (a centre on an edge belongs to every triangle touching
-// it) counts the hub and the centres on shared spokes twice, which the same
-// coverage check catches.
+// Case 3, the fill rule itself, in the engine. Under the naive inclusive
+// rule (a centre on an edge belongs to every triangle touching it, behind
+// slv::testing::inclusiveFillRule) the structured box with its vertices on
+// pixel centres, seen straight on, has rays through vertices and edges that
+// two or more faces share: they cross the boundary twice where they cross it
+// once, and the image and the inside/outside state both show it. The
+// engine's top-left rule (half-open ranges) gives each centre to one face.
 TEST(Stability, InclusiveFillRuleDoubleCountsSharedEdges)
 {
-  const double hub[2] = { 5.5, 5.5 };
-  std::vector<std::array<double, 2>> rim;
-  for (int k = 0; k < 6; ++k)
-  {
-    const double a = 2 * M_PI * k / 6;
-    rim.push_back({ hub[0] + 4 * std::cos(a), hub[1] + 4 * std::sin(a) });
-  }
-  rim[0] = { 9.5, 5.5 }; // a spoke along a scan-line through pixel centres
-  int doubled = 0;
-  for (int j = 0; j < 12; ++j)
-    for (int i = 0; i < 12; ++i)
-    {
-      const double p[2] = { i + 0.5, j + 0.5 };
-      int inclusive = 0;
-      for (int k = 0; k < 6; ++k)
-      {
-        const double* a = hub;
-        const double* b = rim[k].data();
-        const double* c = rim[(k + 1) % 6].data();
-        auto edge = [&](const double* u, const double* v)
-        { return (v[0] - u[0]) * (p[1] - u[1]) - (v[1] - u[1]) * (p[0] - u[0]); };
-        const double e0 = edge(a, b), e1 = edge(b, c), e2 = edge(c, a);
-        inclusive += e0 >= 0 && e1 >= 0 && e2 >= 0;
-      }
-      doubled += inclusive > 1;
-    }
-  std::printf("inclusive rule: %d pixel centres covered more than once\n", doubled);
-  EXPECT_GT(doubled, 3) << "the naive rule must fail the once-per-centre check";
+  const double sigma = 1.2;
+  const Vec3 lo{ -0.775, -0.775, -0.4 }, hi{ 0.775, 0.775, 0.4 };
+  Grid s = boxGrid(lo, hi, 32);
+  std::uint64_t errors = 0, naiveErrors = 0;
+  int sil = 0;
+  const double exact = boxChordError(s, lo, hi, { 0, 0, 10 }, sigma, errors, sil);
+  slv::testing::inclusiveFillRule = true;
+  const double naive = boxChordError(s, lo, hi, { 0, 0, 10 }, sigma, naiveErrors, sil);
+  slv::testing::inclusiveFillRule = false;
+  std::printf("top-left rule: worst %.2e, %llu state errors; inclusive rule: worst %.2e, %llu "
+              "state errors\n",
+    exact, static_cast<unsigned long long>(errors), naive,
+    static_cast<unsigned long long>(naiveErrors));
+  EXPECT_LT(exact, 1e-5);
+  EXPECT_EQ(errors, 0u);
+  EXPECT_GT(naive, 1e-2) << "the naive rule must fail the exact-chord check";
+  EXPECT_GT(naiveErrors, 0u) << "and contradict the inside/outside state";
 }
 
 // Case 4. Coincident boundary faces. (a) Two grids that abut on the plane

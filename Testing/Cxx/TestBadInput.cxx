@@ -8,7 +8,9 @@
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataSetAttributes.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
+#include <vtkImageData.h>
 #include <vtkMath.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkPoints.h>
@@ -21,7 +23,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 
 using namespace slvt;
@@ -1249,4 +1257,56 @@ TEST(BadInput, TransferFunctions)
     ASSERT_FALSE(img.empty());
     EXPECT_LT(maxDiff(img, reference(c, g, prop)), 1e-3);
   }
+}
+
+// Case 11 of Testing/Stability.md: under an address-space limit (ulimit -v)
+// a block whose copy cannot fit is refused before it is copied, with both
+// sizes and the block's name, and the process carries on. In a child
+// process, so that the limit binds nothing else; the limit is set above
+// what the child already uses, so it does not depend on the platform's
+// libraries. (ASan reserves its shadow memory up front and cannot run under
+// such a limit.)
+TEST(BadInput, ABlockThatCannotFitIsRefusedUnderAMemoryLimit)
+{
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan cannot run under an address-space limit";
+#else
+  // 320^3 points: 131 MB of float scalars for VTK (image data has implicit
+  // points), over 1 GB as the core's copy (coordinates, scalars, cells).
+  vtkNew<vtkImageData> big;
+  big->SetDimensions(320, 320, 320);
+  big->SetSpacing(1.0 / 319, 1.0 / 319, 1.0 / 319);
+  vtkNew<vtkFloatArray> s;
+  s->SetName("s");
+  s->SetNumberOfTuples(big->GetNumberOfPoints());
+  s->FillValue(0.5f);
+  big->GetPointData()->SetScalars(s);
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, big);
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    std::ifstream statm("/proc/self/statm");
+    std::size_t pages = 0;
+    statm >> pages;
+    rlimit limit;
+    getrlimit(RLIMIT_AS, &limit);
+    limit.rlim_cur = static_cast<rlim_t>(pages * 4096 + (std::size_t(384) << 20));
+    if (setrlimit(RLIMIT_AS, &limit) != 0)
+      _exit(4);
+    Case c;
+    const auto img = c.run(mb);
+    const bool refused = c.mentions("block 1") && c.mentions("needs at least") &&
+                         c.mentions("can allocate only") && c.mentions("block skipped");
+    if (!refused)
+      std::fprintf(stderr, "messages: %s\n", c.messages->text.c_str());
+    _exit(refused && img.empty() ? 0 : 3);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child died of signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "3: not refused as expected; 4: no limit could be set";
+#endif
 }

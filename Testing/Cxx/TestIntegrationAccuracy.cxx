@@ -115,14 +115,15 @@ TEST(IntegrationAccuracy, PreIntegratedMatchesTheGroundTruthOnTetrahedra)
     worst.push_back(maxDiff(img, truth));
     EXPECT_EQ(r.mapper->GetLastStateErrors(), 0u);
   }
-  // Measured: homogeneous RMS and max, pre-integrated RMS and max (see the
-  // assertions). The linear model is exact in tetrahedra; what remains is
-  // the psi table (2.3e-4 at 512^2), the sampled transfer function and float
-  // arithmetic.
+  // The linear model is exact in tetrahedra; what remains is the psi table
+  // (its error bound 2.3e-4 at 512^2), the sampled transfer function, float
+  // arithmetic and the ground truth's own 1e-3 steps. Measured: homogeneous
+  // RMS 0.0324, max 0.313; pre-integrated RMS 2.1e-5, max 1.0e-4.
   std::printf("homogeneous rms %.3g max %.3g; pre-integrated rms %.3g max %.3g\n", rms[0], worst[0],
     rms[1], worst[1]);
   EXPECT_LT(rms[1], 0.2 * rms[0]) << "pre-integration is at least 5x closer";
-  EXPECT_LT(worst[1], 5e-3);
+  EXPECT_LT(worst[1], 2.5e-4) << "beyond the psi table's own bound";
+  EXPECT_LT(rms[1], 5e-5);
 }
 
 // The camera inside the volume (case 7 of Testing/Stability.md), at the

@@ -540,20 +540,46 @@ TEST(RealData, CanCellScalarsEQPS)
   opt.arrayName = "EQPS";
   opt.cellData = true;
   const auto ref = slvref::Render(ug, prop, r.renderer->GetActiveCamera(), kSize, kSize, opt);
-  int off = 0;
+  // Where a ray meets no folded cell (the reference, given only the folded
+  // cells, draws nothing there) the crushed can is nearly an ordinary grid.
+  // Nearly: walls pressed into each other overlap without an inverted
+  // corner, which no cheap test finds. Measured: 1 pixel 1.07e-3 off away
+  // from the folds (alpha 0.021 against 0.022), the frame's 11 state errors
+  // there and on the folds.
+  const std::vector<vtkIdType> folded = foldedHexahedra(ug);
+  std::vector<vtkIdType> others;
+  for (vtkIdType id = 0, f = 0; id < ug->GetNumberOfCells(); ++id)
+    if (f < static_cast<vtkIdType>(folded.size()) && folded[f] == id)
+      ++f;
+    else
+      others.push_back(id);
+  const auto foldsOnly = slvref::Render(
+    withHiddenCells(ug, others), prop, r.renderer->GetActiveCamera(), kSize, kSize, opt);
+  int off = 0, offAwayFromFolds = 0, throughFolds = 0;
+  double worstAwayFromFolds = 0;
   for (int p = 0; p < kSize * kSize; ++p)
   {
     double d = 0;
     for (int c = 0; c < 4; ++c)
       d = std::max(d, std::abs(img[4 * p + c] - ref[4 * p + c]));
+    const bool fold = foldsOnly[4 * p + 3] > 0;
+    throughFolds += fold;
     off += d > kTol;
+    offAwayFromFolds += d > kTol && !fold;
+    if (!fold)
+      worstAwayFromFolds = std::max(worstAwayFromFolds, d);
   }
   const Coverage c = coverage(img);
   EXPECT_GT(c.visible, kSize * kSize / 8);
+  EXPECT_LT(throughFolds, c.visible / 2) << "most of the can must be checked tightly";
+  EXPECT_LE(offAwayFromFolds, c.visible / 100) << "off the reference on rays that meet no fold";
+  EXPECT_LT(worstAwayFromFolds, 2 * kTol) << "on rays that meet no folded cell";
   EXPECT_LT(off, c.visible / 10) << "pixels off the reference on the self-overlapping crushed can";
-  std::printf("[ can EQPS as stored (self-overlapping) ] %d of %d visible pixels differ by > %g; "
-              "state errors %llu\n",
-    off, c.visible, kTol, static_cast<unsigned long long>(r.mapper->GetLastStateErrors()));
+  std::printf("[ can EQPS as stored (self-overlapping) ] %d of %d visible pixels differ by > %g, "
+              "%d of them on the %d rays through folded cells, the worst elsewhere %.3g; state "
+              "errors %llu\n",
+    off, c.visible, kTol, off - offAwayFromFolds, throughFolds, worstAwayFromFolds,
+    static_cast<unsigned long long>(r.mapper->GetLastStateErrors()));
 }
 
 namespace

@@ -144,6 +144,11 @@ struct RenderStats
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
   bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
   bool aborted = false;              ///< RenderSettings::progress asked to stop: the image is empty
+  /// The frame did not fit in memory: refused before allocating
+  /// (frameBytes > allocatableBytes, MemoryBudget.h) or an allocation
+  /// failed on the way; the image is empty (0 x 0).
+  bool outOfMemory = false;
+  std::size_t memoryNeeded = 0, memoryAvailable = 0; ///< bytes, when refused up front
   bool treeMismatch = false; ///< the tree indexes more triangles than these grids have: not used
   const char* kernel = "";   ///< the per-pixel kernel that ran (Core/src/Kernels.h)
   double transformSeconds = 0, cullSeconds = 0, bucketSeconds = 0, scanSeconds = 0;
@@ -177,7 +182,14 @@ class Renderer
 public:
   /// depthLimit: optional, width*height view depths z_e (opaque geometry):
   /// rays end there exactly, partial segments truncated. nullptr = none.
+  /// Never throws std::bad_alloc: a frame that does not fit comes back
+  /// empty with RenderStats::outOfMemory.
   void render(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
+    RenderStats& stats) const;
+
+private:
+  void renderFrame(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
     const TransferTable& tf, const RenderSettings& settings, const double* depthLimit, Image& out,
     RenderStats& stats) const;
 };

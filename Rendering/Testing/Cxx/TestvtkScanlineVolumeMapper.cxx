@@ -1236,3 +1236,42 @@ TEST(vtkScanlineVolumeMapper, ProgressEventsAndAnAbortedFrameDrawsNothing)
   EXPECT_TRUE(
     std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
 }
+
+// A frame that cannot fit in memory is refused with both sizes, before the
+// core allocates it, and draws nothing; the next frame that fits is drawn as
+// if nothing had happened (Testing/Stability.md, case 11).
+TEST(vtkScanlineVolumeMapper, AFrameThatCannotFitIsRefusedAndTheNextOneDrawn)
+{
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  auto im = box(lo, hi, 5, [](double x, double, double) { return 1 + 0.3 * x; });
+  vtkNew<vtkScanlineVolumeMapper> mapper;
+  mapper->SetInputData(im);
+  vtkNew<vtkVolume> vol;
+  vol->SetMapper(mapper);
+  vol->SetProperty(constantProperty(0.4));
+  vtkNew<vtkRenderer> ren;
+  ren->AddVolume(vol);
+  ren->ResetCamera();
+  vtkNew<slvt::MessageCounter> messages;
+  mapper->AddObserver(vtkCommand::ErrorEvent, messages);
+  mapper->AddObserver(vtkCommand::WarningEvent, messages);
+  vtkNew<vtkImageData> before;
+  ASSERT_TRUE(mapper->RenderToImage(ren, vol, 24, 16, before)) << messages->text;
+  // 2^17 x 2^17 pixels: 256 GiB of RGBA.
+  vtkNew<vtkImageData> huge;
+  EXPECT_FALSE(mapper->RenderToImage(ren, vol, 1 << 17, 1 << 17, huge));
+  EXPECT_GE(messages->errors, 1);
+  EXPECT_NE(messages->text.find("The frame needs at least 262144 MiB"), std::string::npos)
+    << messages->text;
+  EXPECT_NE(messages->text.find("nothing drawn"), std::string::npos) << messages->text;
+  vtkNew<vtkImageData> kept;
+  EXPECT_FALSE(mapper->GetLastImage(kept)) << "no image is kept from the refused frame";
+  vtkNew<vtkImageData> after;
+  ASSERT_TRUE(mapper->RenderToImage(ren, vol, 24, 16, after));
+  auto* a = vtkFloatArray::SafeDownCast(before->GetPointData()->GetScalars());
+  auto* b = vtkFloatArray::SafeDownCast(after->GetPointData()->GetScalars());
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+  EXPECT_TRUE(
+    std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
+}

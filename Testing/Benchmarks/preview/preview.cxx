@@ -24,7 +24,11 @@ void preview(const Args& a)
   std::printf("Shuttle at scale %g, %dx%d pixels, all threads; tree of %lld nodes. Error: RMS "
               "and largest difference of premultiplied RGBA (0..1) against the exact image; "
               "data error: the largest error term of the drawn boxes (how far the field "
-              "deviates from them).\n\n",
+              "deviates from them). What the preview guarantees is the data error: it never "
+              "grows with depth (KdApproximation keeps each box's error term no larger than its "
+              "parent's). The image RMS falls with depth too, but not necessarily at every step; "
+              "the image max, one worst pixel, need not fall at all and is not bounded by the "
+              "preview.\n\n",
     a.scale, a.size, a.size, static_cast<long long>(nodes));
   std::printf("| preview depth | boxes | time s | exact / preview | image RMS | image max | data "
               "error |\n|---|---|---|---|---|---|---|\n");
