@@ -83,8 +83,8 @@ std::size_t frameBytes(
   // Y-bucket: line and last line per triangle, its ID in one bucket; the
   // culling flag.
   const std::size_t perTriangle = 3 * sizeof(std::uint32_t) + 1;
-  const std::size_t pixels = mulAdd(static_cast<std::size_t>(std::max(width, 0)),
-    static_cast<std::size_t>(std::max(height, 0)), 0);
+  const std::size_t pixels = mulAdd(
+    static_cast<std::size_t>(std::max(width, 0)), static_cast<std::size_t>(std::max(height, 0)), 0);
   std::size_t perPixel = 4 * sizeof(float);
   if (settings.depthProfile)
     perPixel += sizeof(std::uint32_t);

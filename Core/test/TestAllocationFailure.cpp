@@ -28,7 +28,7 @@ void* allocate(std::size_t n)
 {
   gAllocations.fetch_add(1, std::memory_order_relaxed);
   if (gAllocationsLeft.load(std::memory_order_relaxed) >= 0 &&
-    gAllocationsLeft.fetch_sub(1, std::memory_order_relaxed) == 0)
+      gAllocationsLeft.fetch_sub(1, std::memory_order_relaxed) == 0)
   {
     gAllocationsLeft.store(-1, std::memory_order_relaxed); // one failure per frame
     throw std::bad_alloc();
@@ -46,6 +46,38 @@ void* operator new(std::size_t n)
 void* operator new[](std::size_t n)
 {
   return allocate(n);
+}
+// The nothrow forms too (std::stable_sort's buffer uses them): every
+// operator new here must pair with the operator delete here.
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept
+{
+  try
+  {
+    return allocate(n);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept
+{
+  try
+  {
+    return allocate(n);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return nullptr;
+  }
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept
+{
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept
+{
+  std::free(p);
 }
 void operator delete(void* p) noexcept
 {
@@ -94,8 +126,8 @@ TEST(AllocationFailure, EveryFailingAllocationGivesTheFrameOrNothing)
 {
   // Two overlapping grids, one structured and one of tetrahedra, so that
   // the generic kernel, the near clip and both builders' faces all run.
-  Grid a = boxGrid({ -0.6, -0.6, -0.6 }, { 0.4, 0.4, 0.4 }, 5,
-    [](const Vec3& p) { return 0.5 + 0.3 * p.x; });
+  Grid a = boxGrid(
+    { -0.6, -0.6, -0.6 }, { 0.4, 0.4, 0.4 }, 5, [](const Vec3& p) { return 0.5 + 0.3 * p.x; });
   Grid b = kuhnTets({ -0.3, -0.3, -0.3 }, { 0.6, 0.6, 0.6 }, 3, 0.0, 1,
     [](const Vec3& p) { return 0.4 + 0.2 * p.y; });
   const std::vector<const Grid*> grids{ &a, &b };
