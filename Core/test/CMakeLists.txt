@@ -38,6 +38,8 @@ gtest_discover_tests(CoreAllocationTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 6
 # The fuzz target's regressions, replayed by ctest without libFuzzer (its
 # FuzzedDataProvider.h comes with clang, which the host's set-up installs),
 # with OpenMP: the target then also checks several threads against one.
+# Named outside Core.*, which the single-threaded core stage selects and
+# builds alone.
 file(GLOB fuzz_provider_dirs /usr/lib/llvm-*/lib/clang/*/include)
 find_path(SCANLINE_FUZZED_DATA_PROVIDER_DIR fuzzer/FuzzedDataProvider.h HINTS ${fuzz_provider_dirs})
 if(SCANLINE_FUZZED_DATA_PROVIDER_DIR)
@@ -47,7 +49,7 @@ if(SCANLINE_FUZZED_DATA_PROVIDER_DIR)
   add_executable(FuzzReplay ../fuzz/FuzzRenderer.cpp ../fuzz/ReplayMain.cpp)
   target_include_directories(FuzzReplay SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include)
   target_link_libraries(FuzzReplay PRIVATE ScanlineVolumeCore)
-  add_test(NAME Core.FuzzRegressions
+  add_test(NAME Fuzz.Regressions
     COMMAND FuzzReplay ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions)
 else()
   message(STATUS "No fuzzer/FuzzedDataProvider.h (clang): the fuzz regressions are replayed by scripts/fuzz.sh only")
