@@ -20,6 +20,26 @@ option(SCANLINE_WITH_PARAVIEW
 set(SCANLINE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder of the shared test datasets (../shared/data)")
 
+# libFuzzer targets of the VTK layers (Testing/Fuzz), clang only. The flags
+# go in before Core and the VTK modules are added, so that our own code is
+# instrumented for coverage and sanitized, not just the harness.
+option(SCANLINE_BUILD_FUZZERS
+  "Build the libFuzzer targets of Testing/Fuzz (clang; instruments the whole build)" OFF)
+if(SCANLINE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SCANLINE_BUILD_FUZZERS needs clang (libFuzzer): CC=clang CXX=clang++")
+  endif()
+  set(scanline_sanitizers "-fsanitize=address,undefined -fno-sanitize-recover=undefined")
+  string(APPEND CMAKE_CXX_FLAGS " -fsanitize=fuzzer-no-link ${scanline_sanitizers}")
+  string(APPEND CMAKE_C_FLAGS " -fsanitize=fuzzer-no-link ${scanline_sanitizers}")
+  # Every other executable and library of the build links too (with the
+  # sanitizers' runtimes, not libFuzzer's main).
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -fsanitize=address,undefined")
+  # One thread, deterministic, as libFuzzer's process model wants.
+  set(CMAKE_DISABLE_FIND_PACKAGE_OpenMP ON)
+endif()
+
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -114,6 +134,9 @@ endif()
 
 if(BUILD_TESTING)
   add_subdirectory(Testing)
+endif()
+if(SCANLINE_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
 endif()
 
 # find_package(ScanlineVolume) for VTK applications built against an install.

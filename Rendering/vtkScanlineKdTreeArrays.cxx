@@ -9,6 +9,7 @@
 #include "vtkTypeUInt64Array.h"
 
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -153,6 +154,13 @@ bool Read(vtkFieldData* fd, Contents& c, std::string& why)
     why = "its triangle count is invalid";
     return false;
   }
+  // Converted to int below: out of int's range (or NaN) no cast may take it.
+  const double leafThreshold = info->GetValue(2);
+  if (!(leafThreshold >= 0 && leafThreshold <= std::numeric_limits<int>::max()))
+  {
+    why = "its leaf threshold is invalid";
+    return false;
+  }
   const vtkIdType nn = n->GetNumberOfTuples();
   std::vector<slv::KdNode> nodes(nn);
   for (vtkIdType i = 0; i < nn; ++i)
@@ -171,7 +179,9 @@ bool Read(vtkFieldData* fd, Contents& c, std::string& why)
     d.occupied = getBox(t + 18);
     d.margin = getBox(t + 24);
     const double* x = t + kIndex;
-    if (x[0] < 0 || x[1] < 0 || x[2] < 0 || x[5] < 0 || x[3] > nn || x[4] > nn)
+    // The depth is an int32 (isIndex allows up to 2^32 - 1).
+    if (x[0] < 0 || x[1] < 0 || x[2] < 0 || x[5] < 0 ||
+        x[5] > std::numeric_limits<std::int32_t>::max() || x[3] > nn || x[4] > nn)
     {
       why = "node " + std::to_string(i) + " has an index out of range";
       return false;
@@ -187,7 +197,7 @@ bool Read(vtkFieldData* fd, Contents& c, std::string& why)
   if (!c.tree.assign(std::move(nodes), std::move(idv), static_cast<std::size_t>(elements), why))
     return false;
   c.signatures.assign(grids->GetPointer(0), grids->GetPointer(0) + grids->GetNumberOfTuples());
-  c.leafThreshold = static_cast<int>(info->GetValue(2));
+  c.leafThreshold = static_cast<int>(leafThreshold);
   c.pointFields.clear();
   c.cellFields.clear();
   for (int i = 0; i < fd->GetNumberOfArrays(); ++i)

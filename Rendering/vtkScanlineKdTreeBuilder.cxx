@@ -29,20 +29,37 @@ vtkStandardNewMacro(vtkScanlineKdTreeBuilder);
 
 namespace
 {
+/// Blocks the scene builder renders cells of: not a rectilinear grid short
+/// of coordinates, nor a block whose ghost or IBlank arrays have the wrong
+/// length (which it skips, and which would be read past their end here).
+bool sampled(vtkDataSet* ds)
+{
+  if (vtkPolyData::SafeDownCast(ds) || !vtkScanlineSceneBuilder::CoordinatesFit(ds))
+    return false;
+  const char* ghost = vtkDataSetAttributes::GhostArrayName();
+  const vtkIdType np = ds->GetNumberOfPoints(), nc = ds->GetNumberOfCells();
+  for (vtkDataArray* a :
+    { ds->GetPointData()->GetArray(ghost), ds->GetPointData()->GetArray("IBlank") })
+    if (a && a->GetNumberOfTuples() != np)
+      return false;
+  vtkDataArray* cellGhosts = ds->GetCellData()->GetArray(ghost);
+  return !cellGhosts || cellGhosts->GetNumberOfTuples() == nc;
+}
+
 std::vector<vtkDataSet*> leaves(vtkDataObject* input)
 {
   std::vector<vtkDataSet*> out;
   // Surfaces (vtkPolyData) carry no volume field the preview approximates.
   if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
-    if (!vtkPolyData::SafeDownCast(ds))
+    if (sampled(ds))
       out.push_back(ds);
   }
   else if (auto* tree = vtkDataObjectTree::SafeDownCast(input))
   {
     for (vtkDataObject* block : vtkScanlineLeaves(tree))
       if (auto* leaf = vtkDataSet::SafeDownCast(block))
-        if (!vtkPolyData::SafeDownCast(leaf))
+        if (sampled(leaf))
           out.push_back(leaf);
   }
   return out;
@@ -76,13 +93,25 @@ struct Samples
           continue;
         }
         ds->GetCellPoints(i, ids);
+        // Point ids outside the block (a corrupt cell, which the scene
+        // builder skips; a structured grid with fewer points than its
+        // dimensions) name no point: GetPoint would read past the array.
+        const vtkIdType np = ds->GetNumberOfPoints();
         slv::Vec3 c;
+        vtkIdType used = 0;
         for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
         {
-          ds->GetPoint(ids->GetId(k), p);
+          const vtkIdType id = ids->GetId(k);
+          if (id < 0 || id >= np)
+            continue;
+          ds->GetPoint(id, p);
           c = c + slv::Vec3{ p[0], p[1], p[2] };
+          ++used;
         }
-        positions[base + i] = (1.0 / std::max<vtkIdType>(1, ids->GetNumberOfIds())) * c;
+        positions[base + i] = used ? (1.0 / used) * c
+                                   : slv::Vec3{ std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN() };
       }
       // PLOT3D IBLANK <= 0: a hole, or a fringe value owned by another grid;
       // and the ghosts the scene builder leaves out (hidden points, hidden
@@ -106,9 +135,8 @@ struct Samples
         v.resize(base + n);
         for (vtkIdType i = 0; i < n; ++i)
         {
-          const bool hidden =
-            (iblank && iblank->GetTuple1(i) <= 0) ||
-            (ghosts && static_cast<unsigned char>(ghosts->GetTuple1(i)) & skipped);
+          const bool hidden = (iblank && iblank->GetTuple1(i) <= 0) ||
+                              (ghosts && vtkScanlineSceneBuilder::GhostBits(ghosts, i) & skipped);
           v[base + i] = hidden ? std::numeric_limits<float>::quiet_NaN()
                                : static_cast<float>(arr->GetComponent(i, 0));
         }

@@ -48,7 +48,7 @@ std::vector<unsigned char> visibility(
   {
     vis.assign(n, 1);
     for (vtkIdType i = 0; i < n; ++i)
-      if (static_cast<unsigned char>(ghost->GetTuple1(i)) & hiddenBit)
+      if (vtkScanlineSceneBuilder::GhostBits(ghost, i) & hiddenBit)
         vis[i] = 0;
   }
   return vis;
@@ -177,6 +177,26 @@ slv::Vec3 vtkScanlineSceneBuilder::NormalToWorld(const slv::Vec3& v) const
     n[6] * v.x + n[7] * v.y + n[8] * v.z };
   const double len = std::sqrt(slv::dot(w, w));
   return len > 0 ? (1.0 / len) * w : w;
+}
+
+unsigned char vtkScanlineSceneBuilder::GhostBits(vtkDataArray* ghosts, vtkIdType i)
+{
+  const double v = ghosts->GetTuple1(i);
+  return v >= 0 && v <= 255 ? static_cast<unsigned char>(v) : 0;
+}
+
+bool vtkScanlineSceneBuilder::CoordinatesFit(vtkDataSet* ds)
+{
+  auto* rg = vtkRectilinearGrid::SafeDownCast(ds);
+  if (!rg)
+    return true;
+  int dims[3];
+  rg->GetDimensions(dims);
+  vtkDataArray* axes[3] = { rg->GetXCoordinates(), rg->GetYCoordinates(), rg->GetZCoordinates() };
+  for (int k = 0; k < 3; ++k)
+    if (!axes[k] || axes[k]->GetNumberOfTuples() < dims[k])
+      return false;
+  return true;
 }
 
 bool vtkScanlineSceneBuilder::GetColourFields() const
@@ -428,6 +448,13 @@ bool vtkScanlineSceneBuilder::AddBlock(
                                    << ds->GetNumberOfCells()
                                    << " cells exceed a block's limit of 2^32 - 2 points and 2^31 "
                                       "- 2 cells (split it into several blocks); block skipped.");
+    return false;
+  }
+  if (!vtkScanlineSceneBuilder::CoordinatesFit(ds))
+  {
+    vtkErrorWithObjectMacro(owner, << name
+                                   << ": a rectilinear grid with fewer coordinates than its "
+                                      "dimensions; block skipped.");
     return false;
   }
   const bool structured = vtkStructuredGrid::SafeDownCast(ds) || vtkImageData::SafeDownCast(ds) ||

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkDataObject;
 class vtkDataSet;
 class vtkPolyData;
@@ -138,6 +139,14 @@ public:
   /// Does some grid colour by a field of its own (dependent components or
   /// a separate opacity array)?
   bool GetColourFields() const;
+  /// The ghost bits of tuple i of a vtkGhostType array. VTK's are unsigned
+  /// char; in a hand-made array of another type, a value outside 0..255 or
+  /// not a number (which no cast may take) is no ghost type: it hides nothing.
+  static unsigned char GhostBits(vtkDataArray* ghosts, vtkIdType i);
+  /// False for a vtkRectilinearGrid whose coordinate arrays are missing or
+  /// shorter than its dimensions: VTK would read its points past them.
+  /// True for any other dataset.
+  static bool CoordinatesFit(vtkDataSet* ds);
 
 protected:
   vtkScanlineSceneBuilder() = default;

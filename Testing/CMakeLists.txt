@@ -245,3 +245,23 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
       -P ${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake)
   set_tests_properties(Install.PlainVtkApplication PROPERTIES TIMEOUT 300)
 endif()
+
+# The VTK adapter's fuzz target (Fuzz/, libFuzzer with SCANLINE_BUILD_FUZZERS)
+# replays its regressions here without libFuzzer, in every build; its
+# FuzzedDataProvider.h comes with clang, found as Core/test finds it.
+file(GLOB fuzz_vtk_provider_dirs /usr/lib/llvm-*/lib/clang/*/include)
+find_path(SCANLINE_FUZZED_DATA_PROVIDER_DIR fuzzer/FuzzedDataProvider.h
+  HINTS ${fuzz_vtk_provider_dirs})
+if(SCANLINE_FUZZED_DATA_PROVIDER_DIR)
+  # The header alone: clang's include directory would shadow gcc's own headers.
+  configure_file(${SCANLINE_FUZZED_DATA_PROVIDER_DIR}/fuzzer/FuzzedDataProvider.h
+    ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include/fuzzer/FuzzedDataProvider.h COPYONLY)
+  add_executable(FuzzVtkReplay Fuzz/FuzzVtkAdapter.cxx ${PROJECT_SOURCE_DIR}/Core/fuzz/ReplayMain.cpp)
+  target_include_directories(FuzzVtkReplay SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include)
+  target_link_libraries(FuzzVtkReplay PRIVATE ScanlineVolume::Rendering ScanlineVolume::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  add_test(NAME Fuzz.VtkAdapterRegressions
+    COMMAND FuzzVtkReplay ${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions)
+else()
+  message(STATUS "No fuzzer/FuzzedDataProvider.h (clang): the VTK adapter's fuzz regressions are replayed by scripts/fuzz.sh only")
+endif()

@@ -13,7 +13,7 @@
 #                 VTK-only build: Debian 13 cannot install libvtk9-dev beside
 #                 python3-paraview (forky's ParaView is built on it, so there
 #                 the ParaView list has it already)
-#   --build-only  leave out the host-only tools (clang for the fuzz target,
+#   --build-only  leave out the host-only tools (clang and its OpenMP for the fuzz targets,
 #                 clang-format, matplotlib for the benchmark plots, mmdebstrap
 #                 for the other releases' roots)
 #
@@ -50,7 +50,7 @@ list_for() { # suite flavour(paraview|vtk) build_only(0|1)
       ;;
   esac
   local host=()
-  [ "$build_only" = 1 ] || host=(clang clang-format python3-matplotlib python3-numpy mmdebstrap)
+  [ "$build_only" = 1 ] || host=(clang libomp-dev clang-format python3-matplotlib python3-numpy mmdebstrap)
   printf '%s\n' "${build[@]}" "${main[@]}" "${find[@]}" "${host[@]}"
 }
 

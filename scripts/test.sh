@@ -13,11 +13,11 @@
 #
 #   SCANLINE_ROOTS_TO_TEST  the roots to test (default "trixie forky trixie-vtk";
 #                           empty: the host only)
-#   SCANLINE_FUZZ_SECONDS   how long to fuzz (default 300)
+#   SCANLINE_FUZZ_SECONDS   how long to fuzz, all targets together (default 480)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 roots_to_test=${SCANLINE_ROOTS_TO_TEST-trixie forky trixie-vtk}
-fuzz_seconds=${SCANLINE_FUZZ_SECONDS:-300}
+fuzz_seconds=${SCANLINE_FUZZ_SECONDS:-480}
 started=$(date +%s)
 stamp() { echo "== [$(($(date +%s) - started)) s] $*"; }
 

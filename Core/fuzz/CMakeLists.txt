@@ -1,4 +1,6 @@
-# libFuzzer target for the VTK-free core (case 9 of Testing/Stability.md).
+# libFuzzer targets for the VTK-free core (case 9 of Testing/Stability.md):
+# scanline-fuzz and scanline-fuzz-large (the builders and the renderer),
+# scanline-fuzz-kdtree (the k-d tree, culling, preview, raw face sets).
 # A project of its own, built with clang (Debian's clang package carries
 # libFuzzer):
 #   CXX=clang++ cmake -S Core/fuzz -B build/fuzz -G Ninja && cmake --build build/fuzz
@@ -10,12 +12,21 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "")
 set(sanitizers "-fsanitize=address,undefined -fno-sanitize-recover=undefined")
-# The core itself is instrumented for coverage and sanitized; no OpenMP (one
-# thread, deterministic, and libFuzzer's process model).
-set(CMAKE_DISABLE_FIND_PACKAGE_OpenMP ON)
+# The core itself is instrumented for coverage and sanitized, with OpenMP
+# (clang's libomp): the harness renders each frame on 1, 2 and 3 threads and
+# compares the bits.
+find_package(OpenMP REQUIRED)
 string(APPEND CMAKE_CXX_FLAGS " -fsanitize=fuzzer-no-link ${sanitizers}")
 add_subdirectory(.. core)
-add_executable(scanline-fuzz FuzzRenderer.cpp)
-target_link_libraries(scanline-fuzz PRIVATE ScanlineVolumeCore)
 separate_arguments(sanitizer_list UNIX_COMMAND "${sanitizers}")
-target_link_options(scanline-fuzz PRIVATE -fsanitize=fuzzer ${sanitizer_list})
+add_library(scanline-fuzz-inputs STATIC FuzzInputs.cpp FuzzRenderer.cpp FuzzKdTree.cpp)
+target_link_libraries(scanline-fuzz-inputs PUBLIC ScanlineVolumeCore)
+foreach(target scanline-fuzz:FuzzMain scanline-fuzz-large:FuzzLargeMain
+    scanline-fuzz-kdtree:FuzzKdTreeMain)
+  string(REPLACE ":" ";" parts ${target})
+  list(GET parts 0 name)
+  list(GET parts 1 main)
+  add_executable(${name} ${main}.cpp)
+  target_link_libraries(${name} PRIVATE scanline-fuzz-inputs)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer ${sanitizer_list})
+endforeach()

@@ -1,5 +1,7 @@
 #include "CoincidentPoints.h"
 
+#include "CellValidity.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,11 +11,6 @@ namespace slv
 {
 namespace
 {
-bool finite(const Vec3& p)
-{
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 double length(const Vec3& a, const Vec3& b)
 {
   const Vec3 e = b - a;
@@ -65,11 +62,11 @@ std::size_t weldCoincidentPoints(std::array<int, 3> dims, std::vector<Vec3>& poi
       {
         const int at[3] = { i, j, k };
         const std::size_t p = i + stride[1] * j + stride[2] * k;
-        if (!finite(P[p]))
+        if (!isFinite(P[p]))
           continue;
         for (int d = 0; d < 3; ++d)
         {
-          if (at[d] + 1 >= n[d] || !finite(P[p + stride[d]]))
+          if (at[d] + 1 >= n[d] || !isFinite(P[p + stride[d]]))
             continue;
           const double e = length(P[p], P[p + stride[d]]);
           longest[p] = std::max(longest[p], e);
@@ -87,7 +84,7 @@ std::size_t weldCoincidentPoints(std::array<int, 3> dims, std::vector<Vec3>& poi
               if (a < 0 || a >= n[e2])
                 continue;
               const std::size_t q = s > 0 ? p + stride[e2] : p - stride[e2];
-              if (finite(P[q]) && finite(P[q + stride[d]]))
+              if (isFinite(P[q]) && isFinite(P[q + stride[d]]))
                 parallel = std::max(parallel, length(P[q], P[q + stride[d]]));
             }
           }
@@ -111,7 +108,7 @@ std::size_t weldCoincidentPoints(std::array<int, 3> dims, std::vector<Vec3>& poi
         const bool face =
           i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1;
         const std::size_t p = i + stride[1] * j + stride[2] * k;
-        if (face && finite(P[p]) && longest[p] > 0)
+        if (face && isFinite(P[p]) && longest[p] > 0)
           onFace.push_back(static_cast<std::uint32_t>(p));
       }
   const Vec3 axis{ 0.5773, 0.5821, 0.5726 };

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace slv
 {
 namespace
 {
+constexpr double kFloatMax = std::numeric_limits<float>::max();
+
 /// Local coordinates of p in the region, in [0, 1] (0.5 on a flat axis).
 void local(const Box& r, const Vec3& p, double t[3])
 {
@@ -116,6 +119,11 @@ struct Fitter
         for (int q = r + 1; q < 8; ++q)
           M[r][q] = M[q][r];
       solve8(M, b, c);
+      // A fit may extrapolate to its corners beyond float's range (samples
+      // near 3e38): stored corners saturate there, and the error term is
+      // measured against what is stored.
+      for (double& v : c)
+        v = std::clamp(v, -kFloatMax, kFloatMax);
       // A child keeps its parent's function (restricted to it, still
       // trilinear) unless its own fit deviates less from its samples: so
       // the error term never grows from a node to its children, and a
@@ -124,7 +132,12 @@ struct Fitter
       const double inheritedHere = i == 0 ? own : maxDeviation(n.region, prior, samples);
       if (inheritedHere < own)
         std::copy(prior, prior + 8, c);
-      err = static_cast<float>(std::min(own, inheritedHere));
+      // The parent's function deviates from this node's samples, a subset
+      // of its own, by at most the parent's error; more is the rounding of
+      // restricting it to this region (the fuzzer found 1e-17 over 0), so
+      // the parent's error caps the term.
+      err = static_cast<float>(std::min(kFloatMax,
+        i == 0 ? own : std::min({ own, inheritedHere, static_cast<double>(inherited) })));
     }
     for (int k = 0; k < 8; ++k)
       corners[8 * i + k] = static_cast<float>(c[k]);

@@ -27,13 +27,18 @@ std::size_t mulAdd(std::size_t a, std::size_t b, std::size_t c)
 /// MemAvailable from /proc/meminfo, in bytes.
 std::size_t systemAvailable()
 {
+  // Line by line: a line without a unit (HugePages_Total) would shift a
+  // word-by-word reader out of step.
   std::ifstream in("/proc/meminfo");
-  std::string key;
-  std::uint64_t kb = 0;
-  std::string unit;
-  while (in >> key >> kb >> unit)
-    if (key == "MemAvailable:")
-      return mulAdd(static_cast<std::size_t>(kb), 1024, 0);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("MemAvailable:", 0) == 0)
+    {
+      std::istringstream words(line.substr(std::string("MemAvailable:").size()));
+      std::uint64_t kb = 0;
+      if (words >> kb)
+        return mulAdd(static_cast<std::size_t>(kb), 1024, 0);
+    }
   return kUnknown;
 }
 
@@ -50,9 +55,12 @@ std::size_t addressSpaceLeft()
       words >> soft;
       break;
     }
-  if (soft.empty() || soft == "unlimited")
+  // Parsed without std::stoull, which throws on a malformed line.
+  std::istringstream number(soft);
+  std::uint64_t parsed = 0;
+  if (!(number >> parsed))
     return kUnknown;
-  const std::size_t limit = static_cast<std::size_t>(std::stoull(soft));
+  const std::size_t limit = static_cast<std::size_t>(parsed);
   std::ifstream statm("/proc/self/statm");
   std::size_t pages = 0;
   if (!(statm >> pages))
@@ -74,7 +82,6 @@ std::size_t frameBytes(
     gradients = gradients || !g->gradients.empty();
     colours = colours || g->surface || g->hasColourField();
   }
-  (void)settings;
   std::size_t perVertex = sizeof(ScreenVertex) + sizeof(double) + 1;
   if (gradients)
     perVertex += sizeof(Vec3);

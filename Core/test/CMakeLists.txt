@@ -35,9 +35,9 @@ target_include_directories(CoreAllocationTests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(CoreAllocationTests PRIVATE ScanlineVolumeCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(CoreAllocationTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
-# The fuzz target's regressions, replayed by ctest without libFuzzer (its
+# The fuzz targets' regressions, replayed by ctest without libFuzzer (its
 # FuzzedDataProvider.h comes with clang, which the host's set-up installs),
-# with OpenMP: the target then also checks several threads against one.
+# with OpenMP: the targets then also check several threads against one.
 # Named outside Core.*, which the single-threaded core stage selects and
 # builds alone.
 file(GLOB fuzz_provider_dirs /usr/lib/llvm-*/lib/clang/*/include)
@@ -46,11 +46,25 @@ if(SCANLINE_FUZZED_DATA_PROVIDER_DIR)
   # The header alone: clang's include directory would shadow gcc's own headers.
   configure_file(${SCANLINE_FUZZED_DATA_PROVIDER_DIR}/fuzzer/FuzzedDataProvider.h
     ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include/fuzzer/FuzzedDataProvider.h COPYONLY)
-  add_executable(FuzzReplay ../fuzz/FuzzRenderer.cpp ../fuzz/ReplayMain.cpp)
-  target_include_directories(FuzzReplay SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include)
-  target_link_libraries(FuzzReplay PRIVATE ScanlineVolumeCore)
-  add_test(NAME Fuzz.Regressions
-    COMMAND FuzzReplay ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/regressions)
+  set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)
+  add_library(FuzzHarness STATIC
+    ${fuzz_dir}/FuzzInputs.cpp ${fuzz_dir}/FuzzRenderer.cpp ${fuzz_dir}/FuzzKdTree.cpp)
+  target_include_directories(FuzzHarness SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/fuzz-include)
+  target_link_libraries(FuzzHarness PUBLIC ScanlineVolumeCore)
+  # target, its entry point, the test, its inputs
+  foreach(replay
+      FuzzReplay:FuzzMain:Fuzz.Regressions:regressions
+      FuzzLargeReplay:FuzzLargeMain:Fuzz.LargeRegressions:regressions-large
+      FuzzKdTreeReplay:FuzzKdTreeMain:Fuzz.KdTreeRegressions:regressions-kdtree)
+    string(REPLACE ":" ";" parts ${replay})
+    list(GET parts 0 target)
+    list(GET parts 1 main)
+    list(GET parts 2 test)
+    list(GET parts 3 inputs)
+    add_executable(${target} ${fuzz_dir}/${main}.cpp ${fuzz_dir}/ReplayMain.cpp)
+    target_link_libraries(${target} PRIVATE FuzzHarness)
+    add_test(NAME ${test} COMMAND ${target} ${fuzz_dir}/${inputs})
+  endforeach()
 else()
   message(STATUS "No fuzzer/FuzzedDataProvider.h (clang): the fuzz regressions are replayed by scripts/fuzz.sh only")
 endif()

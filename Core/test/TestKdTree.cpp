@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
+#include <sstream>
 
 using namespace slv;
 
@@ -41,6 +44,156 @@ std::vector<bool> bruteForce(const std::vector<Box>& boxes, const Box& q)
   for (std::size_t i = 0; i < boxes.size(); ++i)
     keep[i] = !boxes[i].empty() && q.overlaps(boxes[i]);
   return keep;
+}
+
+/// n boxes on a grid of 1/1024 in [0,1]^3 (mostly small, some large, some
+/// flat or points, some empty IDs), and reach boxes grown from them by one
+/// fixed margin per side: every sum is exact, so a node's margin gives each
+/// element's reach back bit for bit and the renderer's per-element test is
+/// exact too.
+void dyadicSoup(unsigned seed, std::size_t n, std::vector<Box>& boxes, std::vector<Box>& reach)
+{
+  std::mt19937 rng(seed);
+  const auto cell = [&](int range) { return static_cast<int>(rng() % range); };
+  const double q = 1.0 / 1024, grow[2][3] = { { 2 * q, 0, 5 * q }, { 0, 3 * q, q } };
+  boxes.assign(n, Box());
+  reach.assign(n, Box());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (i % 89 == 3)
+      continue;
+    const int size = (i % 13 == 0) ? 600 : 30;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int lo = cell(1024 - size);
+      const int w = (i % 17 == 4 && a == 1) || i % 29 == 6 ? 0 : cell(size + 1);
+      boxes[i].lo[a] = lo * q;
+      boxes[i].hi[a] = (lo + w) * q;
+      reach[i].lo[a] = boxes[i].lo[a] - grow[0][a];
+      reach[i].hi[a] = boxes[i].hi[a] + grow[1][a];
+    }
+  }
+}
+
+struct SelectionCounts
+{
+  std::size_t candidates = 0, kept = 0, wholeRanges = 0, partialRanges = 0;
+};
+
+/// The exact box query as the renderer makes it (Renderer.cpp, cull): the
+/// ranges of KdTree::select with boxTest, a whole range kept entirely, each
+/// own element of a Partial node kept when its box grown by the node's
+/// margin (mayReach) overlaps the query. The kept IDs must be exactly those
+/// whose reach box overlaps q by brute force, the candidates must hold them
+/// all, and no ID may be listed twice: returns what is wrong ("" if nothing).
+std::string selectionErrors(const KdTree& tree, const std::vector<Box>& boxes,
+  const std::vector<Box>& reach, const Box& q, SelectionCounts& counts)
+{
+  std::vector<KdTree::Range> ranges;
+  tree.select([&](const KdNode& n) { return KdTree::boxTest(n, q); }, ranges);
+  std::vector<int> listed(boxes.size(), 0), kept(boxes.size(), 0);
+  for (const KdTree::Range& r : ranges)
+  {
+    ++(r.whole ? counts.wholeRanges : counts.partialRanges);
+    const Box& margin = tree.nodes()[r.node].margin;
+    for (std::uint32_t k = r.begin; k < r.end; ++k)
+    {
+      const std::uint32_t id = tree.ids()[k];
+      ++listed[id];
+      Box b = boxes[id];
+      for (int a = 0; a < 3; ++a)
+      {
+        b.lo[a] -= margin.lo[a];
+        b.hi[a] += margin.hi[a];
+      }
+      if (r.whole || q.overlaps(b))
+        ++kept[id];
+    }
+  }
+  std::ostringstream twice, lost, missing, extra;
+  for (std::size_t id = 0; id < boxes.size(); ++id)
+  {
+    const bool truth = !boxes[id].empty() && q.overlaps(reach[id]);
+    if (listed[id] > 1)
+      twice << ' ' << id;
+    if (truth && listed[id] == 0)
+      lost << ' ' << id;
+    if (truth && kept[id] == 0)
+      missing << ' ' << id;
+    if (!truth && kept[id] > 0)
+      extra << ' ' << id;
+    counts.candidates += listed[id] > 0;
+    counts.kept += kept[id] > 0;
+  }
+  std::string errors;
+  const auto report = [&](const std::ostringstream& ids, const char* what)
+  {
+    if (!ids.str().empty())
+      errors += std::string(what) + ":" + ids.str() + "\n";
+  };
+  report(twice, "listed more than once");
+  report(lost, "overlapping, not among the candidates");
+  report(missing, "overlapping, not kept");
+  report(extra, "kept, not overlapping");
+  return errors;
+}
+
+/// Queries: random boxes of every size, partly outside the root; boxes of
+/// zero width on one, two and three axes (planes, lines, points) on element
+/// faces and corners, where closed boxes only touch, and on the root's
+/// splitting planes; boxes outside the root, touching it and one rounding
+/// beyond it; the root's region and reach themselves; an empty box.
+std::vector<Box> queries(unsigned seed, const std::vector<Box>& boxes, const KdTree& tree)
+{
+  std::mt19937 rng(seed);
+  const auto u = [&] { return (rng() >> 8) * (1.0 / 16777216.0); };
+  std::vector<Box> out;
+  for (int k = 0; k < 300; ++k)
+  {
+    const double size = k % 3 == 0 ? 0.03 : (k % 3 == 1 ? 0.25 : 0.9);
+    Box b;
+    const Vec3 c{ u() * 1.2 - 0.1, u() * 1.2 - 0.1, u() * 1.2 - 0.1 };
+    b.add(c);
+    b.add(Vec3{ c.x + size * u(), c.y + size * u(), c.z + size * u() });
+    out.push_back(b);
+  }
+  const Box& root = tree.nodes()[0].region;
+  for (std::size_t id = 0; id < boxes.size() && out.size() < 420; id += 25)
+  {
+    const Box& e = boxes[id];
+    if (e.empty())
+      continue;
+    Box point, line, plane;
+    point.add(e.corner(static_cast<int>(id % 8))); // touches e at a corner
+    out.push_back(point);
+    line = root;
+    line.lo[0] = line.hi[0] = e.hi[0]; // along z, on e's x face
+    line.lo[1] = line.hi[1] = 0.5 * (e.lo[1] + e.hi[1]);
+    out.push_back(line);
+    plane = root;
+    plane.lo[2] = plane.hi[2] = e.lo[2];
+    out.push_back(plane);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    Box split = root; // the root's splitting plane on each axis
+    split.lo[a] = split.hi[a] = 0.5 * (root.lo[a] + root.hi[a]);
+    out.push_back(split);
+    Box touching = root, beyond = root, far = root;
+    touching.lo[a] = root.hi[a];
+    touching.hi[a] = root.hi[a] + 1;
+    beyond.lo[a] = std::nextafter(tree.nodes()[0].reach.hi[a], 2.0);
+    beyond.hi[a] = beyond.lo[a] + 1;
+    far.hi[a] = root.lo[a] - 1;
+    far.lo[a] = root.lo[a] - 2;
+    out.push_back(touching);
+    out.push_back(beyond);
+    out.push_back(far);
+  }
+  out.push_back(root);
+  out.push_back(tree.nodes()[0].reach);
+  out.push_back(Box());
+  return out;
 }
 
 struct Soup : ::testing::TestWithParam<unsigned>
@@ -134,6 +287,98 @@ TEST_P(Soup, BoxQueryReturnsExactlyTheOverlappingTriangles)
       truth += e;
     EXPECT_EQ(kept, truth);
     EXPECT_LE(candidates, boxes.size());
+  }
+}
+
+// Exact equality with brute force (nanoflann's test, here for box queries),
+// not only the count of the overlapping IDs: no ID missing, none extra
+// after the per-element test, none twice, every one among the candidates.
+TEST_P(Soup, ExactBoxQueryEqualsBruteForceIdForId)
+{
+  const std::vector<Box> boxes = soup(GetParam(), 3000);
+  KdTree tree;
+  tree.build(boxes, {}, { 8, 30 });
+  ASSERT_FALSE(tree.empty());
+  SelectionCounts counts;
+  std::size_t truth = 0;
+  for (const Box& q : queries(GetParam() * 5 + 3, boxes, tree))
+  {
+    EXPECT_EQ(selectionErrors(tree, boxes, boxes, q, counts), "")
+      << "query [" << q.lo[0] << ", " << q.hi[0] << "] x [" << q.lo[1] << ", " << q.hi[1] << "] x ["
+      << q.lo[2] << ", " << q.hi[2] << "]";
+    for (const Box& e : boxes)
+      truth += !e.empty() && q.overlaps(e);
+  }
+  EXPECT_EQ(counts.kept, truth);
+  // Both paths ran, and the per-element test removed candidates.
+  EXPECT_GT(counts.wholeRanges, 0u);
+  EXPECT_GT(counts.partialRanges, 0u);
+  EXPECT_GT(counts.candidates, counts.kept);
+}
+
+// The same with reach boxes larger than the element boxes, unevenly per
+// side: the tree places elements by their boxes but must select by reach,
+// and the per-element test grows each box by its node's margin.
+TEST_P(Soup, ExactBoxQueryByReachEqualsBruteForceIdForId)
+{
+  std::vector<Box> boxes, reach;
+  dyadicSoup(GetParam(), 3000, boxes, reach);
+  KdTree tree;
+  tree.build(boxes, {}, { 8, 30 }, [&](std::uint32_t i) { return reach[i]; });
+  ASSERT_FALSE(tree.empty());
+  SelectionCounts counts;
+  for (const Box& q : queries(GetParam() * 5 + 4, boxes, tree))
+    EXPECT_EQ(selectionErrors(tree, boxes, reach, q, counts), "")
+      << "query [" << q.lo[0] << ", " << q.hi[0] << "] x [" << q.lo[1] << ", " << q.hi[1] << "] x ["
+      << q.lo[2] << ", " << q.hi[2] << "]";
+  EXPECT_GT(counts.wholeRanges, 0u);
+  EXPECT_GT(counts.partialRanges, 0u);
+  EXPECT_GT(counts.candidates, counts.kept);
+}
+
+// The check above catches a tree that selects wrongly: a node whose reach
+// misses one of its elements, a zeroed margin, an ID stored twice.
+TEST(KdTree, ExactSelectionCheckCatchesACorruptTree)
+{
+  std::vector<Box> boxes, reach;
+  dyadicSoup(9, 2000, boxes, reach);
+  KdTree good;
+  good.build(boxes, {}, { 8, 30 }, [&](std::uint32_t i) { return reach[i]; });
+  const std::vector<Box> all = queries(11, boxes, good);
+  const auto check = [&](const KdTree& t)
+  {
+    SelectionCounts counts;
+    std::string errors;
+    for (const Box& q : all)
+      errors += selectionErrors(t, boxes, reach, q, counts);
+    return errors;
+  };
+  EXPECT_EQ(check(good), "");
+  std::string why;
+  KdTree bad;
+  {
+    // A leaf's reach shrunk to its first element's box.
+    auto nodes = good.nodes();
+    std::size_t leaf = 0;
+    while (!(nodes[leaf].leaf() && nodes[leaf].end - nodes[leaf].begin > 2))
+      ++leaf;
+    nodes[leaf].reach = boxes[good.ids()[nodes[leaf].begin]];
+    ASSERT_TRUE(bad.assign(nodes, good.ids(), boxes.size(), why)) << why;
+    EXPECT_NE(check(bad).find("not among the candidates"), std::string::npos);
+  }
+  {
+    auto nodes = good.nodes();
+    for (KdNode& n : nodes)
+      for (int a = 0; a < 3; ++a)
+        n.margin.lo[a] = n.margin.hi[a] = 0;
+    ASSERT_TRUE(bad.assign(nodes, good.ids(), boxes.size(), why)) << why;
+    EXPECT_NE(check(bad).find("overlapping, not kept"), std::string::npos);
+  }
+  {
+    auto ids = good.ids();
+    ids[1] = ids[0];
+    ASSERT_TRUE(bad.assign(good.nodes(), ids, boxes.size(), why)) << why;
+    EXPECT_NE(check(bad).find("listed more than once"), std::string::npos);
   }
 }
 

@@ -124,22 +124,31 @@ TEST(Stability, PerspectiveDepthOfAThinSlabFarFromTheEye)
 // Case 2. 1,000 to 10,000 overlapping grids whose parallel faces are 1e-6 of
 // the volume's size apart. Grid k is the slab z in [k e, 0.5 + k e]. Under
 // Average every depth interval is covered by some of them with one value, so
-// the ray sees one medium over the union, of length 0.5 + (N - 1) e; under Sum
-// the optical depths add: N * 0.5 * sigma. A mis-sorted crossing or a
+// a ray sees one medium over the union, of thickness 0.5 + (N - 1) e; under
+// Sum the optical depths add: N * 0.5 * sigma. An oblique perspective camera
+// makes every ray cross the layers at its own angle and place, so the path
+// lengths are those thicknesses times |d| / |d_z| for its direction d, and
+// the faces are 1e-6 / |cos| apart along it. A mis-sorted crossing or a
 // negative length toggles a grid's inside state out of turn, which the
 // engine counts (state errors must be 0), and each crossing must be counted
-// once (fragments = 2 N per pixel). The opacity bound, 1e-5, allows float
+// once (fragments = 2 N per ray). The opacity bound, 1e-5, allows float
 // accumulation over N segments (measured: 4e-9 at worst).
 TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
 {
-  // With 10,000 layers a pixel holds 20,000 crossings and every interval is
-  // covered by up to 10,000 grids: the cost per pixel grows as the square of
-  // the layer count (the timings are in Testing/Stability.md's performance
-  // note), so that case renders 2 x 2 pixels.
+  // The cost is per ray and grows as the square of the layer count: with
+  // 10,000 layers a ray holds 20,000 crossings and its intervals are covered
+  // by up to 10,000 grids each (Testing/Stability.md's performance note).
+  // Measured here in the release build, 2 cores: about 0.4 s a ray under
+  // Average, 1.6 s under Sum. So the 10,000-layer case renders 8 x 8 = 64
+  // rays under Average, and 2 x 2 under Sum, its rays at four other angles;
+  // 1,000 layers render 8 x 8 under both.
+  Camera c;
+  c.position = { 0.78, 0.39, 1.77 }; // 30 degrees off the slabs' normal
+  c.focalPoint = { 0, 0, 0.25 };
+  c.viewAngle = 12; // every ray stays inside the slabs' |x|, |y| < 0.5 (checked below)
   for (int count : { 1000, 10000 })
   {
     const double e = 1e-6;
-    const int n = count > 1000 ? 2 : 8;
     std::vector<Grid> grids;
     grids.reserve(count);
     for (int k = 0; k < count; ++k)
@@ -147,10 +156,10 @@ TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
     std::vector<const Grid*> ptrs;
     for (const Grid& g : grids)
       ptrs.push_back(&g);
-    Camera c = slvtest::orthoCamera();
-    c.parallelScale = 0.4; // every pixel inside the slabs' x, y extent
+    const double top = 0.5 + (count - 1) * e;
     for (OverlapPolicy policy : { OverlapPolicy::Average, OverlapPolicy::Sum })
     {
+      const int n = count > 1000 && policy == OverlapPolicy::Sum ? 2 : 8;
       const double perUnit = policy == OverlapPolicy::Sum ? 0.2 / count : 0.2;
       TransferTable tf = constantPer(1.0, static_cast<float>(perUnit));
       RenderSettings rs;
@@ -161,20 +170,34 @@ TEST(Stability, ThousandsOfNearlyCoincidentFacesOfOverlappingGrids)
       rs.subdivisions = 1;
       RenderStats stats;
       Image im = slvtest::renderGrids(ptrs, c, n, n, tf, rs, &stats);
+      ASSERT_EQ(im.width, n);
+      ASSERT_EQ(im.height, n);
       const double sigma = -std::log1p(-perUnit);
-      const double tau =
-        policy == OverlapPolicy::Sum ? count * 0.5 * sigma : (0.5 + (count - 1) * e) * sigma;
-      const double expected = -std::expm1(-tau);
-      double worst = 0;
+      const double thickness = policy == OverlapPolicy::Sum ? count * 0.5 : top;
+      double worst = 0, minSecant = 1e300, maxSecant = 0;
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
         {
+          Vec3 o, d;
+          slvtest::pixelRay(c, n, i, j, o, d);
+          // The ray must leave through the top and bottom faces only.
+          for (double z : { 0.0, top })
+          {
+            const double t = (z - o.z) / d.z;
+            ASSERT_LT(std::abs(o.x + t * d.x), 0.45) << i << ", " << j;
+            ASSERT_LT(std::abs(o.y + t * d.y), 0.45) << i << ", " << j;
+          }
+          const double secant = std::sqrt(dot(d, d)) / std::abs(d.z);
+          minSecant = std::min(minSecant, secant);
+          maxSecant = std::max(maxSecant, secant);
+          const double expected = -std::expm1(-sigma * thickness * secant);
           const double a = alphaAt(im, i, j);
           ASSERT_TRUE(std::isfinite(a));
           worst = std::max(worst, std::abs(a - expected));
         }
-      std::printf("%d grids, %s: opacity %.8f expected, worst error %.2e, state errors %llu\n",
-        count, policy == OverlapPolicy::Sum ? "Sum" : "Average", expected, worst,
+      std::printf("%d grids, %s, %d rays (1/cos from %.6f to %.6f): worst error %.2e, state "
+                  "errors %llu\n",
+        count, policy == OverlapPolicy::Sum ? "Sum" : "Average", n * n, minSecant, maxSecant, worst,
         static_cast<unsigned long long>(stats.stateErrors));
       EXPECT_LT(worst, 1e-5);
       EXPECT_EQ(stats.stateErrors, 0u);

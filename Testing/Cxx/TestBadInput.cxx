@@ -15,6 +15,7 @@
 #include <vtkMultiBlockDataSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkRectilinearGrid.h>
 #include <vtkSphereSource.h>
 #include <vtkStringArray.h>
 #include <vtkStructuredGrid.h>
@@ -887,6 +888,41 @@ TEST(BadInput, FlatStructuredGridIsSkipped)
   EXPECT_EQ(d.messages->warnings, 2) << d.messages->text;
   EXPECT_TRUE(d.mentions("block 1")) << d.messages->text;
   EXPECT_TRUE(d.mentions("block 3")) << d.messages->text;
+  EXPECT_LT(maxDiff(img, alone(valid)), 1e-6);
+}
+
+// A rectilinear grid's points come from its coordinate arrays: one shorter
+// than the dimensions would have VTK read past it. The block is skipped
+// with an error naming it; the block beside it renders as alone.
+TEST(BadInput, RectilinearGridShortOfCoordinates)
+{
+  vtkNew<vtkRectilinearGrid> rg;
+  rg->SetDimensions(4, 4, 4);
+  vtkNew<vtkDoubleArray> x, y, z;
+  for (double v : { -0.4, 0.4 }) // 2 of 4
+    x->InsertNextValue(v);
+  for (int k = 0; k < 4; ++k)
+  {
+    y->InsertNextValue(-0.4 + 0.8 * k / 3);
+    z->InsertNextValue(-0.4 + 0.8 * k / 3);
+  }
+  rg->SetXCoordinates(x);
+  rg->SetYCoordinates(y);
+  rg->SetZCoordinates(z);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  s->SetNumberOfTuples(64);
+  s->Fill(0.5);
+  rg->GetPointData()->SetScalars(s);
+  auto valid = grid(5);
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, valid);
+  mb->SetBlock(1, rg);
+  Case c;
+  const auto img = c.run(mb);
+  EXPECT_EQ(c.messages->errors, 1) << c.messages->text;
+  EXPECT_TRUE(c.mentions("block 2: a rectilinear grid with fewer coordinates than its dimensions"))
+    << c.messages->text;
   EXPECT_LT(maxDiff(img, alone(valid)), 1e-6);
 }
 

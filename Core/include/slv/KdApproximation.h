@@ -15,6 +15,9 @@ namespace slv
 /// A node with too few samples to determine 8 values leans on its parent's
 /// function (a small ridge towards it), and one with no samples inherits the
 /// parent's function and error: the approximation is defined everywhere.
+/// Corners and error terms are finite floats: a fit that reaches beyond
+/// float's range saturates there, and an error term of FLT_MAX means at
+/// least that much.
 class KdApproximation
 {
 public:

@@ -44,6 +44,100 @@ const int Table41[9][3] = {
   { 53, 23, 50 },
 };
 
+// The density the class documents, written out here from its definition
+// (not EvaluateField: a test of the class against itself could not fail).
+// Design coordinates: p_out = (p_design - (0.085, 0, 0)) / 0.915.
+double Sq(double x)
+{
+  return x * x;
+}
+double Smooth(double t)
+{
+  t = std::min(std::max(t, 0.0), 1.0);
+  return t * t * (3 - 2 * t);
+}
+double Logistic(double x)
+{
+  return 1 / (1 + std::exp(-x));
+}
+double SoftMax0(double x, double w) // smooth max(x, 0)
+{
+  return x > 0 ? x + w * std::log1p(std::exp(-x / w)) : w * std::log1p(std::exp(x / w));
+}
+// Distance-like measure to a body of revolution about an x-parallel axis
+// through (y0, z0), z stretched by zs, from its tip xTip to the cut xEnd.
+template<typename R>
+double Body(
+  double x, double y, double z, double y0, double z0, double zs, double xTip, double xEnd, R radius)
+{
+  const double q = std::hypot(y - y0, (z - z0) / zs);
+  if (x < xTip)
+    return std::hypot(x - xTip, q);
+  if (x <= xEnd)
+    return std::max(q - radius(x), x - xEnd);
+  const double re = radius(xEnd);
+  return q <= re ? x - xEnd : std::hypot(x - xEnd, q - re);
+}
+double ShuttleDensity(const double out[3])
+{
+  const double x = out[0] * 0.915 + 0.085, y = out[1] * 0.915, z = out[2] * 0.915;
+  const auto fuselage = [](double s)
+  {
+    if (s <= -0.72)
+      return 0.0;
+    if (s < -0.48) // ellipsoidal nose, 0.24 long
+      return 0.095 * std::sqrt(std::max(0.0, 1 - Sq((-0.48 - s) / 0.24)));
+    if (s <= 0.22)
+      return 0.095;
+    return 0.095 - (0.095 - 0.62 * 0.095) * Smooth((s - 0.22) / (0.46 - 0.22)); // boat tail
+  };
+  const auto pod = [](double s)
+  {
+    if (s <= 0.16)
+      return 0.0;
+    return s < 0.22 ? 0.032 * std::sqrt(std::max(0.0, 1 - Sq((0.22 - s) / 0.06))) : 0.032;
+  };
+  const double solid = std::min({ Body(x, y, z, 0, 0, 1.1, -0.72, 0.42, fuselage),
+    Body(x, y, z, 0.078, 0.095, 1, 0.16, 0.44, pod),
+    Body(x, y, z, -0.078, 0.095, 1, 0.16, 0.44, pod) });
+  const double mask = Smooth((solid + 0.004) / 0.012);
+  const double body = std::exp(-SoftMax0(solid, 0.003) / 0.03);
+
+  const double r = std::hypot(y, z);
+  const double d = (x - (-0.77) - r * r / 0.1) / std::sqrt(1 + Sq(r / 0.05));
+  const double shell = std::exp(-Sq(d / 0.018)) / (1 + Sq(r / 0.15));
+  const double shock = Logistic(d / 0.006) * std::exp(-Sq(d / 0.35)) / (1 + Sq(r / 0.25));
+
+  const double a = std::sqrt(y * y + 0.02 * 0.02);
+  const double le = -0.10 + 1.18 * (a - 0.095), te = 0.42 - 0.03 * a / 0.40;
+  const double chord = std::min(std::max((x - le) / (te - le), 0.0), 1.0);
+  const double meanZ = -0.045 + 0.06 * (a - 0.095) + 0.008 * std::sin(vtkMath::Pi() * chord);
+  const double wing = Logistic((x - le) / 0.006) * Logistic((te - x) / 0.006) *
+                      Logistic((0.40 - a) / 0.006) * std::exp(-Sq((z - meanZ) / 0.025));
+  const double finLe = 0.12 + 0.80 * (z - 0.10), finTe = 0.44 - 0.04 * (z - 0.10) / 0.28;
+  const double fin = Logistic((x - finLe) / 0.006) * Logistic((finTe - x) / 0.006) *
+                     Logistic((0.38 - z) / 0.006) * Logistic((z - 0.08) / 0.006) *
+                     std::exp(-Sq(y / 0.025));
+  const double flap = Logistic((x - 0.40) / 0.006) * Logistic((0.51 - x) / 0.006) *
+                      Logistic((0.085 - a) / 0.006) * std::exp(-Sq((z + 0.092) / 0.015));
+
+  const double behind = SoftMax0(x - 0.42, 0.01);
+  const double wake =
+    Logistic((x - 0.42) / 0.015) *
+    std::exp(-(y * y + Sq(z - (0.02 - 0.05 * behind))) / Sq(0.07 + 0.18 * behind)) *
+    (0.5 + 0.5 * std::exp(-behind / 0.5));
+  const double pastExit = SoftMax0(x - 0.45, 0.01);
+  const double width = 0.018 + 0.05 * pastExit;
+  const double plumes = (std::exp(-(Sq(y) + Sq(z - 0.06)) / Sq(width)) +
+                          std::exp(-(Sq(y - 0.045) + Sq(z + 0.005)) / Sq(width)) +
+                          std::exp(-(Sq(y + 0.045) + Sq(z + 0.005)) / Sq(width))) *
+                        Logistic((x - 0.45) / 0.008) * std::exp(-pastExit / 0.45);
+
+  const double sum = 0.05 + 0.45 * shell + 0.04 * shock + 0.60 * body + 0.60 * (wing + fin + flap) +
+                     0.25 * wake + 0.40 * plumes;
+  return mask * (1 - std::exp(-1.5 * sum));
+}
+
 vtkSmartPointer<vtkMultiBlockDataSet> Make(double scale)
 {
   vtkNew<vtkScanlineShuttleSource> source;
@@ -448,10 +542,14 @@ TEST(vtkScanlineShuttleSource, NoPointsSharedBetweenGrids)
   EXPECT_EQ(shared, 0);
 }
 
+// Every point's stored density against the formula written out above, at
+// the stored (float) point: interior points and, counted apart, the
+// points on each block's faces, edges and corners; the tolerance is the
+// float storage (values below 1: half an ulp is 3e-8).
 TEST(vtkScanlineShuttleSource, DensityEqualsAnalyticField)
 {
   auto mb = Make(1.0);
-  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX, maxEval = 0;
   for (unsigned int b = 0; b < 9; ++b)
   {
     vtkStructuredGrid* g = Block(mb, b);
@@ -462,18 +560,37 @@ TEST(vtkScanlineShuttleSource, DensityEqualsAnalyticField)
     EXPECT_EQ(density->GetNumberOfTuples(), g->GetNumberOfPoints());
     EXPECT_EQ(g->GetPointData()->GetScalars(), density) << "Density is the active scalars";
     EXPECT_EQ(g->GetPointData()->GetNumberOfArrays(), 1);
-    double maxErr = 0;
-    for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      g->GetPoint(i, p);
-      const double v = density->GetTuple1(i);
-      maxErr = std::max(maxErr, std::abs(v - vtkScanlineShuttleSource::EvaluateField(p)));
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    EXPECT_LT(maxErr, 1e-6) << "grid " << b + 1;
+    int dims[3];
+    g->GetDimensions(dims);
+    double maxErr[2] = { 0, 0 }; // interior, boundary
+    vtkIdType boundary = 0, corners = 0, nonzero = 0;
+    for (int k = 0; k < dims[2]; ++k)
+      for (int j = 0; j < dims[1]; ++j)
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          const vtkIdType id = i + dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k);
+          const int onFaces = (i == 0 || i == dims[0] - 1) + (j == 0 || j == dims[1] - 1) +
+                              (k == 0 || k == dims[2] - 1);
+          double p[3];
+          g->GetPoint(id, p);
+          const double v = density->GetTuple1(id), f = ShuttleDensity(p);
+          double& err = maxErr[onFaces > 0];
+          err = std::max(err, std::abs(v - f));
+          boundary += onFaces > 0;
+          corners += onFaces == 3;
+          nonzero += f > 1e-3;
+          maxEval = std::max(maxEval, std::abs(vtkScanlineShuttleSource::EvaluateField(p) - f));
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+    EXPECT_LT(maxErr[0], 1e-7) << "grid " << b + 1 << ", interior points";
+    EXPECT_LT(maxErr[1], 1e-7) << "grid " << b + 1 << ", boundary points";
+    EXPECT_EQ(corners, 8) << "grid " << b + 1;
+    EXPECT_GT(boundary, 0) << "grid " << b + 1;
+    EXPECT_GT(nonzero, g->GetNumberOfPoints() / 2) << "grid " << b + 1 << ": mostly outside solids";
   }
+  // The shape checks below use EvaluateField: it is the same formula.
+  EXPECT_LT(maxEval, 1e-12);
   EXPECT_GE(lo, 0.0);
   EXPECT_LT(lo, 0.02) << "about 0 inside the vehicle";
   EXPECT_LE(hi, 1.05);
