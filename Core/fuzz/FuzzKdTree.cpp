@@ -219,7 +219,7 @@ void checkApproximation(const slv::KdTree& tree, const slv::KdApproximation& app
     if (!(err >= 0) || !std::isfinite(err))
       fail("an error term is negative or not finite", i);
     for (std::int32_t c : { nodes[i].left, nodes[i].right })
-      if (c >= 0 && approx.error(c) > err * (1 + 1e-6f) + 1e-30f)
+      if (c >= 0 && approx.error(c) > err)
         fail("a child's error term exceeds its parent's", i, c);
   }
   // Each sample down the nodes whose region holds it (both sides of a
@@ -258,13 +258,18 @@ void checkFaces(const slv::Grid& g, const char* what)
 {
   if (g.scalars.size() != (g.cellScalars ? g.numberOfCells() : g.points.size()) && !g.surface)
     fail(what, g.scalars.size(), g.points.size());
+  const std::int64_t cells = static_cast<std::int64_t>(g.numberOfCells());
   slv::Face f;
   for (std::size_t t = 0; g.faces && t < g.faces->size(); ++t)
     if (g.faces->face(t, f))
-      for (int k = 0; k < 3; ++k)
-        if (f.v[k] >= g.points.size() || f.cellPos >= std::int64_t(g.numberOfCells()) ||
-            f.cellNeg >= std::int64_t(g.numberOfCells()) || f.cellPos < -1 || f.cellNeg < -1)
-          fail(what, t, k);
+    {
+      for (std::uint32_t v : f.v)
+        if (v >= g.points.size())
+          fail(what, t, v);
+      for (std::int32_t c : { f.cellPos, f.cellNeg })
+        if (c < -1 || c >= cells)
+          fail(what, t, static_cast<std::size_t>(c));
+    }
 }
 
 bool sameImage(const slv::Image& a, const slv::Image& b)

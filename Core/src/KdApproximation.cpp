@@ -120,8 +120,8 @@ struct Fitter
           M[r][q] = M[q][r];
       solve8(M, b, c);
       // A fit may extrapolate to its corners beyond float's range (samples
-      // near 3e38): stored corners saturate there, and the error term is
-      // measured against what is stored.
+      // near its limit): stored corners saturate there, and the error term
+      // is measured against what is stored.
       for (double& v : c)
         v = std::clamp(v, -kFloatMax, kFloatMax);
       // A child keeps its parent's function (restricted to it, still
@@ -134,8 +134,7 @@ struct Fitter
         std::copy(prior, prior + 8, c);
       // The parent's function deviates from this node's samples, a subset
       // of its own, by at most the parent's error; more is the rounding of
-      // restricting it to this region (the fuzzer found 1e-17 over 0), so
-      // the parent's error caps the term.
+      // restricting it to this region, so the parent's error caps the term.
       err = static_cast<float>(std::min(kFloatMax,
         i == 0 ? own : std::min({ own, inheritedHere, static_cast<double>(inherited) })));
     }
