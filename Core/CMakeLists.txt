@@ -11,6 +11,7 @@ set(core_sources
   src/NearClip.cpp
   src/RayInterval.cpp
   src/Kernels.cpp
+  src/EmptySpace.cpp
   src/Gradients.cpp
   src/ActiveTriangleList.cpp
   src/SpanList.cpp

@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -474,6 +475,19 @@ bool vtkScanlineVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol, doub
       grids = std::move(preview);
       rs.tree = nullptr; // the tree indexes the cells, not the boxes
     }
+    else if (this->EmptySpaceSkipping && rs.blend == slv::BlendMode::Composite && !rs.depthProfile)
+    {
+      // Classified once per scene build and transfer function, not per frame.
+      vtkNew<vtkTimerLog> timer;
+      timer->StartTimer();
+      if (d.EmptySpace.update(grids, static_cast<std::uint64_t>(d.Scene->GetBuildCount()), table,
+            this->NumberOfThreads))
+      {
+        timer->StopTimer();
+        d.LastEmptySpaceBuildTime = timer->GetElapsedTime();
+      }
+      rs.emptySpace = &d.EmptySpace;
+    }
     slv::Renderer().render(grids, xf, table, rs, depthLimit, d.Image, stats);
     if (approx)
     {
@@ -661,6 +675,7 @@ void vtkScanlineVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreIntegrationTableSize: " << this->PreIntegrationTableSize << "\n";
   os << indent << "PreIntegrationBuildCount: " << this->GetPreIntegrationBuildCount() << "\n";
   os << indent << "UseKdTree: " << this->UseKdTree << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "PreviewDepth: " << this->PreviewDepth << "\n";
   os << indent << "PreviewTolerance: " << this->PreviewTolerance << "\n";
   os << indent << "KdTreeInUse: " << this->GetKdTreeInUse() << "\n";

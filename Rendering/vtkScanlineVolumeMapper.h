@@ -296,6 +296,37 @@ public:
 
   ///@{
   /**
+   * Exact empty-space skipping (slv::EmptySpace): under COMPOSITE_BLEND,
+   * leave out the faces between cells where the scalar opacity is zero over
+   * the cell's whole range and no other block reaches. The image is the
+   * same bit for bit; a transfer function that shows a feature then costs
+   * in proportion to the cells it shows. The cells are classified once per
+   * dataset and transfer function. 0 or 1, default 1 (on); off only for
+   * benchmarks and tests. Parallel (sort-first) frames do not skip yet.
+   */
+  vtkSetClampMacro(EmptySpaceSkipping, int, slv::settings::emptySpaceSkipping.lo,
+    slv::settings::emptySpaceSkipping.hi);
+  vtkGetMacro(EmptySpaceSkipping, int);
+  vtkBooleanMacro(EmptySpaceSkipping, int);
+  ///@}
+
+  ///@{
+  /**
+   * Empty-space statistics: the triangles the last frame left out, the
+   * cells found empty and the volume cells classified by the last
+   * classification, how many classifications there were (a camera change
+   * makes none) and the seconds the last one took.
+   */
+  vtkTypeUInt64 GetLastEmptySpaceTriangleCount() const;
+  vtkTypeUInt64 GetEmptyCellCount() const;
+  vtkTypeUInt64 GetTransparentCellCount() const; ///< empty or not alone (slv::EmptySpace)
+  vtkTypeUInt64 GetClassifiedCellCount() const;
+  int GetEmptySpaceBuildCount() const;
+  double GetLastEmptySpaceBuildTime() const;
+  ///@}
+
+  ///@{
+  /**
    * -1 (default): render the cells exactly. 0..64: draw the k-d tree's
    * approximation instead (thesis 3.4.3): the nodes at this depth (or
    * leaves above it) inside the restrict box, each a box with trilinear
@@ -568,6 +599,7 @@ protected:
   int TransferFunctionSamples = slv::settings::transferFunctionSamples.byDefault;
   int NumberOfThreads = slv::settings::numberOfThreads.byDefault;
   int UseKdTree = slv::settings::useKdTree.byDefault;
+  int EmptySpaceSkipping = slv::settings::emptySpaceSkipping.byDefault;
   int IntegrationMethod = slv::settings::integrationMethod.byDefault;
   int Subdivisions = slv::settings::subdivisions.byDefault;
   int QuadSplit = slv::settings::quadSplit.byDefault;

@@ -27,6 +27,8 @@ struct vtkScanlineVolumeMapper::Internals
   vtkNew<vtkScanlineScene> Scene;     ///< grids, k-d tree, gradients, materials
   vtkScanlineTransferTables Transfer; ///< sampled transfer function, pre-integration
   vtkScanlinePreviewCache Preview;    ///< the k-d tree preview's grid
+  slv::EmptySpace EmptySpace;         ///< faces the transfer function lets frames leave out
+  double LastEmptySpaceBuildTime = 0;
   vtkNew<vtkScanlineImageDrawer> Display;
   vtkNew<vtkScanlineDepthPeelingDrawer> Peeling; ///< inside VTK's dual depth peeling
   bool PeelingReady = false;                     ///< this frame's depth profile is uploaded

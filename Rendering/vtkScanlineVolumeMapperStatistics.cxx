@@ -193,3 +193,33 @@ vtkTypeBool vtkScanlineVolumeMapper::GetLastTrianglesReused() const
 {
   return this->Impl->SortFirst->GetLastReused() ? 1 : 0;
 }
+
+vtkTypeUInt64 vtkScanlineVolumeMapper::GetLastEmptySpaceTriangleCount() const
+{
+  return this->Impl->Stats.emptySpaceTriangles;
+}
+
+vtkTypeUInt64 vtkScanlineVolumeMapper::GetEmptyCellCount() const
+{
+  return this->Impl->EmptySpace.emptyCells();
+}
+
+vtkTypeUInt64 vtkScanlineVolumeMapper::GetClassifiedCellCount() const
+{
+  return this->Impl->EmptySpace.cells();
+}
+
+int vtkScanlineVolumeMapper::GetEmptySpaceBuildCount() const
+{
+  return this->Impl->EmptySpace.builds();
+}
+
+double vtkScanlineVolumeMapper::GetLastEmptySpaceBuildTime() const
+{
+  return this->Impl->LastEmptySpaceBuildTime;
+}
+
+vtkTypeUInt64 vtkScanlineVolumeMapper::GetTransparentCellCount() const
+{
+  return this->Impl->EmptySpace.transparentCells();
+}

@@ -4,6 +4,7 @@
 // the k-d tree's.
 #include "FuzzInputs.h"
 
+#include "slv/EmptySpace.h"
 #include "slv/NanCells.h"
 #include "slv/Renderer.h"
 #include "slv/StructuredGridBuilder.h"
@@ -381,5 +382,27 @@ void checkThreads(const std::vector<const slv::Grid*>& ptrs, const slv::ScreenTr
 #else
   (void)ptrs, (void)xf, (void)tf, (void)rs, (void)depth, (void)img;
 #endif
+}
+void checkEmptySpace(const std::vector<const slv::Grid*>& grids, const slv::ScreenTransform& xf,
+  const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth,
+  const slv::Image& img, const slv::RenderStats& stats)
+{
+  slv::EmptySpace es;
+  es.update(grids, 1, tf, 1);
+  slv::RenderSettings with = rs;
+  with.emptySpace = &es;
+  slv::Image again;
+  slv::RenderStats st;
+  slv::Renderer().render(grids, xf, tf, with, depth.empty() ? nullptr : depth.data(), again, st);
+  checkImage(again, xf, "the frame with empty-space skipping");
+  if (stats.stateErrors != 0 || st.stateErrors != 0 || stats.outOfMemory || st.outOfMemory)
+    return;
+  if (!std::equal(again.rgba.begin(), again.rgba.end(), img.rgba.begin(), img.rgba.end(),
+        [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); }))
+  {
+    std::fprintf(stderr, "empty-space skipping changed the image (%llu triangles left out)\n",
+      static_cast<unsigned long long>(st.emptySpaceTriangles));
+    std::abort();
+  }
 }
 } // namespace slvfuzz

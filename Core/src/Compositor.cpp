@@ -551,8 +551,12 @@ unsigned Compositor::shade(const Fragment* f, std::size_t n, double px, double p
       GridState& s = State[g];
       const bool wasInside = s.depth > 0;
       const bool before = f[k].cellBefore >= 0, after = f[k].cellAfter >= 0;
-      if (before != wasInside)
-        ++errors; // a missed crossing or a self-overlap; trust the face
+      // A missed crossing or a self-overlap; trust the face. Not counted
+      // at or beyond the ray's end, which composites nothing: there the
+      // box entry may not know the grid (its entry was culled, or the
+      // faces in between were empty space, EmptySpace.h).
+      if (before != wasInside && U[k] < uLimit)
+        ++errors;
       if (after && !before)
         ++s.depth;
       else if (!after && before)

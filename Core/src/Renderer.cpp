@@ -164,6 +164,39 @@ void hideGrids(const Effects& effects, FrameData& frame)
   }
 }
 
+/// Leaves out the faces the frame's EmptySpace drops (of those still
+/// selected); returns how many. Only where it is exact: Composite blending,
+/// no depth profile, built for these very grids.
+std::uint64_t skipEmptySpace(const RenderSettings& settings, const Effects& effects,
+  [[maybe_unused]] int threads, FrameData& frame)
+{
+  const EmptySpace* es = settings.emptySpace;
+  if (!es || effects.blend != BlendMode::Composite || settings.depthProfile ||
+      !es->matches(frame.grids))
+    return 0;
+  std::uint64_t dropped = 0;
+  for (std::size_t g = 0; g < frame.grids.size(); ++g)
+  {
+    const std::vector<unsigned char>* kept = es->kept(g);
+    if (!kept)
+      continue;
+    if (frame.selected.empty())
+      frame.selected.assign(frame.triangleOffset.back(), 1);
+    unsigned char* sel = frame.selected.data() + frame.triangleOffset[g];
+    const unsigned char* keep = kept->data();
+    const std::int64_t n = static_cast<std::int64_t>(kept->size());
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : dropped)
+#endif
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      dropped += sel[i] & (keep[i] ^ 1);
+      sel[i] &= keep[i];
+    }
+  }
+  return dropped;
+}
+
 /// The depth profile's knots while scanning, one list per scan-line (so
 /// that threads never share one), and each pixel's count.
 struct ProfileLines
@@ -516,6 +549,7 @@ bool prepareFrame(const std::vector<const Grid*>& grids, const ScreenTransform& 
   else if (settings.tree)
     stats.culledTriangles = cull(*settings.tree, xf, settings, frame, threads);
   hideGrids(plan.effects, frame);
+  stats.emptySpaceTriangles = skipEmptySpace(settings, plan.effects, threads, frame);
   // After the culling, which decides whether a cut face's pieces are kept.
   if (std::any_of(frame.projected.get(), frame.projected.get() + frame.vertexOffset.back(),
         [](unsigned char p) { return p == 0; }))

@@ -125,6 +125,9 @@ void SortFirst::distribute(const std::vector<const Grid*>& grids,
     return;
   FramePlan plan;
   planFrame(summaries, xf, tf, settings, nullptr, plan);
+  // Whether a cell is alone (EmptySpace.h) depends on the other processes'
+  // grids, which this one's EmptySpace has not seen.
+  plan.settings.emptySpace = nullptr;
   FrameData frame;
   if (!prepareFrame(grids, xf, plan, frame, stats))
     return;

@@ -22,7 +22,8 @@ add_executable(CoreTests
   TestPieceBatch.cpp
   TestNanCells.cpp
   TestDepthProfile.cpp
-  TestCollapsedGridLines.cpp)
+  TestCollapsedGridLines.cpp
+  TestEmptySpace.cpp)
 target_include_directories(CoreTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(CoreTests PRIVATE ScanlineVolumeCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(CoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -41,6 +41,14 @@ target_link_libraries(anchors PRIVATE ScanlineGroundTruth ScanlineReportScenes
   VTK::IOXML VTK::IOImage)
 vtk_module_autoinit(TARGETS anchors MODULES ${scanline_bench_gl_modules})
 
+# empty-space/: exact empty-space skipping on and off, side by side.
+add_executable(empty-space empty-space/empty-space.cxx)
+target_include_directories(empty-space PRIVATE ${scanline_bench_common})
+target_link_libraries(empty-space PRIVATE ScanlineReportScenes ScanlineVolume::Rendering
+  ScanlineVolume::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::RenderingCore VTK::RenderingVolume ${scanline_bench_gl_modules})
+vtk_module_autoinit(TARGETS empty-space MODULES ${scanline_bench_gl_modules})
+
 if(BUILD_TESTING)
   # Smoke tests, so that the harness cannot rot: the tiny scene, one frame
   # per renderer, no timing asserted; it fails only when a renderer errs or

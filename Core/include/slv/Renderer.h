@@ -3,6 +3,7 @@
 
 #include "slv/Box.h"
 #include "slv/DepthProfile.h"
+#include "slv/EmptySpace.h"
 #include "slv/Grid.h"
 #include "slv/KdTree.h"
 #include "slv/PreIntegration.h"
@@ -128,6 +129,14 @@ struct RenderSettings
   /// after the ones it indexes are never culled): subtrees outside the
   /// restrict box or the view are skipped before the Y-buckets (3.4.2).
   const KdTree* tree = nullptr;
+  /// Optional: the faces this transfer function lets a frame leave out
+  /// (EmptySpace.h, built for these grids and `tf`; the caller keeps it up
+  /// to date). Applied under Composite blending without a depth profile,
+  /// and only when built for exactly these grids; the image is the same
+  /// bit for bit, with fewer triangles to scan. Sort-first rendering
+  /// (SortFirst.h) ignores it: whether a cell is alone depends on every
+  /// process's grids.
+  const EmptySpace* emptySpace = nullptr;
 };
 
 /// One frame's statistics: what the renderer counted and timed, and what
@@ -142,8 +151,11 @@ struct RenderStats
   /// Inside/outside contradictions: missed crossings, or a grid overlapping itself.
   std::uint64_t stateErrors = 0;
   std::uint64_t culledTriangles = 0; ///< skipped by the k-d tree traversal
-  bool tooManyTriangles = false;     ///< over 2^32 - 1 triangle IDs: nothing rendered
-  bool aborted = false;              ///< RenderSettings::progress asked to stop: the image is empty
+  /// Left out as empty space (RenderSettings::emptySpace), of those the
+  /// tree kept.
+  std::uint64_t emptySpaceTriangles = 0;
+  bool tooManyTriangles = false; ///< over 2^32 - 1 triangle IDs: nothing rendered
+  bool aborted = false;          ///< RenderSettings::progress asked to stop: the image is empty
   /// The frame did not fit in memory: refused before allocating
   /// (frameBytes > allocatableBytes, MemoryBudget.h) or an allocation
   /// failed on the way; the image is empty (0 x 0).

@@ -54,6 +54,9 @@ inline constexpr Setting<int> quadSplit{ "QuadSplit", 2, 4, 2 };
 /// slv::BlendMode: Composite, Maximum, Minimum, Average intensity, Additive,
 /// Isosurface, Slice.
 inline constexpr Setting<int> blendMode{ "BlendMode", 0, 6, 0 };
+/// Leave out the faces between cells the transfer function shows nowhere
+/// (slv::EmptySpace): exact, so only benchmarks and tests turn it off.
+inline constexpr Setting<int> emptySpaceSkipping{ "EmptySpaceSkipping", 0, 1, 1 };
 /// Use an attached k-d tree (culling, previews).
 inline constexpr Setting<int> useKdTree{ "UseKdTree", 0, 1, 1 };
 /// -1 renders the cells; 0..64 draws the k-d tree's preview at that depth.

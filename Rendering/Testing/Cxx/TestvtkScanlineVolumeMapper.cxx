@@ -1275,3 +1275,91 @@ TEST(vtkScanlineVolumeMapper, AFrameThatCannotFitIsRefusedAndTheNextOneDrawn)
   EXPECT_TRUE(
     std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
 }
+
+namespace
+{
+/// Opaque only in a band of [0.7, 0.9]: a feature in a smooth field.
+vtkSmartPointer<vtkVolumeProperty> featureProperty(double peak = 0.6)
+{
+  auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> c;
+  c->AddRGBPoint(0, 0.1, 0.2, 1.0);
+  c->AddRGBPoint(1, 1.0, 0.3, 0.1);
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(0, 0);
+  o->AddPoint(0.7, 0);
+  o->AddPoint(0.8, peak);
+  o->AddPoint(0.9, 0);
+  o->AddPoint(1, 0);
+  prop->SetColor(c);
+  prop->SetScalarOpacity(o);
+  prop->SetScalarOpacityUnitDistance(0.1);
+  return prop;
+}
+
+double featureField(double x, double y, double z)
+{
+  return 0.5 + 0.45 * std::sin(2.1 * x + 0.5 * y) * std::cos(1.7 * z);
+}
+} // namespace
+
+// Empty-space skipping is exact: the same bits on and off, for one block and
+// for overlapping blocks, under each integration method; it classifies once
+// per dataset and transfer function (not per camera), and only under
+// composite blending.
+TEST(vtkScanlineVolumeMapper, EmptySpaceSkippingChangesNoPixel)
+{
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  const double lo2[3] = { 0.3, -0.6, -0.5 }, hi2[3] = { 1.6, 0.8, 1.2 };
+  auto one = box(lo, hi, 16, featureField);
+  vtkNew<vtkMultiBlockDataSet> two;
+  two->SetBlock(0, box(lo, hi, 14, featureField));
+  two->SetBlock(1, box(lo2, hi2, 11, featureField));
+  auto prop = featureProperty();
+  vtkNew<vtkScanlineVolumeMapper> defaults;
+  EXPECT_EQ(defaults->GetEmptySpaceSkipping(), 1);
+  defaults->SetEmptySpaceSkipping(5);
+  EXPECT_EQ(defaults->GetEmptySpaceSkipping(), 1);
+  for (vtkDataObject* data : std::initializer_list<vtkDataObject*>{ one, two })
+    for (int method :
+      { vtkScanlineVolumeMapper::HOMOGENEOUS, vtkScanlineVolumeMapper::PRE_INTEGRATED })
+    {
+      Render on, off;
+      for (Render* r : { &on, &off })
+      {
+        r->mapper->SetIntegrationMethod(method);
+        r->mapper->SetEarlyTerminationOpacity(0.99);
+        r->renderer->GetActiveCamera()->SetPosition(2.5, 1.5, 3.5);
+      }
+      off.mapper->EmptySpaceSkippingOff();
+      const std::vector<float> a = on.run(data, prop, 40, 40);
+      const std::vector<float> b = off.run(data, prop, 40, 40);
+      ASSERT_EQ(a.size(), 40u * 40 * 4);
+      EXPECT_EQ(maxDiff(a, b), 0.0) << data->GetClassName() << " method " << method;
+      double alpha = 0;
+      for (std::size_t k = 3; k < a.size(); k += 4)
+        alpha += a[k];
+      EXPECT_GT(alpha, 5.0) << "the feature shows";
+      EXPECT_GT(on.mapper->GetLastEmptySpaceTriangleCount(), 0u);
+      EXPECT_EQ(off.mapper->GetLastEmptySpaceTriangleCount(), 0u);
+      EXPECT_LT(on.mapper->GetLastActiveTriangleCount(), off.mapper->GetLastActiveTriangleCount());
+      EXPECT_GT(on.mapper->GetEmptyCellCount(), 0u);
+      EXPECT_LT(on.mapper->GetEmptyCellCount(), on.mapper->GetClassifiedCellCount());
+      EXPECT_EQ(off.mapper->GetEmptySpaceBuildCount(), 0);
+      // A camera change classifies nothing again; a transfer function does.
+      on.renderer->GetActiveCamera()->Azimuth(40);
+      on.run(data, prop, 40, 40);
+      EXPECT_EQ(on.mapper->GetEmptySpaceBuildCount(), 1);
+      EXPECT_GE(on.mapper->GetLastEmptySpaceBuildTime(), 0.0);
+      auto other = featureProperty(0.3);
+      on.run(data, other, 40, 40);
+      EXPECT_EQ(on.mapper->GetEmptySpaceBuildCount(), 2);
+      // Maximum intensity reads every crossing's scalar: nothing left out.
+      on.mapper->SetBlendModeToMaximumIntensity();
+      on.run(data, other, 40, 40);
+      EXPECT_EQ(on.mapper->GetLastEmptySpaceTriangleCount(), 0u);
+    }
+  std::ostringstream os;
+  defaults->Print(os);
+  EXPECT_NE(os.str().find("EmptySpaceSkipping: 1"), std::string::npos);
+}

@@ -5,12 +5,13 @@
 #   TARGET..., at low priority on two jobs: the machine is shared.
 #   BENCH_NO_BUILD=1 takes that build as it is (another build is running in
 #   it, or it was built at the commit to measure).
-# bench_bin: that build's bin folder.
+# bench_bin: that build's bin folder ($BENCH_BIN instead, when set: with
+#   BENCH_NO_BUILD=1, another build's tools, which the report then names).
 # product_commit: the commit a report is measured at, "+changes" where the
 #   product's sources differ from it (uncommitted edits would be measured).
 # machine: cores and CPU model. load: the load averages, to show how busy
 #   the machine was while the report was measured.
-bench_bin() { echo "build/${SCANLINE_BUILD_TAG:-}benchmark/bin"; }
+bench_bin() { echo "${BENCH_BIN:-build/${SCANLINE_BUILD_TAG:-}benchmark/bin}"; }
 bench_build() {
   [ -z "${BENCH_NO_BUILD:-}" ] || return 0
   cmake --preset benchmark >/dev/null
