@@ -1,8 +1,11 @@
 #include "slv/EmptySpace.h"
 
+#include "ThreadFailure.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -24,33 +27,56 @@ Box boundsOf(const Grid& g)
   return b;
 }
 
-/// One volume grid's faces: which to keep.
-struct GridClassifier
+/// A cell's bounds in float, rounded outwards: half the memory of a Box,
+/// and it still contains the cell.
+struct CellBox
 {
-  const Grid& grid;
-  const TransferTable& tf;
-  const std::vector<std::uint32_t>& prefix;
-  std::vector<Box> others; ///< the other volume grids' bounds that meet this one's
+  float lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3] = { -INFINITY, -INFINITY, -INFINITY };
+  void add(const Vec3& p)
+  {
+    const double c[3] = { p.x, p.y, p.z };
+    for (int a = 0; a < 3; ++a)
+    {
+      const float f = static_cast<float>(c[a]);
+      lo[a] = std::min(lo[a], double(f) > c[a] ? std::nextafter(f, -INFINITY) : f);
+      hi[a] = std::max(hi[a], double(f) < c[a] ? std::nextafter(f, INFINITY) : f);
+    }
+  }
+  bool empty() const { return !(lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2]); }
+  bool overlaps(const Box& b) const
+  {
+    for (int a = 0; a < 3; ++a)
+      if (!(lo[a] <= b.hi[a] && b.lo[a] <= hi[a]))
+        return false;
+    return true;
+  }
+};
 
-  std::uint64_t empties = 0, transparent = 0, dropped = 0;
+/// One volume grid's cells as its faces see them: the range of the values
+/// its faces give crossings (point scalars), whether one was not finite,
+/// and, where another grid's bounds meet this one's, its bounds.
+struct CellTable
+{
+  std::vector<float> lo, hi;
+  std::vector<unsigned char> bad;
+  std::vector<CellBox> boxes; ///< empty unless needed
+  Box all;                    ///< of the boxes
 
-  /// Per cell: the range of the values its faces give crossings (point
-  /// scalars), whether one was not finite, and its bounds where others
-  /// meet the grid's. Then empty = transparent over the range and alone.
-  std::vector<unsigned char> emptyCells()
+  CellTable(const Grid& grid, bool withBoxes)
   {
     const std::size_t nc = grid.numberOfCells();
-    const float inf = std::numeric_limits<float>::infinity();
-    std::vector<float> lo(nc, inf), hi(nc, -inf);
-    std::vector<unsigned char> bad(nc, 0);
-    std::vector<Box> boxes(others.empty() ? 0 : nc);
+    lo.assign(nc, INFINITY);
+    hi.assign(nc, -INFINITY);
+    bad.assign(nc, 0);
+    if (withBoxes)
+      boxes.assign(nc, CellBox{});
     const std::size_t np = grid.points.size();
     Face f;
     for (std::size_t id = 0; id < grid.faces->size(); ++id)
     {
       if (!grid.faces->face(id, f))
         continue;
-      float fl = inf, fh = -inf;
+      float fl = INFINITY, fh = -INFINITY;
       bool finite = true;
       for (std::uint32_t v : f.v)
       {
@@ -74,32 +100,127 @@ struct GridClassifier
         lo[c] = std::min(lo[c], fl);
         hi[c] = std::max(hi[c], fh);
         bad[c] = bad[c] || !finite;
-        if (!boxes.empty())
+        if (withBoxes)
           for (std::uint32_t v : f.v)
             if (v < np)
+            {
               boxes[c].add(grid.points[v]);
+              all.add(grid.points[v]);
+            }
       }
     }
+  }
+};
+
+/// Which bins of a box other grids' cells reach: a cell whose bins none
+/// reached meets no other grid's cell. Binning is monotone in each
+/// coordinate, so two boxes that meet share a bin; coordinates outside
+/// clamp to the edge bins.
+class Occupancy
+{
+public:
+  Occupancy(const Box& box, std::size_t cells)
+    : Region(box)
+  {
+    const double target = double(std::clamp<std::size_t>(cells, 512, std::size_t(1) << 21));
+    double ext[3], volume = 1;
+    int flat = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      ext[a] = box.hi[a] - box.lo[a];
+      if (ext[a] > 0)
+        volume *= ext[a];
+      else
+        ++flat;
+    }
+    const double h = flat < 3 ? std::pow(volume / target, 1.0 / (3 - flat)) : 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      N[a] = ext[a] > 0 && h > 0 ? int(std::clamp(std::ceil(ext[a] / h), 1.0, 256.0)) : 1;
+      Scale[a] = ext[a] > 0 ? N[a] / ext[a] : 0;
+    }
+    Bits.assign(std::size_t(N[0]) * N[1] * N[2], 0);
+  }
+  void mark(const CellBox& b)
+  {
+    int r[6];
+    if (range(b, r))
+      for (int k = r[4]; k <= r[5]; ++k)
+        for (int j = r[2]; j <= r[3]; ++j)
+          std::fill_n(Bits.begin() + index(r[0], j, k), r[1] - r[0] + 1, 1);
+  }
+  bool reached(const CellBox& b) const
+  {
+    int r[6];
+    if (!range(b, r))
+      return false;
+    for (int k = r[4]; k <= r[5]; ++k)
+      for (int j = r[2]; j <= r[3]; ++j)
+        for (int i = r[0]; i <= r[1]; ++i)
+          if (Bits[index(i, j, k)])
+            return true;
+    return false;
+  }
+
+private:
+  std::size_t index(int i, int j, int k) const { return (std::size_t(k) * N[1] + j) * N[0] + i; }
+  int bin(int a, double x) const
+  {
+    const double t = (x - Region.lo[a]) * Scale[a];
+    return t > 0 ? int(std::min(t, double(N[a] - 1))) : 0; // NaN cannot occur
+  }
+  /// The bins of b, false when b misses the region (then it reaches none).
+  bool range(const CellBox& b, int r[6]) const
+  {
+    if (b.empty() || !b.overlaps(Region))
+      return false;
+    for (int a = 0; a < 3; ++a)
+    {
+      r[2 * a] = bin(a, b.lo[a]);
+      r[2 * a + 1] = bin(a, b.hi[a]);
+    }
+    return true;
+  }
+
+  Box Region;
+  int N[3];
+  double Scale[3];
+  std::vector<unsigned char> Bits;
+};
+
+/// One volume grid's faces: which to keep.
+struct GridClassifier
+{
+  const Grid& grid;
+  const CellTable& cells;
+  const TransferTable& tf;
+  const std::vector<std::uint32_t>& prefix;
+  const Occupancy* others; ///< other grids' cells over this one, or null when none meets it
+
+  std::uint64_t empties = 0, transparent = 0, dropped = 0;
+
+  /// Empty: transparent over its range, and alone.
+  std::vector<unsigned char> emptyCells()
+  {
+    const std::size_t nc = grid.numberOfCells();
     std::vector<unsigned char> empty(nc, 0);
     for (std::size_t c = 0; c < nc; ++c)
     {
-      if (bad[c])
+      if (cells.bad[c])
         continue;
-      double a = lo[c], b = hi[c];
+      double a = cells.lo[c], b = cells.hi[c];
       if (grid.cellScalars)
       {
         if (c >= grid.scalars.size())
           continue;
         a = b = grid.scalars[c];
       }
-      else if (!(lo[c] <= hi[c]))
+      else if (!(a <= b))
         continue; // no face: never crossed
       if (!EmptySpace::transparent(tf, prefix, a, b))
         continue;
       ++transparent;
-      if (!boxes.empty() &&
-          (boxes[c].empty() || std::any_of(others.begin(), others.end(),
-                                 [&](const Box& o) { return o.overlaps(boxes[c]); })))
+      if (others && (cells.boxes[c].empty() || others->reached(cells.boxes[c])))
         continue;
       empty[c] = 1;
       ++empties;
@@ -224,19 +345,46 @@ void EmptySpace::classify(
   }
   std::vector<Box> bounds(grids.size());
   for (std::size_t g = 0; g < grids.size(); ++g)
-    if (!grids[g]->surface)
+    if (!grids[g]->surface && grids[g]->faces)
       bounds[g] = boundsOf(*grids[g]);
+  // A grid needs cell boxes when another grid's bounds meet its own (or
+  // either is unknown: then every grid is taken to meet it).
+  const auto meet = [&](std::size_t a, std::size_t b)
+  { return bounds[a].empty() || bounds[b].empty() || bounds[a].overlaps(bounds[b]); };
+  std::vector<std::unique_ptr<CellTable>> tables(grids.size());
+  std::vector<std::vector<std::size_t>> met(grids.size());
+  for (std::size_t g = 0; g < grids.size(); ++g)
+    if (!grids[g]->surface && grids[g]->faces)
+      for (std::size_t o = 0; o < grids.size(); ++o)
+        if (o != g && !grids[o]->surface && grids[o]->faces && meet(g, o))
+          met[g].push_back(o);
+  // Each grid's table is one serial pass over its faces; grids in parallel.
+  ThreadFailure failure; // out of memory on a thread: rethrown after the loop
+  const std::int64_t ng = static_cast<std::int64_t>(grids.size());
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+#endif
+  for (std::int64_t g = 0; g < ng; ++g)
+    if (!grids[g]->surface && grids[g]->faces && !failure.failed())
+      failure.run([&] { tables[g] = std::make_unique<CellTable>(*grids[g], !met[g].empty()); });
+  failure.rethrow();
   for (std::size_t g = 0; g < grids.size(); ++g)
   {
-    const Grid& grid = *grids[g];
-    if (grid.surface || !grid.faces)
+    if (!tables[g])
       continue;
+    const Grid& grid = *grids[g];
     Cells += grid.numberOfCells();
-    GridClassifier c{ grid, tf, prefix, {} };
-    for (std::size_t o = 0; o < grids.size(); ++o)
-      if (o != g && !grids[o]->surface &&
-          (bounds[o].empty() ? !grids[o]->points.empty() : bounds[o].overlaps(bounds[g])))
-        c.others.push_back(bounds[o].empty() ? bounds[g] : bounds[o]);
+    // Other grids' cells over this grid's: a cell none of them meets is
+    // alone, though the grids' bounds meet.
+    std::unique_ptr<Occupancy> others;
+    if (!met[g].empty())
+    {
+      others = std::make_unique<Occupancy>(tables[g]->all, grid.numberOfCells());
+      for (std::size_t o : met[g])
+        for (const CellBox& b : tables[o]->boxes)
+          others->mark(b);
+    }
+    GridClassifier c{ grid, *tables[g], tf, prefix, others.get() };
     Kept[g] = c.keptFaces(threads);
     EmptyCells += c.empties;
     TransparentCells += c.transparent;

@@ -407,3 +407,69 @@ TEST(EmptySpace, RebuildsOnlyWhenSceneOrTableChange)
   EXPECT_EQ(es.emptyCells(), 0u);
   EXPECT_EQ(es.cells(), a.numberOfCells());
 }
+
+// A grid whose bounds are much larger than its cells (a thin slab across
+// the diagonal): cells inside those bounds that meet none of its cells are
+// alone and lose their faces; none that meets one of its cells (brute force
+// over the slab's own cells) does; the frame is the same under every
+// overlap policy.
+TEST(EmptySpace, AloneMeansMeetingNoOtherGridsCells)
+{
+  const TransferTable tf = featureTable();
+  const UnstructuredInput in =
+    slvtest::kuhnTetsInput({ -1, -1, -1 }, { 1, 1, 1 }, 8, 0.02, 4, field);
+  BuildReport report;
+  const Grid a = buildUnstructuredGrid(in, report);
+  // The slab: points p = u e1 + v e2 + w n, thin along n = (1, 1, 1)/sqrt 3.
+  StructuredInput slab;
+  const int n = 9;
+  slab.dims = { n, n, 2 };
+  const Vec3 e1{ 0.7071, -0.7071, 0 }, e2{ 0.4082, 0.4082, -0.8165 }, nn{ 0.577, 0.577, 0.577 };
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double u = -1.3 + 2.6 * i / (n - 1), v = -1.3 + 2.6 * j / (n - 1), w = 0.08 * k;
+        const Vec3 p = u * e1 + v * e2 + w * nn;
+        slab.points.push_back(p);
+        slab.scalars.push_back(float(field(p)));
+      }
+  std::vector<Box> slabCells;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      Box b;
+      for (int dk = 0; dk < 2; ++dk)
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di)
+            b.add(slab.points[(dk * n + j + dj) * n + i + di]);
+      slabCells.push_back(b);
+    }
+  const Grid b = buildStructuredGrid(slab, report);
+  const std::vector<const Grid*> grids{ &a, &b };
+  EmptySpace es;
+  es.update(grids, 1, tf, 2);
+  ASSERT_NE(es.kept(0), nullptr);
+  const Cells cells = cellsOf(in);
+  std::size_t insideBounds = 0;
+  for (std::size_t id = 0; id < a.faces->size(); ++id)
+  {
+    if ((*es.kept(0))[id])
+      continue;
+    Face f;
+    a.faces->face(id, f);
+    for (std::int32_t c : { f.cellPos, f.cellNeg })
+    {
+      for (const Box& sc : slabCells)
+        EXPECT_FALSE(cells.boxes[c].overlaps(sc)) << "cell " << c << " meets the slab";
+      insideBounds += cells.boxes[c].overlaps(b.bounds);
+    }
+  }
+  EXPECT_GT(insideBounds, 100u) << "cells within the slab's bounds but off its cells";
+  for (OverlapPolicy p : { OverlapPolicy::Average, OverlapPolicy::Priority, OverlapPolicy::Sum })
+  {
+    RenderSettings rs;
+    rs.overlap = p;
+    expectSameFrame(grids, perspective(), rs, tf, es, "slab");
+  }
+}

@@ -26,10 +26,15 @@ namespace slv
 /// vertices.
 ///
 /// A face is *dropped* when both its sides are empty cells of its grid that
-/// are also *alone*: their bounds meet no other volume grid's bounds. Then no
-/// other grid's value enters the integral there (an overlap policy mixes
-/// grids only where several are inside), and no other grid's crossing falls
-/// between the faces that remain. Boundary faces (one side -1) always stay,
+/// are also *alone*: their bounds meet the bounds of no other volume grid's
+/// cells (tested through a grid of bins over the cell's own grid, which can
+/// only say "meets" too often). Then no other grid's value enters the
+/// integral there (an overlap policy mixes grids only where several are
+/// inside), and no other grid's crossing falls between the faces that
+/// remain. That is also why a cell another grid's cells meet keeps its
+/// faces under every policy, Sum and Priority included: a crossing of this
+/// grid splits the other grid's interval there, and a split interval is
+/// integrated differently (not only rounded differently). Boundary faces (one side -1) always stay,
 /// so each grid's inside/outside state (3.1.5) changes exactly where it did;
 /// the near plane's caps are made from every cut face (NearClip.h), dropped
 /// or not. Embedded surfaces never make a cell less alone: they are

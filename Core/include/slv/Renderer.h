@@ -135,7 +135,7 @@ struct RenderSettings
   /// and only when built for exactly these grids; the image is the same
   /// bit for bit, with fewer triangles to scan. Sort-first rendering
   /// (SortFirst.h) ignores it: whether a cell is alone depends on every
-  /// process's grids.
+  /// process's grids, and a process holds its own.
   const EmptySpace* emptySpace = nullptr;
 };
 

@@ -159,6 +159,7 @@ int run(const std::string& name, const Options& o)
     std::vector<double> t[4];
     std::vector<float> offImage, onImage;
     unsigned long long active[2] = { 0, 0 }, triangles = 0, skipped = 0;
+    std::string kernel;
     for (int round = 0; round <= o.runs; ++round)
       for (int k = 0; k < 4; ++k)
       {
@@ -178,6 +179,7 @@ int run(const std::string& name, const Options& o)
         {
           triangles = r.mapper->GetLastTriangleCount();
           skipped = r.mapper->GetLastEmptySpaceTriangleCount();
+          kernel = r.mapper->GetLastKernel();
         }
       }
     const bool same = offImage == onImage;
@@ -185,10 +187,10 @@ int run(const std::string& name, const Options& o)
     const double m[4] = { slvbench::median(t[0]), slvbench::median(t[1]), slvbench::median(t[2]),
       slvbench::median(t[3]) };
     std::printf("| %s | %dx%d | %.1f%% | %.1f%% | %.1f%% | %llu / %llu | %.3f | %.3f | %.3f | "
-                "%.3f | %.2f | %.2f | %.3f | %s |\n",
+                "%.3f | %.2f | %.2f | %.3f | %s | %s |\n",
       name.c_str(), size, size, 100 * shown, 100 * alone,
       triangles ? 100.0 * skipped / triangles : 0.0, active[1], active[0], m[0], m[1], m[2], m[3],
-      m[2] / m[3], m[3] / m[0], classify, same ? "yes" : "NO");
+      m[2] / m[3], m[3] / m[0], classify, same ? "yes" : "NO", kernel.c_str());
     std::fflush(stdout);
   }
   return failed;
@@ -226,8 +228,8 @@ int main(int argc, char** argv)
   std::printf("| scene | image | cells shown | cells empty and alone | triangles left out | "
               "active triangles on / off | full function, off s | full function, on s | "
               "feature, off s | feature, on s | speed-up | feature on / full off | "
-              "classification s | same bits |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "classification s | same bits | kernel |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int failed = 0;
   for (const std::string& s : o.scenes)
     failed += run(s, o);

@@ -28,7 +28,8 @@ out=Testing/Benchmarks/empty-space/EmptySpace.md
   echo "over on; *feature on / full off*, what the feature frame costs against the full"
   echo "frame without skipping; *classification*, the seconds of the feature function's"
   echo "classification (once per dataset and function, not per frame); *same bits*, the"
-  echo "feature frames off and on compared pixel for pixel."
+  echo "feature frames off and on compared pixel for pixel; *kernel*, the one the frames ran"
+  echo "(\\`GetLastKernel\\`)."
   echo
   x "$(bench_bin)/empty-space" --runs "$runs"
   echo
