@@ -384,25 +384,37 @@ void checkThreads(const std::vector<const slv::Grid*>& ptrs, const slv::ScreenTr
 #endif
 }
 void checkEmptySpace(const std::vector<const slv::Grid*>& grids, const slv::ScreenTransform& xf,
-  const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth,
-  const slv::Image& img, const slv::RenderStats& stats)
+  const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth)
 {
+  // The fuzzed table's opacities are almost never exactly zero: the check
+  // takes a feature table made from it, zero wherever its extinction is
+  // below its largest (or NaN), so that most of the range is empty space.
+  slv::TransferTable feature = tf;
+  float top = 0;
+  for (const slv::TransferTable::Entry& e : tf.entries)
+    top = std::max(top, e.sigma);
+  for (slv::TransferTable::Entry& e : feature.entries)
+    if (!(e.sigma >= top))
+      e.sigma = 0;
   slv::EmptySpace es;
-  es.update(grids, 1, tf, 1);
+  es.update(grids, 1, feature, 1);
+  const double* limit = depth.empty() ? nullptr : depth.data();
+  slv::Image plain, skipped;
+  slv::RenderStats ps, ss;
+  slv::Renderer().render(grids, xf, feature, rs, limit, plain, ps);
   slv::RenderSettings with = rs;
   with.emptySpace = &es;
-  slv::Image again;
-  slv::RenderStats st;
-  slv::Renderer().render(grids, xf, tf, with, depth.empty() ? nullptr : depth.data(), again, st);
-  checkImage(again, xf, "the frame with empty-space skipping");
-  if (stats.stateErrors != 0 || st.stateErrors != 0 || stats.outOfMemory || st.outOfMemory)
+  slv::Renderer().render(grids, xf, feature, with, limit, skipped, ss);
+  checkImage(skipped, xf, "the frame with empty-space skipping");
+  if (ps.stateErrors != 0 || ss.stateErrors != 0 || ps.outOfMemory || ss.outOfMemory)
     return;
-  if (!std::equal(again.rgba.begin(), again.rgba.end(), img.rgba.begin(), img.rgba.end(),
+  if (!std::equal(skipped.rgba.begin(), skipped.rgba.end(), plain.rgba.begin(), plain.rgba.end(),
         [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); }))
   {
     std::fprintf(stderr, "empty-space skipping changed the image (%llu triangles left out)\n",
-      static_cast<unsigned long long>(st.emptySpaceTriangles));
+      static_cast<unsigned long long>(ss.emptySpaceTriangles));
     std::abort();
   }
 }
+
 } // namespace slvfuzz

@@ -69,13 +69,13 @@ void checkThreads(const std::vector<const slv::Grid*>& grids, const slv::ScreenT
   const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth,
   const slv::Image& img);
 
-/// Empty-space skipping (slv::EmptySpace) must not change a bit of a frame
-/// whose inside/outside walks found no contradiction (stats of the frame
-/// without it); with contradictions (tangled cells) the frame must still be
-/// sound. Aborts otherwise.
+/// Empty-space skipping (slv::EmptySpace), under a feature table made from
+/// `tf` (zero below its largest extinction), must not change a bit of a
+/// frame whose inside/outside walks found no contradiction; with
+/// contradictions (tangled cells) the frame must still be sound. Aborts
+/// otherwise.
 void checkEmptySpace(const std::vector<const slv::Grid*>& grids, const slv::ScreenTransform& xf,
-  const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth,
-  const slv::Image& img, const slv::RenderStats& stats);
+  const slv::TransferTable& tf, const slv::RenderSettings& rs, const std::vector<double>& depth);
 
 /// The renderer's target: one frame from the bytes, under every check.
 int fuzzFrame(const std::uint8_t* data, std::size_t size, const Limits& limits);

@@ -147,7 +147,7 @@ int fuzzFrame(const std::uint8_t* data, std::size_t size, const Limits& limits)
   // Every pixel must be there to be checked.
   checkImage(img, xf, "the frame");
   checkThreads(ptrs, xf, tf, rs, depth, img);
-  checkEmptySpace(ptrs, xf, tf, rs, depth, img, stats);
+  checkEmptySpace(ptrs, xf, tf, rs, depth);
 
   // The same frame sort-first over 1 to 4 simulated processes, each grid on
   // one of them, must give the same bits (without a depth buffer, which

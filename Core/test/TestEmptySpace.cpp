@@ -123,6 +123,20 @@ Cells cellsOf(const UnstructuredInput& in)
   return c;
 }
 
+/// The cells on the faces of grid g that `es` drops (each once per face).
+std::vector<std::int32_t> droppedCells(const EmptySpace& es, std::size_t g, const Grid& grid)
+{
+  std::vector<std::int32_t> out;
+  const std::vector<unsigned char>* kept = es.kept(g);
+  for (std::size_t id = 0; kept && id < grid.faces->size(); ++id)
+  {
+    Face f;
+    if (!(*kept)[id] && grid.faces->face(id, f))
+      out.insert(out.end(), { f.cellPos, f.cellNeg });
+  }
+  return out;
+}
+
 /// Is the table's extinction zero at 2001 evenly spaced scalars over
 /// [a, b], the scalars one table entry beyond included?
 bool zeroByLookups(const TransferTable& tf, double a, double b)
@@ -335,15 +349,8 @@ TEST(EmptySpace, OverlappingGridsKeepTheSharedRegion)
   es.update(grids, 1, tf, 2);
   ASSERT_NE(es.kept(0), nullptr);
   const Cells cells = cellsOf(in);
-  for (std::size_t id = 0; id < a.faces->size(); ++id)
-  {
-    if ((*es.kept(0))[id])
-      continue;
-    Face f;
-    a.faces->face(id, f);
-    for (std::int32_t c : { f.cellPos, f.cellNeg })
-      EXPECT_FALSE(cells.boxes[c].overlaps(b.bounds)) << "cell " << c << " meets the other grid";
-  }
+  for (std::int32_t c : droppedCells(es, 0, a))
+    EXPECT_FALSE(cells.boxes[c].overlaps(b.bounds)) << "cell " << c << " meets the other grid";
   EXPECT_LT(es.emptyCells(), es.transparentCells());
   for (OverlapPolicy p : { OverlapPolicy::Average, OverlapPolicy::Priority, OverlapPolicy::Sum })
     for (PriorityRule r : { PriorityRule::FinestCell, PriorityRule::BlockOrder })
@@ -452,18 +459,11 @@ TEST(EmptySpace, AloneMeansMeetingNoOtherGridsCells)
   ASSERT_NE(es.kept(0), nullptr);
   const Cells cells = cellsOf(in);
   std::size_t insideBounds = 0;
-  for (std::size_t id = 0; id < a.faces->size(); ++id)
+  for (std::int32_t c : droppedCells(es, 0, a))
   {
-    if ((*es.kept(0))[id])
-      continue;
-    Face f;
-    a.faces->face(id, f);
-    for (std::int32_t c : { f.cellPos, f.cellNeg })
-    {
-      for (const Box& sc : slabCells)
-        EXPECT_FALSE(cells.boxes[c].overlaps(sc)) << "cell " << c << " meets the slab";
-      insideBounds += cells.boxes[c].overlaps(b.bounds);
-    }
+    for (const Box& sc : slabCells)
+      EXPECT_FALSE(cells.boxes[c].overlaps(sc)) << "cell " << c << " meets the slab";
+    insideBounds += cells.boxes[c].overlaps(b.bounds);
   }
   EXPECT_GT(insideBounds, 100u) << "cells within the slab's bounds but off its cells";
   for (OverlapPolicy p : { OverlapPolicy::Average, OverlapPolicy::Priority, OverlapPolicy::Sum })

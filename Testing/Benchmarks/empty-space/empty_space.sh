@@ -21,7 +21,7 @@ out=Testing/Benchmarks/empty-space/EmptySpace.md
   echo "report camera; four frames a round in turn (the order reversed every other round),"
   echo "median of $runs rounds after a warm-up round. Columns: *cells shown*, the cells"
   echo "whose range has some opacity under the feature function; *cells empty and alone*,"
-  echo "those the classification may skip (transparent, and no other block's bounds meet"
+  echo "those the classification may skip (transparent, and no other block's cells meet"
   echo "them); *triangles left out*, of all the scene's triangles; *active triangles*, those"
   echo "that entered a Y-bucket with skipping on and off; frame seconds of the full and"
   echo "the feature function with skipping off and on; *speed-up*, the feature frame off"
@@ -29,7 +29,11 @@ out=Testing/Benchmarks/empty-space/EmptySpace.md
   echo "frame without skipping; *classification*, the seconds of the feature function's"
   echo "classification (once per dataset and function, not per frame); *same bits*, the"
   echo "feature frames off and on compared pixel for pixel; *kernel*, the one the frames ran"
-  echo "(\\`GetLastKernel\\`)."
+  echo "(\`GetLastKernel\`)."
+  echo
+  echo "A cell that another block's cells meet keeps its faces under every overlap policy"
+  echo "(\`Core/include/slv/EmptySpace.h\` says why), so where blocks overlap (the overlap demo,"
+  echo "the shuttle) the frame can shrink only by the *cells empty and alone*."
   echo
   x "$(bench_bin)/empty-space" --runs "$runs"
   echo
