@@ -51,6 +51,7 @@ Effects Effects::of(const std::vector<GridSummary>& grids, const ScreenTransform
       continue;
     }
     e.cellScalars = e.cellScalars || g.cellScalars;
+    e.pointScalars = e.pointScalars || !g.cellScalars;
     e.colourFields = e.colourFields || g.colourSource != ColourSource::Scalars;
     gradients = gradients || g.gradients;
     bounds.push_back(g.bounds);
@@ -101,10 +102,20 @@ KernelKind chooseKernel(const Effects& e, const RenderSettings& settings)
     return KernelKind::MaximumIntensity;
   if (e.blend == BlendMode::MinimumIntensity)
     return KernelKind::MinimumIntensity;
-  if (e.blend != BlendMode::Composite || e.overlap || e.cellScalars || e.gradients() ||
-      e.surfaces || e.colourFields || e.method == IntegrationMethod::Subdivided)
+  // Point and cell scalars in one frame: the generic kernel, whose per-grid
+  // state knows which a covering grid has.
+  if (e.blend != BlendMode::Composite || e.overlap || (e.cellScalars && e.pointScalars) ||
+      e.gradients() || e.surfaces || e.colourFields || e.method == IntegrationMethod::Subdivided)
     return KernelKind::Generic;
   const bool pre = e.method == IntegrationMethod::PreIntegrated;
+  if (e.cellScalars)
+  {
+    if (e.perspective)
+      return pre ? KernelKind::MinimalPerspectivePreIntegratedCells
+                 : KernelKind::MinimalPerspectiveHomogeneousCells;
+    return pre ? KernelKind::MinimalParallelPreIntegratedCells
+               : KernelKind::MinimalParallelHomogeneousCells;
+  }
   if (e.perspective)
     return pre ? KernelKind::MinimalPerspectivePreIntegrated
                : KernelKind::MinimalPerspectiveHomogeneous;
@@ -123,6 +134,14 @@ const char* kernelName(KernelKind k)
       return "minimal, parallel, homogeneous";
     case KernelKind::MinimalParallelPreIntegrated:
       return "minimal, parallel, pre-integrated";
+    case KernelKind::MinimalPerspectiveHomogeneousCells:
+      return "minimal, perspective, homogeneous, cell scalars";
+    case KernelKind::MinimalPerspectivePreIntegratedCells:
+      return "minimal, perspective, pre-integrated, cell scalars";
+    case KernelKind::MinimalParallelHomogeneousCells:
+      return "minimal, parallel, homogeneous, cell scalars";
+    case KernelKind::MinimalParallelPreIntegratedCells:
+      return "minimal, parallel, pre-integrated, cell scalars";
     case KernelKind::MaximumIntensity:
       return "maximum intensity";
     case KernelKind::MinimumIntensity:

@@ -17,8 +17,9 @@ namespace slv
 /// its kept side.
 struct Effects
 {
-  bool overlap = false;     ///< two grids' bounds intersect: per-grid inside/outside tracking
-  bool cellScalars = false; ///< some grid has cell scalars
+  bool overlap = false;      ///< two grids' bounds intersect: per-grid inside/outside tracking
+  bool cellScalars = false;  ///< some volume grid has cell scalars
+  bool pointScalars = false; ///< some volume grid has point scalars
   bool perspective = true;
   bool rayInterval = false; ///< a restrict box, clipping plane or depth buffer may cut rays
   BlendMode blend = BlendMode::Composite;
@@ -60,10 +61,12 @@ struct Effects
 };
 
 /// The kernels there are, each a template instance of the scan-line driver
-/// (Renderer.cpp), seven in all:
-/// - MinimalKernel<Perspective, Method>, Perspective in {true, false} and
-///   Method in {Homogeneous, PreIntegrated}: Composite, no overlap, point
-///   scalars, no ray interval. Nothing is checked per fragment.
+/// (Renderer.cpp), eleven in all:
+/// - MinimalKernel<Perspective, Method, CellScalars>, Perspective in {true,
+///   false}, Method in {Homogeneous, PreIntegrated} and CellScalars in
+///   {false, true}: Composite, no overlap, every grid's scalars per point
+///   (or every grid's per cell), no ray interval. Nothing is checked per
+///   fragment.
 /// - ExtremumKernel<Max>, Max in {true, false}: maximum and minimum
 ///   intensity with no ray interval; no depth sort.
 /// - Compositor, the generic kernel: every other combination, each effect
@@ -76,6 +79,10 @@ enum class KernelKind : int
   MinimalPerspectivePreIntegrated,
   MinimalParallelHomogeneous,
   MinimalParallelPreIntegrated,
+  MinimalPerspectiveHomogeneousCells,
+  MinimalPerspectivePreIntegratedCells,
+  MinimalParallelHomogeneousCells,
+  MinimalParallelPreIntegratedCells,
   MaximumIntensity,
   MinimumIntensity,
   Generic

@@ -16,15 +16,18 @@ namespace slv
 {
 
 /// Front-to-back compositing of one pixel's sorted crossings when no two
-/// grids can overlap (one grid, or grids with disjoint bounds), scalars are
-/// per point, the blend mode is Composite and no box, plane or depth buffer
-/// cuts the ray (Kernels.h decides). Then the crossing behind each covered
-/// interval is the same grid's next one, so the walk needs no per-grid
-/// state beyond one nesting count (3.1.5).
-/// Perspective and the integration method are template parameters, so
-/// nothing is decided per fragment. Its arithmetic is the generic
-/// Compositor's, term for term: both give bit-identical pixels.
-template<bool Perspective, IntegrationMethod Method>
+/// grids can overlap (one grid, or grids with disjoint bounds), the scalars
+/// of every grid are per point or of every grid per cell, the blend mode is
+/// Composite and no box, plane or depth buffer cuts the ray (Kernels.h
+/// decides). Then the crossing behind each covered interval is the same
+/// grid's next one, so the walk needs no per-grid state beyond one nesting
+/// count (3.1.5) and, with cell scalars, the cell last entered.
+/// Perspective, the integration method and where the scalars live are
+/// template parameters, so nothing is decided per fragment. Its arithmetic
+/// is the generic Compositor's, term for term: both give bit-identical
+/// pixels (with cell scalars an interval's two ends are the cell's value,
+/// as Compositor::gridEnds takes them).
+template<bool Perspective, IntegrationMethod Method, bool CellScalars = false>
 class MinimalKernel
 {
   static_assert(
@@ -36,9 +39,10 @@ public:
   static constexpr bool kAttributes = false;
   static constexpr bool kPerspective = Perspective;
 
-  MinimalKernel(const std::vector<const Grid*>&, const ScreenTransform& xf, const TransferTable& tf,
-    const RenderSettings& settings)
-    : Xf(xf)
+  MinimalKernel(const std::vector<const Grid*>& grids, const ScreenTransform& xf,
+    const TransferTable& tf, const RenderSettings& settings)
+    : Grids(grids)
+    , Xf(xf)
     , Tf(tf)
     , Pre(settings.preIntegration)
     , Early(settings.earlyTerminationOpacity)
@@ -56,6 +60,10 @@ public:
     double u = 0; // distance of crossing k from the first (eqs. 3.4-3.5)
     TransferTable::Entry back{};
     std::size_t cached = n; // the crossing whose entry `back` holds
+    // Cell scalars: the cell the ray is in (an exit inside a fold keeps the
+    // cell entered before, as the generic kernel's per-grid state does).
+    std::int32_t cell = -1;
+    std::uint32_t cellGrid = 0;
     // Pre-integrated pieces are composited in batches (PieceBatch.h); a
     // flush that stops the ray hands back the error count of its interval.
     bool stopped = false;
@@ -72,13 +80,36 @@ public:
       else if (after && !wasInside)
         depth = 1;
       const bool inside = depth > 0;
+      if constexpr (CellScalars)
+        if (after)
+        {
+          cell = f[k].cellAfter;
+          cellGrid = f[k].grid;
+        }
       if (k + 1 == n)
         break;
       const double next = factor * distance(f[0].z, f[k + 1].z);
       const double L = next - u;
       if (inside && L > 0)
       {
-        if constexpr (Method == IntegrationMethod::Homogeneous)
+        if constexpr (CellScalars)
+        {
+          const double v = Grids[cellGrid]->scalars[cell];
+          if constexpr (Method == IntegrationMethod::Homogeneous)
+          {
+            compositeHomogeneous(Tf.lookup(0.5 * (v + v)), L, C, A);
+            if (A >= Early)
+              break;
+          }
+          else
+          {
+            const TransferTable::Entry e = Tf.lookup(v);
+            stopped = Batch.addInterval(*Pre, v, e, v, e, L, Early, C, A, errors);
+            if (stopped)
+              break;
+          }
+        }
+        else if constexpr (Method == IntegrationMethod::Homogeneous)
         {
           compositeHomogeneous(Tf.lookup(0.5 * (f[k].s + f[k + 1].s)), L, C, A);
           if (A >= Early)
@@ -119,6 +150,7 @@ private:
       return z2 - z1;
   }
 
+  const std::vector<const Grid*>& Grids;
   const ScreenTransform& Xf;
   const TransferTable& Tf;
   const PreIntegrationTable* Pre;

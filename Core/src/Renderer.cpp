@@ -639,6 +639,18 @@ void scanFrame(const FrameData& frame, const ScreenTransform& xf, const Transfer
     case KernelKind::MinimalParallelPreIntegrated:
       run(Tag<MinimalKernel<false, IntegrationMethod::PreIntegrated>>{});
       break;
+    case KernelKind::MinimalPerspectiveHomogeneousCells:
+      run(Tag<MinimalKernel<true, IntegrationMethod::Homogeneous, true>>{});
+      break;
+    case KernelKind::MinimalPerspectivePreIntegratedCells:
+      run(Tag<MinimalKernel<true, IntegrationMethod::PreIntegrated, true>>{});
+      break;
+    case KernelKind::MinimalParallelHomogeneousCells:
+      run(Tag<MinimalKernel<false, IntegrationMethod::Homogeneous, true>>{});
+      break;
+    case KernelKind::MinimalParallelPreIntegratedCells:
+      run(Tag<MinimalKernel<false, IntegrationMethod::PreIntegrated, true>>{});
+      break;
     case KernelKind::MaximumIntensity:
       run(Tag<ExtremumKernel<true>>{});
       break;

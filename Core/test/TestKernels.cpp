@@ -97,13 +97,31 @@ TEST(Kernels, MinimalKernelsMatchTheGenericKernelBitForBit)
   const Grid warped = warpedGrid(), apart = warpedGrid({ 2.0, 0.3, -0.4 });
   const Grid tets = kuhnTets({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 4, 0.02, 7,
     [](const Vec3& p) { return 0.5 + 0.4 * std::sin(3 * p.x) * std::cos(2 * p.y + p.z); });
+  // Cell scalars: each cell's value from its centre's field, some beyond
+  // the table's range (clamped) and one NaN cell (the table's NaN entry).
+  const auto perCell = [](Grid g)
+  {
+    std::vector<float> v(g.numberOfCells());
+    for (std::size_t c = 0; c < v.size(); ++c)
+      v[c] = float(-0.2 + 1.4 * std::fmod(0.37 * double(c), 1.0));
+    if (!v.empty())
+      v[v.size() / 2] = std::nanf("");
+    g.cellScalars = true;
+    g.scalars = std::move(v);
+    return g;
+  };
+  const Grid warpedCells = perCell(warpedGrid()),
+             apartCells = perCell(warpedGrid({ 2.0, 0.3, -0.4 }));
+  const Grid tetCells = perCell(kuhnTets({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }, 4, 0.02, 7));
   struct Scene
   {
     const char* name;
     std::vector<const Grid*> grids;
   };
   const std::vector<Scene> scenes = { { "warped hexahedra", { &warped } },
-    { "tetrahedra", { &tets } }, { "two disjoint grids", { &warped, &apart } } };
+    { "tetrahedra", { &tets } }, { "two disjoint grids", { &warped, &apart } },
+    { "hexahedra, cell scalars", { &warpedCells } }, { "tetrahedra, cell scalars", { &tetCells } },
+    { "two disjoint grids, cell scalars", { &warpedCells, &apartCells } } };
   for (const Scene& sc : scenes)
     for (bool parallel : { false, true })
       for (IntegrationMethod m :
@@ -156,12 +174,16 @@ TEST(Kernels, ChoosesOnlyWhatTheSceneUses)
   EXPECT_EQ(kernel({ &warped }, plain, ortho), "minimal, parallel, homogeneous");
   EXPECT_EQ(kernel({ &warped, &apart }, plain, c), "minimal, perspective, homogeneous");
   EXPECT_EQ(kernel({ &warped, &overlapping }, plain, c), "generic");
-  EXPECT_EQ(kernel({ &cells }, plain, c), "generic");
+  EXPECT_EQ(kernel({ &cells }, plain, c), "minimal, perspective, homogeneous, cell scalars");
+  EXPECT_EQ(kernel({ &cells }, plain, ortho), "minimal, parallel, homogeneous, cell scalars");
+  const Grid far = warpedGrid({ 3.0, 0, 0 });
+  EXPECT_EQ(kernel({ &cells, &far }, plain, c), "generic") << "point and cell scalars";
   RenderSettings pre = plain;
   const PreIntegrationTable table(tf, 64);
   pre.integration = IntegrationMethod::PreIntegrated;
   pre.preIntegration = &table;
   EXPECT_EQ(kernel({ &warped }, pre, c), "minimal, perspective, pre-integrated");
+  EXPECT_EQ(kernel({ &cells }, pre, c), "minimal, perspective, pre-integrated, cell scalars");
   RenderSettings sub = plain;
   sub.integration = IntegrationMethod::Subdivided;
   EXPECT_EQ(kernel({ &warped }, sub, c), "generic");
